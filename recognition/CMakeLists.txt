@@ -1,0 +1,12 @@
+# librecognition — images in, labels out (the paper's coding-pooling pipeline).
+# Knows nothing of simulation; link it alone to use it on real images.
+add_library(recognition STATIC
+  src/image.cpp
+)
+add_library(icub_twin::recognition ALIAS recognition)
+target_include_directories(recognition PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:include>)
+target_link_libraries(recognition
+  PUBLIC icub_common Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+  PRIVATE vlfeat::vlfeat liblinear::liblinear opencv_imgcodecs Threads::Threads)
+icub_twin_target_defaults(recognition)

@@ -1,8 +1,8 @@
 # librecognition — images in, labels out (the paper's coding-pooling pipeline).
 # Knows nothing of simulation; link it alone to use it on real images.
-add_library(recognition STATIC
-  src/image.cpp
-)
+# Every src/*.cpp is part of the library (a new component is one new file).
+file(GLOB recognition_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(recognition STATIC ${recognition_sources})
 add_library(icub_twin::recognition ALIAS recognition)
 target_include_directories(recognition PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:include>)

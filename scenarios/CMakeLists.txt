@@ -1,7 +1,7 @@
 # libscenarios — joins sim and recognition: runs interaction scripts, measures, judges, reports.
-add_library(scenarios STATIC
-  src/first_light.cpp
-)
+# Every src/*.cpp is part of the library (a new component is one new file).
+file(GLOB scenarios_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(scenarios STATIC ${scenarios_sources})
 add_library(icub_twin::scenarios ALIAS scenarios)
 target_include_directories(scenarios PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)

@@ -1,18 +1,18 @@
 # libsim — the digital twin: MuJoCo world, robot, cameras, controllers, demonstrator.
-# Knows nothing of recognition.
+# Knows nothing of recognition. Every src/*.cpp is part of the library; the GL backend is one
+# file of src/gl/, chosen at build time (one backend per binary, FACTS §4).
+file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(ICUB_TWIN_GL_BACKEND STREQUAL "OSMESA")
-  set(gl_context_source src/gl_context_osmesa.cpp)
+  list(APPEND sim_sources src/gl/osmesa_context.cpp)
 else()
-  set(gl_context_source src/gl_context_egl.cpp)
+  list(APPEND sim_sources src/gl/egl_context.cpp)
 endif()
 
-add_library(sim STATIC
-  ${gl_context_source}
-  src/mujoco_model.cpp
-)
+add_library(sim STATIC ${sim_sources})
 add_library(icub_twin::sim ALIAS sim)
 target_include_directories(sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:include>)
+target_compile_definitions(sim PRIVATE ICUB_TWIN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(sim
   PUBLIC icub_common mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE icub_twin::gl opencv_imgcodecs yaml-cpp urdfdom::urdfdom Threads::Threads)

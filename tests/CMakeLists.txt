@@ -1,29 +1,33 @@
-# GoogleTest suites, mirroring the libraries. Labels: `unit` (fast, per component) and `scenario`
-# (end-to-end runs of the twin and the pipeline). Data sets are found through ICUB_TWIN_SHARED_DIR.
+# GoogleTest suites, mirroring the libraries: one test program per tests/<dir>/*_test.cpp, every
+# test case registered with CTest. Label `scenario` for files named *_scenario_test.cpp or under
+# tests/scenarios/ (end-to-end runs of the twin and the pipeline), `unit` for the rest.
+# Data sets are found through ICUB_TWIN_SHARED_DIR (the ../shared folder beside the checkout).
 include(GoogleTest)
 
 set(ICUB_TWIN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, datasets)")
 
-# icub_twin_add_test(<name> LABEL <unit|scenario> SOURCES ... LIBRARIES ...)
-function(icub_twin_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;LIBRARIES" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${test_sources})
+  get_filename_component(stem ${source} NAME_WE)
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  get_filename_component(directory ${relative} DIRECTORY)
+  string(REPLACE "/" "_" directory "${directory}")
+  set(name ${directory}_${stem})  # e.g. recognition_bce_test
+  if(relative MATCHES "^scenarios/" OR stem MATCHES "_scenario_test$")
+    set(label scenario)
+  else()
+    set(label unit)
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE scenarios recognition sim vlfeat::vlfeat liblinear::liblinear
+                        urdfdom::urdfdom yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs
+                        icub_twin::gl GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     ICUB_TWIN_SHARED_DIR="${ICUB_TWIN_SHARED_DIR}"
     ICUB_TWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ICUB_TWIN_CLI="$<TARGET_FILE:icub-twin>")
   icub_twin_target_defaults(${name})
-  if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 600)
-  endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
-endfunction()
-
-icub_twin_add_test(common_tests LABEL unit
-  SOURCES common/dependencies_test.cpp common/error_test.cpp common/cli_test.cpp
-  LIBRARIES recognition sim vlfeat::vlfeat liblinear::liblinear urdfdom::urdfdom yaml-cpp
-            nlohmann_json::nlohmann_json opencv_imgcodecs icub_twin::gl)
-add_dependencies(common_tests icub-twin)
+  add_dependencies(${name} icub-twin)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+endforeach()

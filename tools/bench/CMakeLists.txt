@@ -1,1 +1,10 @@
-# Google Benchmark programs (speed is measured here, never asserted in tests).
+# Google Benchmark programs, one per tools/bench/*_bench.cpp (speed is measured here and by
+# `icub-twin bench`, never asserted in tests). Run e.g. build/tools/bench/recognition_bench.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE scenarios recognition sim benchmark::benchmark
+                        opencv_imgcodecs opencv_imgproc)
+  icub_twin_target_defaults(${name})
+endforeach()

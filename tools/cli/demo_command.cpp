@@ -4,11 +4,12 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "cli/commands.hpp"
+#include "cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "scenarios/first_light.hpp"
 
 namespace icub::cli {
+namespace {
 
 void register_demo_command(CLI::App& app) {
   auto* command = app.add_subcommand(
@@ -30,4 +31,7 @@ void register_demo_command(CLI::App& app) {
   });
 }
 
+const CommandRegistration registration{"demo", register_demo_command};
+
+}  // namespace
 }  // namespace icub::cli

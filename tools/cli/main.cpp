@@ -7,7 +7,7 @@
 #include <exception>
 #include <iostream>
 
-#include "cli/commands.hpp"
+#include "cli/command_registry.hpp"
 #include "cli/version.hpp"
 #include "common/error.hpp"
 
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
                               : (quiet ? spdlog::level::err : spdlog::level::info));
   });
 
-  icub::cli::register_demo_command(app);
+  icub::cli::register_all_commands(app);
 
   try {
     app.parse(argc, argv);

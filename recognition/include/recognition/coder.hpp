@@ -1,0 +1,55 @@
+// Coder — maps local descriptors to sparse codes over a dictionary (paper §3.1–3.2).
+//
+// One interface, four implementations, one registry: a new coder is one new file and one line in
+// `make_coder` (src/coder_registry.cpp).
+//   vq   Vector quantisation / BOW, eq. 3: a single 1 at the nearest atom.
+//   sc   Sparse coding, eq. 4: argmin_u ||x − D u||² + λ ||u||₁ (feature-sign search).
+//   llc  Locality-constrained linear coding, eq. 5 (approximated LLC: k nearest atoms, ridge term).
+//   bce  Best Code Entries, eq. 7: the k atoms with the largest dot product, value = dot product;
+//        exact (one matrix product) or approximate (VLFeat kd-forest, c comparisons).
+// A zero descriptor (low-contrast patch) always gets a zero code.
+//
+// Coders are immutable after construction and safe to share between threads.
+//
+//   auto coder = make_coder(CoderOptions{.type = CoderType::bce}, dictionary);
+//   Codes u = coder->encode(descriptors.values);   // K × M sparse
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "recognition/dictionary.hpp"
+#include "recognition/types.hpp"
+
+namespace icub::recognition {
+
+enum class CoderType { vq, sc, llc, bce };
+
+struct CoderOptions {
+  CoderType type = CoderType::bce;
+  int neighbours = 5;       // k for LLC and BCE (paper §4: 5)
+  float lambda = 0.1f;      // SC sparsity weight λ in ||x − Du||² + λ||u||₁ (paper §4: 0.1)
+  float llc_ridge = 1e-4f;  // LLC: ridge added to the local covariance, times its trace
+  bool bce_approximate = false;  // BCE: kd-forest nearest atoms instead of exact top-k products
+  int bce_comparisons = 500;     // BCE approximate: c, comparisons per query (paper §4: 500)
+  int bce_trees = 4;             // BCE approximate: trees in the kd-forest
+  void check() const;
+};
+
+class Coder {
+ public:
+  virtual ~Coder() = default;
+  // `descriptors` is d × M; returns K × M codes.
+  virtual Codes encode(const Eigen::MatrixXf& descriptors) const = 0;
+  virtual std::string name() const = 0;  // "vq", "sc", "llc", "bce" or "bce-ann"
+  virtual int dictionary_size() const = 0;
+};
+
+std::unique_ptr<Coder> make_coder(const CoderOptions& options,
+                                  std::shared_ptr<const Dictionary> dictionary);
+
+// "vq" | "sc" | "llc" | "bce"  ⇄  CoderType; parse throws icub::Error (bad_usage) naming the value.
+CoderType parse_coder_type(const std::string& name);
+std::string to_string(CoderType type);
+
+}  // namespace icub::recognition

@@ -1,0 +1,43 @@
+// Dictionary — the K atoms D = [μ_1 … μ_K] ∈ R^{d×K} that coders express descriptors in
+// (paper §3.1 eq. 1, §5.3).
+//
+// Learned by k-means (VLFeat, Elkan or ANN, k-means++ initialisation, seeded) on a random sample
+// of at most `max_samples` training descriptors (paper: 1 M), or sampled at random from the data
+// (§5.3 "random dictionary"). Zero descriptors (low-contrast patches) are never used.
+//
+//   Dictionary d = learn_dictionary(descriptor_matrix, DictionaryOptions{});
+//   d.save("dict.bin");  Dictionary e = Dictionary::load("dict.bin");
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+namespace icub::recognition {
+
+struct DictionaryOptions {
+  enum class Method { kmeans, random };
+  enum class KmeansAlgorithm { elkan, ann };
+  Method method = Method::kmeans;  // --dict kmeans|random
+  int size = 1024;                 // K, number of atoms (paper §4: 1024 for iCubWorld)
+  int max_samples = 1'000'000;     // cap on descriptors sampled for learning (paper: 1 M)
+  KmeansAlgorithm algorithm = KmeansAlgorithm::elkan;
+  int max_iterations = 100;
+  std::uint64_t seed = 1;  // sampling and k-means++ initialisation
+  void check() const;
+};
+
+struct Dictionary {
+  Eigen::MatrixXf atoms;  // d × K, one atom per column
+
+  int size() const { return static_cast<int>(atoms.cols()); }
+  int dimension() const { return static_cast<int>(atoms.rows()); }
+  void save(const std::string& path) const;         // versioned binary; atomic write
+  static Dictionary load(const std::string& path);  // throws icub::Error on a bad file
+};
+
+// `descriptors` is d × N (columns are samples). Throws icub::Error if there are fewer usable
+// (non-zero) descriptors than atoms.
+Dictionary learn_dictionary(const Eigen::MatrixXf& descriptors, const DictionaryOptions& options);
+
+}  // namespace icub::recognition

@@ -1,0 +1,100 @@
+// Pooler — summarises the codes of one image into one vector (paper §3.1 "Pooling", eq. 6).
+//
+// The spatial pyramid poolers split the image into S cells and pool the codes of the descriptors
+// whose patch centre falls in each cell: φ_s = g({u_i : i ∈ Y_s}) (eq. 6), z = [φ_1 … φ_S] ∈
+// R^{KS}.
+//   max  g = entry-wise maximum of the codes (absent code entries count as 0, so a cell where
+//        some descriptor does not use atom j pools to max(0, …));
+//   avg  g = entry-wise mean of the codes.
+// A cell with no descriptor pools to the zero vector. Cells are taken by the keypoint centre's
+// position relative to the image size: column = floor(x / W · cols), clamped to the last column.
+// The layout is a list of grids; `levels` {0,1,2} gives the standard 1×1 + 2×2 + 4×4 = 21 cells
+// (level l = 2^l × 2^l), or give `grids` explicitly, e.g. {{1,1},{2,2},{3,1}} (VOC 2007 layout,
+// 3×1 = three horizontal bands: cols × rows). z is ordered grid by grid, cells row-major
+// (top-left first), K entries per cell.
+//
+// Poolers are immutable while pooling (`pool` is const and thread-safe). Supervised poolers (MWL,
+// MLCW, issue 4) are "trainable": `needs_fit()` is true and the pipeline calls `fit` once, on the
+// training encodings, labels and a sample of training descriptors (`PoolerTrainingSet`), before
+// any `pool`; after that they are immutable too. A pooler that needs per-descriptor data beyond
+// codes and positions (MWL's feature-space cluster of each descriptor) overrides the two-argument
+// `pool(encoded, descriptors)`, which is the form the pipeline always calls. Learned state goes
+// into the model file through `save`/`load`.
+//
+//   auto pooler = make_pooler(PoolingOptions{.type = "max"});   // levels 0,1,2
+//   Representation z = pooler->pool(encoded);                   // K · 21 entries
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "recognition/archive.hpp"
+#include "recognition/types.hpp"
+
+namespace icub::recognition {
+
+struct PyramidGrid {
+  int cols = 1;  // cells along x
+  int rows = 1;  // cells along y
+};
+
+struct PoolingOptions {
+  std::string type = "max";          // registry name: "max" | "avg" (issue 4 adds "mwl", "mlcw")
+  std::vector<int> levels{0, 1, 2};  // pyramid levels l, each a 2^l × 2^l grid (paper §4: 0,1,2)
+  std::vector<PyramidGrid> grids;    // custom layout; when non-empty it replaces `levels`
+  void check() const;                // throws icub::Error naming the bad field
+  std::vector<PyramidGrid> layout() const;  // the grids actually used
+  int cell_count() const;                   // S
+};
+
+struct PoolerTrainingSet {
+  const std::vector<EncodedImage>& encoded;  // training encodings, one per image
+  const std::vector<int>& labels;            // class index of each image
+  int n_classes = 0;
+  const Eigen::MatrixXf& descriptor_sample;  // d × N sample of training descriptors
+};
+
+class Pooler {
+ public:
+  virtual ~Pooler() = default;
+  virtual Representation pool(const EncodedImage& encoded) const = 0;
+  virtual Representation pool(const EncodedImage& encoded,
+                              const Descriptors& /*descriptors*/) const {
+    return pool(encoded);
+  }
+  // Length of z for a dictionary of K atoms.
+  virtual int output_dimension(int dictionary_size) const = 0;
+  virtual std::string name() const = 0;
+
+  // Trainable poolers only (default: nothing to learn).
+  virtual bool needs_fit() const { return false; }
+  virtual void fit(const PoolerTrainingSet& /*training*/) {}
+  virtual void save(ArchiveWriter& /*archive*/, const std::string& /*prefix*/) const {}
+  virtual void load(const ArchiveReader& /*archive*/, const std::string& /*prefix*/) {}
+};
+
+// Builds the pooler named by `options.type`; throws icub::Error (field "pooling.type") for an
+// unknown name. Options are checked first.
+std::unique_ptr<Pooler> make_pooler(const PoolingOptions& options);
+std::vector<std::string> pooler_names();
+
+// Spatial-pyramid max or average pooling (the registry's "max" and "avg").
+class SpatialPyramidPooler : public Pooler {
+ public:
+  enum class Operator { max, average };
+  SpatialPyramidPooler(Operator op, std::vector<PyramidGrid> grids);
+  Representation pool(const EncodedImage& encoded) const override;
+  int output_dimension(int dictionary_size) const override;
+  std::string name() const override { return op_ == Operator::max ? "max" : "avg"; }
+
+ private:
+  Operator op_;
+  std::vector<PyramidGrid> grids_;
+  int cells_ = 0;
+};
+
+// Index of the cell of `grid` holding a point at (x, y) in a width × height image.
+int pyramid_cell(const PyramidGrid& grid, float x, float y, int width, int height);
+
+}  // namespace icub::recognition

@@ -1,0 +1,152 @@
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+
+#include "common/error.hpp"
+#include "recognition/pooling.hpp"
+
+namespace icub::recognition {
+namespace {
+
+constexpr int kMaxLevel = 6;  // 64 × 64 cells; more would be finer than the descriptor grid
+
+using PoolerFactory = std::function<std::unique_ptr<Pooler>(const PoolingOptions&)>;
+
+const std::map<std::string, PoolerFactory>& registry() {
+  static const std::map<std::string, PoolerFactory> factories{
+      {"max",
+       [](const PoolingOptions& o) {
+         return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::max,
+                                                       o.layout());
+       }},
+      {"avg",
+       [](const PoolingOptions& o) {
+         return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::average,
+                                                       o.layout());
+       }},
+  };
+  return factories;
+}
+
+}  // namespace
+
+void PoolingOptions::check() const {
+  if (registry().count(type) == 0) {
+    std::string known;
+    for (const auto& name : pooler_names()) known += (known.empty() ? "" : ", ") + name;
+    throw Error("unknown pooling '" + type + "' (known: " + known + ")", Error::Kind::bad_usage)
+        .field("pooling.type");
+  }
+  if (grids.empty() && levels.empty())
+    throw Error("the pyramid needs at least one level or grid", Error::Kind::bad_usage)
+        .field("pooling.levels");
+  for (int level : levels)
+    if (level < 0 || level > kMaxLevel)
+      throw Error(
+          "pyramid level " + std::to_string(level) + " outside 0.." + std::to_string(kMaxLevel),
+          Error::Kind::bad_usage)
+          .field("pooling.levels");
+  for (const auto& grid : grids)
+    if (grid.cols < 1 || grid.rows < 1 || grid.cols > 64 || grid.rows > 64)
+      throw Error("grid cells per side must be in 1..64", Error::Kind::bad_usage)
+          .field("pooling.grids");
+}
+
+std::vector<PyramidGrid> PoolingOptions::layout() const {
+  if (!grids.empty()) return grids;
+  std::vector<PyramidGrid> result;
+  for (int level : levels) result.push_back({1 << level, 1 << level});
+  return result;
+}
+
+int PoolingOptions::cell_count() const {
+  int cells = 0;
+  for (const auto& grid : layout()) cells += grid.cols * grid.rows;
+  return cells;
+}
+
+std::unique_ptr<Pooler> make_pooler(const PoolingOptions& options) {
+  options.check();
+  return registry().at(options.type)(options);
+}
+
+std::vector<std::string> pooler_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.first);
+  return names;
+}
+
+int pyramid_cell(const PyramidGrid& grid, float x, float y, int width, int height) {
+  const auto index = [](float position, int extent, int cells) {
+    const int i = static_cast<int>(std::floor(position / static_cast<float>(extent) * cells));
+    return std::clamp(i, 0, cells - 1);
+  };
+  return index(y, height, grid.rows) * grid.cols + index(x, width, grid.cols);
+}
+
+SpatialPyramidPooler::SpatialPyramidPooler(Operator op, std::vector<PyramidGrid> grids)
+    : op_(op), grids_(std::move(grids)) {
+  for (const auto& grid : grids_) cells_ += grid.cols * grid.rows;
+}
+
+int SpatialPyramidPooler::output_dimension(int dictionary_size) const {
+  return dictionary_size * cells_;
+}
+
+Representation SpatialPyramidPooler::pool(const EncodedImage& encoded) const {
+  const Codes& codes = encoded.codes;
+  const int K = static_cast<int>(codes.rows());
+  const int M = static_cast<int>(codes.cols());
+  if (static_cast<int>(encoded.keypoints.size()) != M)
+    throw Error("codes and keypoints disagree in count").field("EncodedImage.keypoints");
+  if (encoded.image_width <= 0 || encoded.image_height <= 0)
+    throw Error("image size must be positive").field("EncodedImage.image_width");
+
+  // Cell of every descriptor in every grid (global cell index over the whole layout).
+  std::vector<int> cell_of(static_cast<std::size_t>(M) * grids_.size());
+  std::vector<int> members(cells_, 0);
+  int first_cell = 0;
+  for (std::size_t g = 0; g < grids_.size(); ++g) {
+    for (int i = 0; i < M; ++i) {
+      const auto& kp = encoded.keypoints[i];
+      const int cell = first_cell + pyramid_cell(grids_[g], kp.x, kp.y, encoded.image_width,
+                                                 encoded.image_height);
+      cell_of[g * M + i] = cell;
+      ++members[cell];
+    }
+    first_cell += grids_[g].cols * grids_[g].rows;
+  }
+
+  Representation z = Representation::Zero(static_cast<Eigen::Index>(K) * cells_);
+  if (op_ == Operator::average) {
+    for (int i = 0; i < M; ++i)
+      for (Codes::InnerIterator it(codes, i); it; ++it)
+        for (std::size_t g = 0; g < grids_.size(); ++g)
+          z[static_cast<Eigen::Index>(cell_of[g * M + i]) * K + it.row()] += it.value();
+    for (int cell = 0; cell < cells_; ++cell)
+      if (members[cell] > 0) z.segment(static_cast<Eigen::Index>(cell) * K, K) /= members[cell];
+    return z;
+  }
+
+  // Max: track the largest stored value and how many descriptors stored one, per (cell, atom);
+  // if fewer than all members stored a value, the implicit zeros take part in the max.
+  z.setConstant(-std::numeric_limits<float>::infinity());
+  std::vector<int> stored(static_cast<std::size_t>(K) * cells_, 0);
+  for (int i = 0; i < M; ++i)
+    for (Codes::InnerIterator it(codes, i); it; ++it)
+      for (std::size_t g = 0; g < grids_.size(); ++g) {
+        const std::size_t slot = static_cast<std::size_t>(cell_of[g * M + i]) * K + it.row();
+        z[slot] = std::max(z[slot], it.value());
+        ++stored[slot];
+      }
+  for (int cell = 0; cell < cells_; ++cell)
+    for (int j = 0; j < K; ++j) {
+      const std::size_t slot = static_cast<std::size_t>(cell) * K + j;
+      if (members[cell] == 0 || stored[slot] < members[cell]) z[slot] = std::max(z[slot], 0.0f);
+    }
+  return z;
+}
+
+}  // namespace icub::recognition

@@ -18,6 +18,15 @@ add_library(liblinear::liblinear UNKNOWN IMPORTED)
 set_target_properties(liblinear::liblinear PROPERTIES IMPORTED_LOCATION ${LIBLINEAR_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${LIBLINEAR_INCLUDE_DIR})
 
+# OpenBLAS (pthread flavour, Debian libopenblas-pthread-dev) for the coders' descriptor × atom
+# products (cblas_sgemm): run-time CPU dispatch (AVX2/AVX-512) that a baseline-x86-64 Eigen lacks.
+# librecognition sets it to one thread per caller, so parallelism over images stays ours.
+find_path(OPENBLAS_INCLUDE_DIR cblas.h HINTS /usr/include/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-pthread REQUIRED)
+find_library(OPENBLAS_LIBRARY openblas HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-pthread REQUIRED)
+add_library(openblas::openblas UNKNOWN IMPORTED)
+set_target_properties(openblas::openblas PROPERTIES IMPORTED_LOCATION ${OPENBLAS_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${OPENBLAS_INCLUDE_DIR})
+
 # urdfdom's config exposes variables, not targets.
 add_library(urdfdom::urdfdom INTERFACE IMPORTED)
 set_target_properties(urdfdom::urdfdom PROPERTIES INTERFACE_LINK_LIBRARIES "${urdfdom_LIBRARIES}"

@@ -12,6 +12,8 @@ packages=(
   libcli11-dev libspdlog-dev
   # libmujoco-dev's CMake config names /usr/include/libqhull_r as an include directory
   libqhull-dev
+  # optimised BLAS (run-time CPU dispatch) for the recognition coders' matrix products
+  libopenblas-pthread-dev
   # video for scenario reports
   ffmpeg
 )

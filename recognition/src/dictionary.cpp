@@ -1,0 +1,165 @@
+// Dictionary learning (VLFeat k-means or a random sample of the data) and its file format
+// (see dictionary.hpp).
+//
+// File layout, little-endian:
+//   "ICUBDICT" (8 bytes) | version u32 (= 1) | dimension u32 | size u32 |
+//   atoms: dimension × size float32, column-major | FNV-1a 64-bit checksum of the atom bytes u64
+#include "recognition/dictionary.hpp"
+
+extern "C" {
+#include <vl/kmeans.h>
+#include <vl/random.h>
+}
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "common/error.hpp"
+
+namespace icub::recognition {
+namespace {
+
+constexpr char kMagic[8] = {'I', 'C', 'U', 'B', 'D', 'I', 'C', 'T'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t fnv1a(const void* data, size_t bytes) {
+  std::uint64_t hash = 14695981039346656037ull;
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+  return hash;
+}
+
+// Indices of the non-zero columns, a random subset of at most `cap` of them (seeded), in order.
+std::vector<Eigen::Index> sample_usable(const Eigen::MatrixXf& descriptors, int cap,
+                                        std::uint64_t seed) {
+  std::vector<Eigen::Index> usable;
+  usable.reserve(descriptors.cols());
+  for (Eigen::Index j = 0; j < descriptors.cols(); ++j)
+    if (!(descriptors.col(j).array() == 0.0f).all()) usable.push_back(j);
+  if (static_cast<Eigen::Index>(usable.size()) > cap) {
+    std::mt19937_64 generator(seed);
+    for (int i = 0; i < cap; ++i) {  // partial Fisher–Yates
+      std::uniform_int_distribution<size_t> pick(i, usable.size() - 1);
+      std::swap(usable[i], usable[pick(generator)]);
+    }
+    usable.resize(cap);
+  }
+  return usable;
+}
+
+}  // namespace
+
+void DictionaryOptions::check() const {
+  if (size < 1) throw usage_error("dictionary size K must be ≥ 1", "DictionaryOptions.size");
+  if (max_samples < 1)
+    throw usage_error("max_samples must be ≥ 1", "DictionaryOptions.max_samples");
+  if (max_samples < size)
+    throw usage_error("max_samples (" + std::to_string(max_samples) +
+                          ") must be ≥ the dictionary size (" + std::to_string(size) + ")",
+                      "DictionaryOptions.max_samples");
+  if (max_iterations < 1)
+    throw usage_error("max_iterations must be ≥ 1", "DictionaryOptions.max_iterations");
+}
+
+Dictionary learn_dictionary(const Eigen::MatrixXf& descriptors, const DictionaryOptions& options) {
+  options.check();
+  const int wanted =
+      options.method == DictionaryOptions::Method::random ? options.size : options.max_samples;
+  std::vector<Eigen::Index> chosen = sample_usable(descriptors, wanted, options.seed);
+  if (static_cast<int>(chosen.size()) < options.size)
+    throw Error("only " + std::to_string(chosen.size()) +
+                " usable (non-zero) descriptors for a dictionary of " +
+                std::to_string(options.size) + " atoms")
+        .field("descriptors");
+  const int dimension = static_cast<int>(descriptors.rows());
+  Eigen::MatrixXf samples(dimension, static_cast<Eigen::Index>(chosen.size()));
+  for (size_t i = 0; i < chosen.size(); ++i) samples.col(i) = descriptors.col(chosen[i]);
+
+  Dictionary dictionary;
+  if (options.method == DictionaryOptions::Method::random) {
+    dictionary.atoms = std::move(samples);
+    return dictionary;
+  }
+  VlKMeans* kmeans = vl_kmeans_new(VL_TYPE_FLOAT, VlDistanceL2);
+  if (kmeans == nullptr) throw Error("VLFeat could not allocate k-means");
+  vl_kmeans_set_algorithm(kmeans, options.algorithm == DictionaryOptions::KmeansAlgorithm::elkan
+                                      ? VlKMeansElkan
+                                      : VlKMeansANN);
+  vl_kmeans_set_initialization(kmeans, VlKMeansPlusPlus);
+  vl_kmeans_set_max_num_iterations(kmeans, options.max_iterations);
+  vl_kmeans_set_num_repetitions(kmeans, 1);
+  vl_rand_seed(vl_get_rand(), static_cast<vl_uint32>(options.seed ^ (options.seed >> 32)));
+  vl_kmeans_cluster(kmeans, samples.data(), dimension, samples.cols(), options.size);
+  const auto* centers = static_cast<const float*>(vl_kmeans_get_centers(kmeans));
+  dictionary.atoms = Eigen::Map<const Eigen::MatrixXf>(centers, dimension, options.size);
+  vl_kmeans_delete(kmeans);
+  return dictionary;
+}
+
+void Dictionary::save(const std::string& path) const {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot open for writing").file(temporary);
+    const std::uint32_t header[3] = {kVersion, static_cast<std::uint32_t>(dimension()),
+                                     static_cast<std::uint32_t>(size())};
+    const size_t bytes = static_cast<size_t>(atoms.size()) * sizeof(float);
+    const std::uint64_t checksum = fnv1a(atoms.data(), bytes);
+    out.write(kMagic, sizeof kMagic);
+    out.write(reinterpret_cast<const char*>(header), sizeof header);
+    out.write(reinterpret_cast<const char*>(atoms.data()), static_cast<std::streamsize>(bytes));
+    out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw Error("cannot write the dictionary").file(path);
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw Error("cannot move the dictionary into place").file(path);
+  }
+}
+
+Dictionary Dictionary::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open the dictionary file").file(path);
+  char magic[sizeof kMagic];
+  std::uint32_t header[3] = {0, 0, 0};
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw Error("not an icub-twin dictionary file (bad magic)").file(path);
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (!in) throw Error("truncated dictionary header").file(path);
+  if (header[0] != kVersion)
+    throw Error("unsupported dictionary version " + std::to_string(header[0]) + " (expected " +
+                std::to_string(kVersion) + ")")
+        .file(path);
+  const std::uint64_t dimension = header[1];
+  const std::uint64_t size = header[2];
+  if (dimension == 0 || size == 0 || dimension * size > (1ull << 32))
+    throw Error("implausible dictionary dimensions " + std::to_string(dimension) + "×" +
+                std::to_string(size))
+        .file(path);
+  Dictionary dictionary;
+  dictionary.atoms.resize(static_cast<Eigen::Index>(dimension), static_cast<Eigen::Index>(size));
+  const size_t bytes = dimension * size * sizeof(float);
+  in.read(reinterpret_cast<char*>(dictionary.atoms.data()), static_cast<std::streamsize>(bytes));
+  std::uint64_t checksum = 0;
+  in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
+  if (!in) throw Error("truncated dictionary file").file(path);
+  if (in.peek() != std::ifstream::traits_type::eof())
+    throw Error("trailing bytes after the dictionary").file(path);
+  if (checksum != fnv1a(dictionary.atoms.data(), bytes))
+    throw Error("dictionary checksum mismatch (corrupt file)").file(path);
+  return dictionary;
+}
+
+}  // namespace icub::recognition

@@ -67,7 +67,16 @@ json to_json(const PipelineOptions& o) {
         {"bce_approximate", o.coder.bce_approximate},
         {"bce_comparisons", o.coder.bce_comparisons},
         {"bce_trees", o.coder.bce_trees}}},
-      {"pooling", {{"type", o.pooling.type}, {"levels", o.pooling.levels}, {"grids", grids}}},
+      {"pooling",
+       {{"type", o.pooling.type},
+        {"levels", o.pooling.levels},
+        {"grids", grids},
+        {"mwl_clusters", o.pooling.mwl_clusters},
+        {"mlcw_level", o.pooling.mlcw_level},
+        {"mlcw_folds", o.pooling.mlcw_folds},
+        {"mlcw_c", o.pooling.mlcw_c},
+        {"combine", o.pooling.combine},
+        {"seed", o.pooling.seed}}},
       {"normalization", {{"power", o.normalization.power}, {"l2", o.normalization.l2}}},
       {"classifier",
        {{"type", o.classifier.type},
@@ -124,6 +133,12 @@ PipelineOptions pipeline_options_from_json(const json& j) {
     at(pooling, "pooling", "levels").get_to(o.pooling.levels);
     for (const auto& g : at(pooling, "pooling", "grids"))
       o.pooling.grids.push_back({g.at(0).get<int>(), g.at(1).get<int>()});
+    at(pooling, "pooling", "mwl_clusters").get_to(o.pooling.mwl_clusters);
+    at(pooling, "pooling", "mlcw_level").get_to(o.pooling.mlcw_level);
+    at(pooling, "pooling", "mlcw_folds").get_to(o.pooling.mlcw_folds);
+    at(pooling, "pooling", "mlcw_c").get_to(o.pooling.mlcw_c);
+    at(pooling, "pooling", "combine").get_to(o.pooling.combine);
+    at(pooling, "pooling", "seed").get_to(o.pooling.seed);
     const json& normalization = at(j, "", "normalization");
     at(normalization, "normalization", "power").get_to(o.normalization.power);
     at(normalization, "normalization", "l2").get_to(o.normalization.l2);

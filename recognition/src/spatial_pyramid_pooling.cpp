@@ -5,6 +5,8 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "recognition/mlcw_pooler.hpp"
+#include "recognition/mwl_pooler.hpp"
 #include "recognition/pooling.hpp"
 
 namespace icub::recognition {
@@ -26,6 +28,9 @@ const std::map<std::string, PoolerFactory>& registry() {
          return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::average,
                                                        o.layout());
        }},
+      {"mwl", [](const PoolingOptions& o) { return std::make_unique<MwlPooler>(o); }},
+      {"mlcw", [](const PoolingOptions& o) { return std::make_unique<MlcwPooler>(o, true); }},
+      {"mlcw-fsr", [](const PoolingOptions& o) { return std::make_unique<MlcwPooler>(o, false); }},
   };
   return factories;
 }
@@ -52,6 +57,7 @@ void PoolingOptions::check() const {
     if (grid.cols < 1 || grid.rows < 1 || grid.cols > 64 || grid.rows > 64)
       throw Error("grid cells per side must be in 1..64", Error::Kind::bad_usage)
           .field("pooling.grids");
+  check_supervised_pooling_options(*this);
 }
 
 std::vector<PyramidGrid> PoolingOptions::layout() const {

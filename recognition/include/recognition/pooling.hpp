@@ -25,6 +25,7 @@
 //   Representation z = pooler->pool(encoded);                   // K · 21 entries
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,10 +41,17 @@ struct PyramidGrid {
 };
 
 struct PoolingOptions {
-  std::string type = "max";          // registry name: "max" | "avg" (issue 4 adds "mwl", "mlcw")
+  std::string type = "max";          // registry name: "max" | "avg" | "mwl" | "mlcw" | "mlcw-fsr"
   std::vector<int> levels{0, 1, 2};  // pyramid levels l, each a 2^l × 2^l grid (paper §4: 0,1,2)
   std::vector<PyramidGrid> grids;    // custom layout; when non-empty it replaces `levels`
-  void check() const;                // throws icub::Error naming the bad field
+  // Supervised poolers (issue 4; mwl_pooler.hpp, mlcw_pooler.hpp):
+  int mwl_clusters = 16;           // MWL: P feature-space clusters (paper §4: 16)
+  int mlcw_level = 4;              // MLCW: level of the mid-level cells, 2^l × 2^l (paper §4: 4)
+  int mlcw_folds = 3;              // MLCW: cross-fitting folds of the mid-level classifiers (≥ 2)
+  double mlcw_c = 1.0;             // MLCW: cost C of the mid-level linear SVMs
+  std::string combine = "concat";  // MLCW: "concat" (d_S = d_P = ½) | "mkl" (validated d_S)
+  std::uint64_t seed = 1;          // MWL k-means initialisation, MLCW fold assignment
+  void check() const;              // throws icub::Error naming the bad field
   std::vector<PyramidGrid> layout() const;  // the grids actually used
   int cell_count() const;                   // S
 };

@@ -1,0 +1,333 @@
+// MLCW: mid-level classification weights, cross-fitted, and the SPR/FSR combination (paper
+// eq. 9–15; see mlcw_pooler.hpp).
+#include "recognition/mlcw_pooler.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+
+#include "common/error.hpp"
+#include "max_bins.hpp"
+#include "recognition/normalization.hpp"
+
+namespace icub::recognition {
+namespace {
+
+constexpr int kMaxLevel = 6;
+constexpr double kSpatialWeightGrid[] = {0.1, 0.3, 0.5, 0.7, 0.9};
+
+Eigen::MatrixXf pooled_cells(const EncodedImage& encoded, const PyramidGrid& grid) {
+  const SpatialPyramidPooler pooler(SpatialPyramidPooler::Operator::max, {grid});
+  const Representation z = pooler.pool(encoded);
+  Eigen::MatrixXf cells =
+      Eigen::Map<const Eigen::MatrixXf>(z.data(), encoded.codes.rows(), grid.cols * grid.rows);
+  for (Eigen::Index s = 0; s < cells.cols(); ++s) {
+    const float norm = cells.col(s).norm();
+    if (norm > 0.0f) cells.col(s) /= norm;
+  }
+  return cells;
+}
+
+// Mid-level SVMs on the non-empty cells of the images with `use[i]`.
+LinearModel train_mid_level(const std::vector<Eigen::MatrixXf>& cells,
+                            const std::vector<int>& labels, const std::vector<bool>& use,
+                            int n_classes, double c) {
+  Eigen::Index count = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (use[i])
+      for (Eigen::Index s = 0; s < cells[i].cols(); ++s) count += cells[i].col(s).any() ? 1 : 0;
+  if (count == 0) throw Error("MLCW: no non-empty mid-level cell to train on").field("pooling");
+  Eigen::MatrixXf X(cells.front().rows(), count);
+  std::vector<int> y;
+  y.reserve(count);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (use[i])
+      for (Eigen::Index s = 0; s < cells[i].cols(); ++s)
+        if (cells[i].col(s).any()) {
+          X.col(static_cast<Eigen::Index>(y.size())) = cells[i].col(s);
+          y.push_back(labels[i]);
+        }
+  ClassifierOptions svm;
+  svm.c = c;
+  return train_linear_svm(X, y, n_classes, svm, c);
+}
+
+void write_model(ArchiveWriter& archive, const std::string& name, const LinearModel& model) {
+  archive.add(name + ".weights", model.weights);
+  archive.add(name + ".bias", model.bias);
+}
+
+LinearModel read_model(const ArchiveReader& archive, const std::string& name) {
+  LinearModel model{archive.matrix(name + ".weights"), archive.matrix(name + ".bias")};
+  if (model.bias.size() != model.weights.cols())
+    throw Error("mid-level model's bias and weights disagree").file(archive.path()).field(name);
+  return model;
+}
+
+}  // namespace
+
+void check_supervised_pooling_options(const PoolingOptions& o) {
+  if (o.mwl_clusters < 1 || o.mwl_clusters > 256)
+    throw usage_error("MWL clusters P must be in 1..256", "pooling.mwl_clusters");
+  if (o.mlcw_level < 0 || o.mlcw_level > kMaxLevel)
+    throw usage_error("MLCW level must be in 0.." + std::to_string(kMaxLevel),
+                      "pooling.mlcw_level");
+  if (o.mlcw_folds < 2)
+    throw usage_error("MLCW cross-fitting needs at least 2 folds", "pooling.mlcw_folds");
+  if (!(o.mlcw_c > 0)) throw usage_error("MLCW SVM cost C must be > 0", "pooling.mlcw_c");
+  if (o.combine != "concat" && o.combine != "mkl")
+    throw usage_error("combine must be concat or mkl, got '" + o.combine + "'", "pooling.combine");
+}
+
+std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
+                                  std::uint64_t seed) {
+  if (folds < 1) throw usage_error("folds must be ≥ 1", "folds");
+  std::vector<int> fold(labels.size(), 0);
+  std::mt19937_64 random(seed);
+  int next = 0;  // continue the round-robin across classes so small classes spread too
+  for (int k = 0; k < n_classes; ++k) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] == k) members.push_back(i);
+    for (std::size_t i = members.size(); i > 1; --i)
+      std::swap(members[i - 1], members[random() % i]);
+    for (std::size_t m : members) fold[m] = next++ % folds;
+  }
+  return fold;
+}
+
+std::uint64_t encoding_fingerprint(const EncodedImage& encoded) {
+  std::uint64_t hash = 14695981039346656037ull;
+  const auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+  };
+  const std::int64_t shape[4] = {encoded.codes.rows(), encoded.codes.cols(), encoded.image_width,
+                                 encoded.image_height};
+  mix(shape, sizeof shape);
+  for (Eigen::Index i = 0; i < encoded.codes.outerSize(); ++i)
+    for (Codes::InnerIterator it(encoded.codes, i); it; ++it) {
+      const std::int64_t where[2] = {i, it.row()};
+      const float value = it.value();
+      mix(where, sizeof where);
+      mix(&value, sizeof value);
+    }
+  return hash;
+}
+
+Representation weighted_feature_space_pool(const EncodedImage& encoded, const PyramidGrid& grid,
+                                           const Eigen::MatrixXf& weights) {
+  const Codes& codes = encoded.codes;
+  const int K = static_cast<int>(codes.rows());
+  const int M = static_cast<int>(codes.cols());
+  const int N = static_cast<int>(weights.rows());
+  if (weights.cols() != grid.cols * grid.rows)
+    throw Error("one weight column per mid-level cell is needed").field("weights");
+  if (static_cast<int>(encoded.keypoints.size()) != M)
+    throw Error("codes and keypoints disagree in count").field("EncodedImage.keypoints");
+  detail::MaxBins bins(N, K);
+  for (int p = 0; p < N; ++p)
+    for (int i = 0; i < M; ++i) bins.add_member(p);  // X_p: every descriptor (eq. 13)
+  for (int i = 0; i < M; ++i) {
+    const auto& kp = encoded.keypoints[i];
+    const int cell = pyramid_cell(grid, kp.x, kp.y, encoded.image_width, encoded.image_height);
+    for (Codes::InnerIterator it(codes, i); it; ++it)
+      for (int p = 0; p < N; ++p)
+        bins.offer(p, static_cast<int>(it.row()), weights(p, cell) * it.value());
+  }
+  return bins.finish();
+}
+
+MlcwPooler::MlcwPooler(const PoolingOptions& options, bool with_spatial_pyramid)
+    : options_(options),
+      with_pyramid_(with_spatial_pyramid),
+      mid_grid_{1 << options.mlcw_level, 1 << options.mlcw_level},
+      cells_(options.cell_count()) {
+  if (!with_pyramid_) spatial_weight_ = 0.0;
+}
+
+int MlcwPooler::output_dimension(int dictionary_size) const {
+  if (n_classes_ == 0) throw Error("MLCW pooler used before fit").field("pooling");
+  return dictionary_size * ((with_pyramid_ ? cells_ : 0) + n_classes_);
+}
+
+Eigen::MatrixXf MlcwPooler::cell_descriptors(const EncodedImage& encoded) const {
+  return pooled_cells(encoded, mid_grid_);
+}
+
+int MlcwPooler::training_fold_of(const EncodedImage& encoded) const {
+  if (fold_by_fingerprint_.empty()) return -1;
+  const auto found = fold_by_fingerprint_.find(encoding_fingerprint(encoded));
+  return found == fold_by_fingerprint_.end() ? -1 : found->second;
+}
+
+const LinearModel& MlcwPooler::model_for(const EncodedImage& encoded) const {
+  if (n_classes_ == 0) throw Error("MLCW pooler used before fit").field("pooling");
+  const int fold = training_fold_of(encoded);
+  return fold < 0 ? full_model_ : fold_models_.at(fold);
+}
+
+Eigen::MatrixXf MlcwPooler::cell_weights(const EncodedImage& encoded) const {
+  const LinearModel& model = model_for(encoded);
+  if (model.dimension() != encoded.codes.rows())
+    throw Error("codes have " + std::to_string(encoded.codes.rows()) +
+                " atoms, the mid-level classifiers " + std::to_string(model.dimension()))
+        .field("EncodedImage.codes");
+  const Eigen::MatrixXf scores =
+      (model.weights.transpose() * cell_descriptors(encoded)).colwise() + model.bias;
+  return scores.unaryExpr([](float s) { return mlcw_confidence(s); });
+}
+
+Representation MlcwPooler::spatial_block(const EncodedImage& encoded) const {
+  return SpatialPyramidPooler(SpatialPyramidPooler::Operator::max, options_.layout()).pool(encoded);
+}
+
+Representation MlcwPooler::feature_space_block(const EncodedImage& encoded) const {
+  return weighted_feature_space_pool(encoded, mid_grid_, cell_weights(encoded));
+}
+
+Representation MlcwPooler::combine(const Representation& phi, const Representation& psi) const {
+  if (!with_pyramid_) return psi;
+  Representation z(phi.size() + psi.size());
+  Representation a = phi, b = psi;
+  l2_normalize(a);
+  l2_normalize(b);
+  z << std::sqrt(static_cast<float>(spatial_weight_)) * a,
+      std::sqrt(static_cast<float>(1.0 - spatial_weight_)) * b;
+  return z;
+}
+
+Representation MlcwPooler::pool(const EncodedImage& encoded) const {
+  const Representation psi = feature_space_block(encoded);
+  if (!with_pyramid_) return psi;
+  return combine(spatial_block(encoded), psi);
+}
+
+void MlcwPooler::fit(const PoolerTrainingSet& training) {
+  const std::size_t n = training.encoded.size();
+  if (n == 0 || training.labels.size() != n)
+    throw Error("MLCW needs one label per training encoding").field("labels");
+  if (training.n_classes < 1) throw Error("MLCW needs at least one class").field("n_classes");
+  std::vector<Eigen::MatrixXf> cells(n);
+  for (std::size_t i = 0; i < n; ++i) cells[i] = cell_descriptors(training.encoded[i]);
+
+  const int folds = options_.mlcw_folds;
+  training_folds_ = stratified_folds(training.labels, training.n_classes, folds, options_.seed);
+  fold_models_.clear();
+  for (int f = 0; f < folds; ++f) {
+    std::vector<bool> use(n);
+    for (std::size_t i = 0; i < n; ++i) use[i] = training_folds_[i] != f;
+    fold_models_.push_back(
+        train_mid_level(cells, training.labels, use, training.n_classes, options_.mlcw_c));
+  }
+  full_model_ = train_mid_level(cells, training.labels, std::vector<bool>(n, true),
+                                training.n_classes, options_.mlcw_c);
+  n_classes_ = training.n_classes;
+  fold_by_fingerprint_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    fold_by_fingerprint_[encoding_fingerprint(training.encoded[i])] = training_folds_[i];
+  validation_.clear();
+  spatial_weight_ = with_pyramid_ ? 0.5 : 0.0;
+  if (with_pyramid_ && options_.combine == "mkl") learn_spatial_weight(training);
+}
+
+// Validated grid over d_S (the MKL approximation described at the top of mlcw_pooler.hpp).
+void MlcwPooler::learn_spatial_weight(const PoolerTrainingSet& training) {
+  const std::size_t n = training.encoded.size();
+  std::vector<Representation> phi(n), psi(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    phi[i] = spatial_block(training.encoded[i]);
+    psi[i] = feature_space_block(training.encoded[i]);  // cross-fitted weights
+    l2_normalize(phi[i]);
+    l2_normalize(psi[i]);
+  }
+  const std::vector<int> fold =
+      stratified_folds(training.labels, training.n_classes, options_.mlcw_folds, options_.seed + 1);
+  double best = -1;
+  for (double d : kSpatialWeightGrid) {
+    const float a = std::sqrt(static_cast<float>(d)), b = std::sqrt(static_cast<float>(1 - d));
+    std::vector<int> correct(training.n_classes, 0), total(training.n_classes, 0);
+    for (int f = 0; f < options_.mlcw_folds; ++f) {
+      std::vector<std::size_t> train_index, test_index;
+      for (std::size_t i = 0; i < n; ++i) (fold[i] == f ? test_index : train_index).push_back(i);
+      if (train_index.empty() || test_index.empty()) continue;
+      Eigen::MatrixXf X(phi[0].size() + psi[0].size(), train_index.size());
+      std::vector<int> y;
+      for (std::size_t r = 0; r < train_index.size(); ++r) {
+        X.col(r) << a * phi[train_index[r]], b * psi[train_index[r]];
+        y.push_back(training.labels[train_index[r]]);
+      }
+      const LinearModel model = train_linear_svm(X, y, training.n_classes, {}, 1.0);
+      for (std::size_t i : test_index) {
+        Representation z(X.rows());
+        z << a * phi[i], b * psi[i];
+        Eigen::Index predicted = 0;
+        model.scores(z).maxCoeff(&predicted);
+        ++total[training.labels[i]];
+        correct[training.labels[i]] += predicted == training.labels[i] ? 1 : 0;
+      }
+    }
+    double score = 0;
+    int counted = 0;
+    for (int k = 0; k < training.n_classes; ++k)
+      if (total[k] > 0) score += static_cast<double>(correct[k]) / total[k], ++counted;
+    score /= std::max(counted, 1);
+    validation_.emplace_back(d, score);
+    const bool closer = std::abs(d - 0.5) < std::abs(spatial_weight_ - 0.5);
+    if (score > best + 1e-12 || (std::abs(score - best) <= 1e-12 && closer)) {
+      best = score;
+      spatial_weight_ = d;
+    }
+  }
+}
+
+void MlcwPooler::save(ArchiveWriter& archive, const std::string& prefix) const {
+  nlohmann::json fingerprints = nlohmann::json::array();
+  for (const auto& [fingerprint, fold] : fold_by_fingerprint_)
+    fingerprints.push_back({std::to_string(fingerprint), fold});
+  nlohmann::json validation = nlohmann::json::array();
+  for (const auto& [d, accuracy] : validation_) validation.push_back({d, accuracy});
+  archive.header()[prefix] = {{"type", name()},
+                              {"n_classes", n_classes_},
+                              {"spatial_weight", spatial_weight_},
+                              {"mkl_validation", validation},
+                              {"folds", static_cast<int>(fold_models_.size())},
+                              {"training_folds", training_folds_},
+                              {"fingerprints", fingerprints}};
+  write_model(archive, prefix + ".mid_level", full_model_);
+  for (std::size_t f = 0; f < fold_models_.size(); ++f)
+    write_model(archive, prefix + ".fold" + std::to_string(f), fold_models_[f]);
+}
+
+void MlcwPooler::load(const ArchiveReader& archive, const std::string& prefix) {
+  try {
+    const nlohmann::json& h = archive.header().at(prefix);
+    if (h.at("type").get<std::string>() != name())
+      throw Error("the model's pooler is " + h.at("type").get<std::string>() + ", not " + name())
+          .file(archive.path())
+          .field(prefix);
+    full_model_ = read_model(archive, prefix + ".mid_level");
+    fold_models_.clear();
+    for (int f = 0; f < h.at("folds").get<int>(); ++f)
+      fold_models_.push_back(read_model(archive, prefix + ".fold" + std::to_string(f)));
+    spatial_weight_ = h.at("spatial_weight").get<double>();
+    validation_.clear();
+    for (const auto& v : h.at("mkl_validation"))
+      validation_.emplace_back(v.at(0).get<double>(), v.at(1).get<double>());
+    training_folds_ = h.at("training_folds").get<std::vector<int>>();
+    fold_by_fingerprint_.clear();
+    for (const auto& entry : h.at("fingerprints"))
+      fold_by_fingerprint_[std::stoull(entry.at(0).get<std::string>())] = entry.at(1).get<int>();
+    n_classes_ = h.at("n_classes").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("bad MLCW pooler header: ") + e.what())
+        .file(archive.path())
+        .field(prefix);
+  }
+  if (full_model_.n_classes() != n_classes_)
+    throw Error("MLCW mid-level model disagrees with its class count")
+        .file(archive.path())
+        .field(prefix);
+}
+
+}  // namespace icub::recognition

@@ -1,0 +1,89 @@
+// The versioned model container: round trip, wrong kind/version, corruption, truncation.
+#include "recognition/archive.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "common/error.hpp"
+
+namespace {
+
+using namespace icub::recognition;
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + name;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string write_sample(const std::string& name) {
+  const std::string path = temp_path(name);
+  ArchiveWriter out("thing", 3);
+  out.header()["answer"] = 42;
+  out.add("m", Eigen::MatrixXf::Identity(3, 2));
+  out.write(path);
+  return path;
+}
+
+void expect_error_naming(const std::string& path, const std::string& kind, int version,
+                         const std::string& words) {
+  try {
+    ArchiveReader::read(path, kind, version);
+    FAIL() << "expected an error for " << path;
+  } catch (const icub::Error& e) {
+    EXPECT_EQ(e.file().value_or(""), path);
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+TEST(Archive, RoundTrip) {
+  const std::string path = write_sample("archive_roundtrip.bin");
+  const ArchiveReader in = ArchiveReader::read(path, "thing", 3);
+  EXPECT_EQ(in.header()["answer"], 42);
+  EXPECT_EQ(in.matrix("m"), Eigen::MatrixXf::Identity(3, 2));
+  EXPECT_THROW(in.matrix("absent"), icub::Error);
+  std::remove(path.c_str());
+}
+
+TEST(Archive, WrongVersionOrKindIsRefused) {
+  const std::string path = write_sample("archive_version.bin");
+  expect_error_naming(path, "thing", 4, "version 3");
+  expect_error_naming(path, "pipeline", 3, "not a 'pipeline'");
+  std::remove(path.c_str());
+}
+
+TEST(Archive, CorruptTruncatedOrForeignFilesAreRefused) {
+  const std::string path = write_sample("archive_corrupt.bin");
+  const std::string good = read_bytes(path);
+  std::string flipped = good;
+  flipped[flipped.size() / 2] ^= 0x5a;
+  write_bytes(path, flipped);
+  expect_error_naming(path, "thing", 3, "corrupt");
+  write_bytes(path, good.substr(0, good.size() - 13));
+  expect_error_naming(path, "thing", 3, "corrupt");
+  write_bytes(path, "hello, I am a text file");
+  expect_error_naming(path, "thing", 3, "magic");
+  std::remove(path.c_str());
+  expect_error_naming(path, "thing", 3, "cannot open");
+}
+
+TEST(Archive, WriteLeavesNoTemporaryFileBehind) {
+  const std::string path = write_sample("archive_atomic.bin");
+  EXPECT_FALSE(std::ifstream(path + ".tmp-" + std::to_string(::getpid())).good());
+  std::remove(path.c_str());
+  ArchiveWriter out("thing", 1);
+  EXPECT_THROW(out.write("/nonexistent-dir/x.bin"), icub::Error);
+}
+
+}  // namespace

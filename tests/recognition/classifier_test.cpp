@@ -1,0 +1,230 @@
+// One-vs-all liblinear SVM (plain, weighted eq. 17, cross-validated C) and incremental RLS.
+#include "recognition/classifier.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cstdio>
+#include <random>
+
+#include "common/error.hpp"
+
+namespace {
+
+using namespace icub::recognition;
+
+struct Toy {
+  Eigen::MatrixXf X;
+  std::vector<int> labels;
+};
+
+// Gaussian blobs in `dimension` dims: class c centred at `separation` · e_c, unit variance.
+Toy blobs(const std::vector<int>& per_class, int dimension, float separation, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  int n = 0;
+  for (int count : per_class) n += count;
+  Toy toy{Eigen::MatrixXf(dimension, n), {}};
+  int column = 0;
+  for (std::size_t c = 0; c < per_class.size(); ++c)
+    for (int i = 0; i < per_class[c]; ++i, ++column) {
+      for (int j = 0; j < dimension; ++j) toy.X(j, column) = noise(random);
+      toy.X(static_cast<int>(c), column) += separation;
+      toy.labels.push_back(static_cast<int>(c));
+    }
+  return toy;
+}
+
+double class_accuracy(const Classifier& classifier, const Toy& test, int c) {
+  int total = 0, correct = 0;
+  for (Eigen::Index i = 0; i < test.X.cols(); ++i)
+    if (test.labels[i] == c) {
+      ++total;
+      correct += classifier.predict(test.X.col(i)) == c ? 1 : 0;
+    }
+  return static_cast<double>(correct) / total;
+}
+
+double accuracy(const Classifier& classifier, const Toy& test) {
+  int correct = 0;
+  for (Eigen::Index i = 0; i < test.X.cols(); ++i)
+    correct += classifier.predict(test.X.col(i)) == test.labels[i] ? 1 : 0;
+  return static_cast<double>(correct) / test.X.cols();
+}
+
+TEST(LinearSvm, SeparatesWellSeparatedBlobsWithBothSolvers) {
+  const Toy train = blobs({30, 30, 30}, 10, 6.0f, 1), test = blobs({50, 50, 50}, 10, 6.0f, 2);
+  for (bool dual : {true, false}) {
+    ClassifierOptions options;
+    options.dual = dual;
+    LinearSvmClassifier svm(options);
+    svm.fit(train.X, train.labels, 3);
+    EXPECT_GT(accuracy(svm, test), 0.97) << (dual ? "dual" : "primal");
+  }
+}
+
+TEST(LinearSvm, WeightingLiftsAFiveExampleClass) {
+  // Paper §5.6: one class trained with 5 examples against two with 60.
+  const Toy train = blobs({60, 60, 5}, 3, 2.0f, 3), test = blobs({200, 200, 200}, 3, 2.0f, 4);
+  ClassifierOptions plain, weighted;
+  weighted.weighted = true;
+  LinearSvmClassifier a(plain), b(weighted);
+  a.fit(train.X, train.labels, 3);
+  b.fit(train.X, train.labels, 3);
+  const double without = class_accuracy(a, test, 2), with = class_accuracy(b, test, 2);
+  EXPECT_GT(with, without + 0.3) << "small class: unweighted " << without << ", weighted " << with;
+}
+
+TEST(LinearSvm, TrainingIsDeterministic) {
+  const Toy train = blobs({20, 20}, 8, 2.0f, 5);
+  const LinearModel a = train_linear_svm(train.X, train.labels, 2, {}, 1.0);
+  const LinearModel b = train_linear_svm(train.X, train.labels, 2, {}, 1.0);
+  EXPECT_EQ(a.weights, b.weights);
+  EXPECT_EQ(a.bias, b.bias);
+}
+
+// Two classes whose means differ along x while their noise is large along (1, 1): the
+// class-mean direction (what a nearly-unregularised-away SVM at tiny C falls back to) is poor, the
+// max-margin direction (large enough C) good.
+Toy elongated(int per_class, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  Toy toy{Eigen::MatrixXf(2, 2 * per_class), {}};
+  for (int i = 0; i < 2 * per_class; ++i) {
+    const int c = i / per_class;
+    const float t = 5.0f * noise(random), u = 0.1f * noise(random);
+    toy.X(0, i) = 0.6f * c + t + u;
+    toy.X(1, i) = t - u;
+    toy.labels.push_back(c);
+  }
+  return toy;
+}
+
+TEST(LinearSvm, CrossValidationPicksASaneC) {
+  const Toy train = elongated(50, 1), test = elongated(200, 2);
+  ClassifierOptions options;
+  options.cross_validate = true;
+  options.c_grid = {1e-6, 1e-4, 1.0, 100.0};
+  LinearSvmClassifier svm(options);
+  svm.fit(train.X, train.labels, 2);
+  EXPECT_GE(svm.chosen_c(), 1.0);
+  ClassifierOptions tiny;
+  tiny.c = 1e-6;
+  LinearSvmClassifier underfit(tiny);
+  underfit.fit(train.X, train.labels, 2);
+  EXPECT_LT(accuracy(underfit, test), 0.7);
+  EXPECT_GT(accuracy(svm, test), 0.85);
+}
+
+TEST(LinearSvm, AddAndForgetAClassRetrainsOnStoredExamples) {
+  const Toy all = blobs({20, 20, 20}, 6, 5.0f, 8);
+  const Toy first{all.X.leftCols(40), {all.labels.begin(), all.labels.begin() + 40}};
+  LinearSvmClassifier svm({});
+  svm.fit(first.X, first.labels, 2);
+  svm.add_examples(all.X.rightCols(20), std::vector<int>(20, 2), 3);
+  EXPECT_EQ(svm.n_classes(), 3);
+  EXPECT_EQ(svm.examples().cols(), 60);
+  LinearSvmClassifier batch({});
+  batch.fit(all.X, all.labels, 3);
+  EXPECT_TRUE(svm.model().weights.isApprox(batch.model().weights, 1e-5f));
+  svm.forget_class(0);  // classes 1, 2 become 0, 1
+  EXPECT_EQ(svm.n_classes(), 2);
+  EXPECT_EQ(svm.examples().cols(), 40);
+  EXPECT_EQ(svm.predict(all.X.col(59)), 1);
+}
+
+TEST(LinearSvm, ClassWithoutExamplesIsAnError) {
+  const Toy train = blobs({5, 5}, 3, 3.0f, 9);
+  LinearSvmClassifier svm({});
+  EXPECT_THROW(svm.fit(train.X, train.labels, 3), icub::Error);
+}
+
+// Batch RLS in the primal with an explicit bias feature: w = (X̃X̃ᵀ + λI)⁻¹ X̃ Y.
+LinearModel primal_rls(const Toy& toy, int n_classes, double lambda) {
+  const Eigen::Index d = toy.X.rows(), n = toy.X.cols();
+  Eigen::MatrixXd augmented(d + 1, n);
+  augmented << toy.X.cast<double>(), Eigen::RowVectorXd::Ones(n);
+  Eigen::MatrixXd targets = Eigen::MatrixXd::Constant(n, n_classes, -1.0);
+  for (Eigen::Index i = 0; i < n; ++i) targets(i, toy.labels[i]) = 1.0;
+  Eigen::MatrixXd system = augmented * augmented.transpose();
+  system.diagonal().array() += lambda;
+  const Eigen::MatrixXd w = system.ldlt().solve(augmented * targets);
+  return {w.topRows(d).cast<float>(), w.row(d).transpose().cast<float>()};
+}
+
+TEST(Rls, BatchEqualsThePrimalClosedForm) {
+  const Toy train = blobs({15, 15, 15}, 5, 2.0f, 10);
+  ClassifierOptions options;
+  options.type = "rls";
+  options.lambda = 0.5;
+  RlsClassifier rls(options);
+  rls.fit(train.X, train.labels, 3);
+  const LinearModel reference = primal_rls(train, 3, 0.5);
+  EXPECT_TRUE(rls.model().weights.isApprox(reference.weights, 1e-4f));
+  EXPECT_TRUE(rls.model().bias.isApprox(reference.bias, 1e-4f));
+}
+
+TEST(Rls, IncrementalAdditionsAndANewClassEqualTheBatchSolution) {
+  const Toy all = blobs({12, 12, 12}, 7, 2.0f, 11);
+  ClassifierOptions options;
+  options.type = "rls";
+  RlsClassifier incremental(options), batch(options);
+  // Start with 6 + 6 examples of classes 0 and 1, add the rest of them, then class 2.
+  std::vector<int> first_labels(6, 0);
+  first_labels.insert(first_labels.end(), 6, 1);
+  Eigen::MatrixXf first(7, 12);
+  first << all.X.middleCols(0, 6), all.X.middleCols(12, 6);
+  incremental.fit(first, first_labels, 2);
+  Eigen::MatrixXf more(7, 12);
+  more << all.X.middleCols(6, 6), all.X.middleCols(18, 6);
+  incremental.add_examples(more, first_labels, 2);
+  incremental.add_examples(all.X.middleCols(24, 12), std::vector<int>(12, 2), 3);
+
+  Toy reordered{Eigen::MatrixXf(7, 36), first_labels};
+  reordered.X << first, more, all.X.middleCols(24, 12);
+  reordered.labels.insert(reordered.labels.end(), first_labels.begin(), first_labels.end());
+  reordered.labels.insert(reordered.labels.end(), 12, 2);
+  batch.fit(reordered.X, reordered.labels, 3);
+  EXPECT_TRUE(incremental.model().weights.isApprox(batch.model().weights, 1e-4f));
+  EXPECT_TRUE(incremental.model().bias.isApprox(batch.model().bias, 1e-4f));
+
+  incremental.forget_class(1);
+  Toy without_1{Eigen::MatrixXf(7, 24), {}};
+  without_1.X << first.leftCols(6), more.leftCols(6), all.X.middleCols(24, 12);
+  without_1.labels.assign(12, 0);
+  without_1.labels.insert(without_1.labels.end(), 12, 1);
+  const LinearModel reference = primal_rls(without_1, 2, options.lambda);
+  EXPECT_TRUE(incremental.model().weights.isApprox(reference.weights, 1e-4f));
+}
+
+TEST(Classifiers, SaveLoadGivesTheSameScores) {
+  const Toy train = blobs({10, 10}, 4, 3.0f, 12);
+  const std::string path = ::testing::TempDir() + "classifier_roundtrip.icubrec";
+  for (const std::string type : {"svm", "rls"}) {
+    ClassifierOptions options;
+    options.type = type;
+    auto trained = make_classifier(options);
+    trained->fit(train.X, train.labels, 2);
+    ArchiveWriter out("classifier-test", 1);
+    trained->save(out, "classifier");
+    out.write(path);
+    auto loaded = make_classifier(options);
+    loaded->load(ArchiveReader::read(path, "classifier-test", 1), "classifier");
+    EXPECT_EQ(loaded->scores(train.X.col(3)), trained->scores(train.X.col(3))) << type;
+    EXPECT_EQ(loaded->labels(), trained->labels());
+  }
+  std::remove(path.c_str());
+}
+
+TEST(Classifiers, OptionsCheckNamesTheField) {
+  ClassifierOptions options;
+  options.c = -1;
+  try {
+    options.check();
+    FAIL() << "expected an error";
+  } catch (const icub::Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "classifier.c");
+  }
+}
+
+}  // namespace

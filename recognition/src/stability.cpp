@@ -1,6 +1,8 @@
 // Code stability under a grid shift (see stability.hpp).
 #include "recognition/stability.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -18,28 +20,35 @@ CodeStability compare_codes(const Codes& a, Eigen::Index column_a, const Codes& 
   // Merge the two sorted sparse columns.
   Codes::InnerIterator i(a, column_a);
   Codes::InnerIterator j(b, column_b);
-  double squared = 0;
+  double norm_a = 0, norm_b = 0, dot = 0;
   int both = 0;
   int either = 0;
   while (i || j) {
     if (i && (!j || i.row() < j.row())) {
-      squared += double(i.value()) * i.value();
+      norm_a += double(i.value()) * i.value();
       ++either;
       ++i;
     } else if (j && (!i || j.row() < i.row())) {
-      squared += double(j.value()) * j.value();
+      norm_b += double(j.value()) * j.value();
       ++either;
       ++j;
     } else {
-      const double difference = double(i.value()) - j.value();
-      squared += difference * difference;
+      norm_a += double(i.value()) * i.value();
+      norm_b += double(j.value()) * j.value();
+      dot += double(i.value()) * j.value();
       ++both;
       ++either;
       ++i;
       ++j;
     }
   }
-  return {squared, either == 0 ? 1.0 : double(both) / either};
+  CodeStability result;
+  result.msd = std::max(0.0, norm_a + norm_b - 2 * dot);
+  const double unit_a = norm_a > 0 ? 1.0 : 0.0, unit_b = norm_b > 0 ? 1.0 : 0.0;
+  const double cosine = norm_a > 0 && norm_b > 0 ? dot / std::sqrt(norm_a * norm_b) : 0.0;
+  result.normalized_msd = std::max(0.0, unit_a + unit_b - 2 * cosine);
+  result.support_overlap = either == 0 ? 1.0 : double(both) / either;
+  return result;
 }
 
 std::vector<std::pair<int, int>> pair_by_grid(const Descriptors& reference,
@@ -81,16 +90,19 @@ StabilityResult measure_stability(const std::vector<cv::Mat>& images,
       for (const auto& [ca, cb] : pairs) {
         const CodeStability pair = compare_codes(a, ca, b, cb);
         sum.msd += pair.msd;
+        sum.normalized_msd += pair.normalized_msd;
         sum.support_overlap += pair.support_overlap;
       }
       CodeStability& total = result.per_coder[coder->name()];
       total.msd += sum.msd / pairs.size();
+      total.normalized_msd += sum.normalized_msd / pairs.size();
       total.support_overlap += sum.support_overlap / pairs.size();
     }
     ++result.images;
   }
   for (auto& [name, total] : result.per_coder) {
     total.msd /= result.images;
+    total.normalized_msd /= result.images;
     total.support_overlap /= result.images;
   }
   return result;

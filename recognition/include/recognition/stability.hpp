@@ -5,6 +5,10 @@
 // shifted by `shift` pixels along x; descriptors with the same grid coordinate (grid_x, grid_y,
 // scale) are paired, both are coded, and per coder we measure
 //   msd              the mean over pairs of the squared difference ||u − u'||² of the two codes;
+//   normalized_msd   the same for the codes scaled to unit l2 norm, ||u/|u| − u'/|u'|||² = 2 − 2
+//   cos
+//                    (a zero code stays zero): compares coders whose codes have different scales
+//                    (BCE values are dot products ≈ 1, SC and LLC weights are smaller);
 //   support_overlap  the mean over pairs of the Jaccard index |S ∩ S'| / |S ∪ S'| of their
 //                    non-zero supports (1 when both codes are zero);
 // each averaged over pairs within an image, then over images. Lower msd and higher overlap mean
@@ -33,6 +37,7 @@ struct StabilityOptions {
 
 struct CodeStability {
   double msd = 0;              // mean squared difference between paired codes
+  double normalized_msd = 0;   // mean squared difference between the unit-norm paired codes
   double support_overlap = 0;  // mean Jaccard index of the paired codes' supports, in [0, 1]
 };
 

@@ -90,18 +90,18 @@ objects:
   - {name: toy_car_4, id: 64, set: categorization, category: toy_car, instance: 4, shape: toy_car,
      size: [0.10, 0.05, 0.045], mass: 0.08, friction: 0.8,
      texture: {pattern: gradient, base: "#20a040", secondary: "#a0f0a0", seed: 64}}
-  # --- banana: tapered bent tube
+  # --- banana: tapered bent tube lying on its side (size: length, curve height, thickness)
   - {name: banana_1, id: 71, set: categorization, category: banana, instance: 1, shape: banana,
-     size: [0.19, 0.038, 0.06], mass: 0.15, friction: 0.8,
+     size: [0.19, 0.06, 0.038], mass: 0.15, friction: 0.8,
      texture: {pattern: noise, base: "#f0d830", secondary: "#a08020", scale: 10, seed: 71}}
   - {name: banana_2, id: 72, set: categorization, category: banana, instance: 2, shape: banana,
-     size: [0.17, 0.035, 0.055], mass: 0.13, friction: 0.8,
+     size: [0.17, 0.055, 0.035], mass: 0.13, friction: 0.8,
      texture: {pattern: solid, base: "#f0dc40", seed: 72}}
   - {name: banana_3, id: 73, set: categorization, category: banana, instance: 3, shape: banana,
-     size: [0.20, 0.04, 0.07], mass: 0.17, friction: 0.8,
+     size: [0.20, 0.07, 0.04], mass: 0.17, friction: 0.8,
      texture: {pattern: gradient, base: "#c8d040", secondary: "#70a030", seed: 73}}
   - {name: banana_4, id: 74, set: categorization, category: banana, instance: 4, shape: banana,
-     size: [0.16, 0.034, 0.05], mass: 0.12, friction: 0.8,
+     size: [0.16, 0.05, 0.034], mass: 0.12, friction: 0.8,
      texture: {pattern: dots, base: "#f0d040", secondary: "#603010", accent: "#503010", scale: 12, seed: 74}}
   # --- book: covers and spine around a block of pages, lying flat
   - {name: book_1, id: 81, set: categorization, category: book, instance: 1, shape: book,
@@ -144,7 +144,7 @@ objects:
      texture: {pattern: checks, base: "#3050d0", secondary: "#f0f0f0", scale: 8, seed: 104}}
   # --- iCubWorld 1.0 ("Hello iCubWorld"): 7 objects, each its own category
   - {name: bananas, id: 201, set: icubworld1, category: bananas, instance: 1, shape: bananas,
-     size: [0.20, 0.14, 0.07], mass: 0.35, friction: 0.8, detail: "#604020",
+     size: [0.20, 0.14, 0.04], mass: 0.35, friction: 0.8, detail: "#604020",
      texture: {pattern: noise, base: "#f0d830", secondary: "#c0a020", scale: 12, seed: 201}}
   - {name: bottle, id: 202, set: icubworld1, category: bottle, instance: 1, shape: bottle,
      size: [0.07, 0.07, 0.23], mass: 0.25, friction: 0.9, detail: "#1060c0",

@@ -1,6 +1,9 @@
 #include "sim/object_fragment.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -39,6 +42,40 @@ void check_body_name(const std::string& name) {
       std::string::npos)
     throw Error("the body name '" + name + "' may only use letters, digits, '_', '-' and '.'")
         .field("ObjectPlacement.body_name");
+}
+
+// Support feet: MuJoCo 2.2 collides a mesh with a box (a table top) through libccd with ONE
+// contact point, so a flat-bottomed mesh on a box rocks between rim points forever. Small spheres
+// at the extremes of the object's footprint (the vertices within 1 mm of its bottom), protruding
+// 1 mm below the mesh, rest on dedicated sphere-box / sphere-plane contacts instead.
+std::vector<Eigen::Vector3d> support_feet(const std::vector<ObjectPart>& parts, double radius) {
+  std::vector<Eigen::Vector2d> footprint;
+  for (const ObjectPart& part : parts) {
+    for (const Eigen::Vector3d& p : part.mesh.positions) {
+      if (p.z() < 1e-3) footprint.emplace_back(p.x(), p.y());
+    }
+  }
+  if (footprint.empty()) return {};
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : footprint) centre += p;
+  centre /= static_cast<double>(footprint.size());
+  std::vector<Eigen::Vector3d> feet;
+  for (int k = 0; k < 8; ++k) {
+    const double angle = std::numbers::pi / 4 * k;
+    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+    Eigen::Vector2d best = footprint.front();
+    for (const auto& p : footprint) {
+      if (p.dot(direction) > best.dot(direction)) best = p;
+    }
+    const Eigen::Vector2d inward = centre - best;
+    if (inward.norm() > radius) best += inward.normalized() * radius;
+    const Eigen::Vector3d foot(best.x(), best.y(), radius - 0.001);
+    const bool repeated = std::any_of(feet.begin(), feet.end(), [&](const Eigen::Vector3d& f) {
+      return (f - foot).norm() < 2 * radius;
+    });
+    if (!repeated) feet.push_back(foot);
+  }
+  return feet;
 }
 
 }  // namespace
@@ -114,6 +151,14 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
     body << "    <geom name=\"" << mesh << "\" type=\"mesh\" mesh=\"" << mesh << "\" material=\""
          << b << material << "\" group=\"2\" condim=\"4\" friction=\"" << spec.friction
          << " 0.01 0.001\" mass=\"" << spec.mass * volume(p.mesh) / total_volume << "\"/>\n";
+  }
+  const double foot_radius = 0.002;
+  const std::vector<Eigen::Vector3d> feet = support_feet(parts, foot_radius);
+  for (std::size_t k = 0; k < feet.size(); ++k) {
+    body << "    <geom name=\"" << b << "_foot_" << k << "\" type=\"sphere\" size=\"" << foot_radius
+         << "\" pos=\"" << feet[k].x() << ' ' << feet[k].y() << ' ' << feet[k].z()
+         << "\" group=\"3\" condim=\"4\" friction=\"" << spec.friction
+         << " 0.01 0.001\" density=\"0\" rgba=\"0.5 0.5 0.5 1\"/>\n";
   }
   body << "  </body>\n";
   f.assets = assets.str();

@@ -58,14 +58,32 @@ Mesh box_at(const V3& size, const V3& centre) {
   return moved(box(size), centre);
 }
 
-// A banana-like tapered arc of chord `chord`, sagitta `sag` and thickness `diameter`, the
-// arc's lowest point at the origin, tips at (±chord/2, 0, sag); the thin end (stem) at +x.
+// An ellipsoid centred at `centre` whose cap below z = centre.z − cut·radii.z is cut off by a flat
+// base (a rubber duck's bottom), so it stands instead of rolling.
+Mesh flat_bottomed_ellipsoid(const V3& radii, double cut, const V3& centre, int segments) {
+  const double theta0 = std::acos(cut);
+  std::vector<ProfilePoint> profile{{0, -radii.z() * cut}};
+  const int rings = std::max(8, segments / 2);
+  for (int i = 0; i < rings; ++i) {
+    const double theta = theta0 + (kPi - theta0) * i / rings;
+    profile.push_back({radii.x() * std::sin(theta), -radii.z() * std::cos(theta)});
+  }
+  profile.push_back({0, radii.z()});
+  Mesh m = revolve(profile, segments);
+  m.scale({1, radii.y() / radii.x(), 1});
+  return moved(m, centre);
+}
+
+// A banana-like tapered arc lying on its side: chord `chord` along x, the arc's middle at the
+// origin and its tips at (±chord/2, −sag, 0), thickness `diameter`; the thin end (stem) at +x.
 Mesh banana_tube(double chord, double sag, double diameter, int segments) {
   const double bend = (chord * chord / 4 + sag * sag) / (2 * sag);
   const double arc = 2 * std::atan2(chord / 2, bend - sag);
   std::vector<double> radii{0, 0.45, 0.75, 0.92, 1.0, 1.0, 0.95, 0.85, 0.65, 0.42, 0.25, 0.2, 0};
   for (double& r : radii) r *= diameter / 2;
-  return bent_tube(bend, arc, radii, 3 * segments / 2, segments / 2);
+  // Built in the x-z plane (tips up); turning +90° about x lays it down with the tips at −y.
+  const int around = std::max(8, segments / 8 * 4);  // a multiple of 4: a seam line at the bottom
+  return turned(bent_tube(bend, arc, radii, 3 * segments / 2, around, true), V3::UnitX(), kPi / 2);
 }
 
 Parts bottle(const Builder& b) {
@@ -171,9 +189,9 @@ Parts toy_car(const Builder& b) {
 }
 
 Parts banana(const Builder& b) {
-  const double d = b.y();
+  const double d = b.z();
   return {{"banana",
-           banana_tube(b.x() - 0.3 * d, std::max(0.2 * d, b.z() - 0.75 * d), d, b.segments),
+           banana_tube(b.x() - 0.3 * d, std::max(0.2 * d, b.y() - 0.6 * d), d, b.segments),
            PartSurface::textured}};
 }
 
@@ -191,9 +209,11 @@ Parts book(const Builder& b) {
 Parts duck(const Builder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double rh = std::min(0.22 * l, 0.25 * h);
-  const V3 head(0.18 * l, 0, h - rh);
+  const V3 head(0.12 * l, 0, h - rh);
   return {
-      {"body", ellipsoid_at({0.4 * l, 0.5 * w, 0.3 * h}, {-0.1 * l, 0, 0.3 * h}, b.segments),
+      {"body",
+       flat_bottomed_ellipsoid({0.42 * l, 0.5 * w, 0.34 * h}, 0.6, {-0.06 * l, 0, 0.3 * h},
+                               b.segments),
        PartSurface::textured},
       {"head", ellipsoid_at({rh, rh, rh}, head, b.segments), PartSurface::textured},
       {"beak",
@@ -225,19 +245,19 @@ Parts hammer(const Builder& b) {
 }
 
 Parts bananas(const Builder& b) {
-  const double d = 0.3 * b.y();
+  // Three bananas lying side by side, nested, joined at a crown at the +x end.
+  const double d = b.z();
   const double chord = b.x() - 0.3 * d;
-  const double sag = std::max(0.2 * d, b.z() - 0.75 * d);
-  const V3 stem(chord / 2, 0, sag);
+  const double sag = std::max(0.2 * d, b.y() - 2.4 * d);
   Parts parts;
-  const double angles[3] = {-0.3, 0.0, 0.3};
+  const double lengths[3] = {1.0, 0.95, 0.9};
   for (int k = 0; k < 3; ++k) {
-    Mesh m = banana_tube(chord, sag, d, b.segments);
-    m.translate(-stem);
-    m = turned(m, V3::UnitZ(), angles[k]);
-    parts.push_back({"banana_" + std::to_string(k + 1), moved(m, stem), PartSurface::textured});
+    Mesh m = banana_tube(chord * lengths[k], sag * lengths[k], d, b.segments);
+    m.translate({chord * (1 - lengths[k]) / 2, 0.9 * d * k, 0});
+    parts.push_back({"banana_" + std::to_string(k + 1), m, PartSurface::textured});
   }
-  parts.push_back({"stem", cylinder_at(0.3 * d, 0.8 * d, V3::UnitX(), stem + V3(0.3 * d, 0, 0), 12),
+  parts.push_back({"crown",
+                   ellipsoid_at({0.5 * d, 1.4 * d, 0.4 * d}, {chord / 2, 0.9 * d - sag, 0.5 * d}, 16),
                    PartSurface::detail});
   return parts;
 }

@@ -253,7 +253,7 @@ Mesh extrude(const std::vector<Eigen::Vector2d>& polygon, double width) {
 }
 
 Mesh bent_tube(double bend_radius, double arc_angle, const std::vector<double>& radii, int stations,
-               int segments) {
+               int segments, bool flat_side) {
   if (radii.size() < 3 || radii.front() != 0 || radii.back() != 0)
     throw Error("tube radii need at least 3 values, first and last 0").field("radii");
   if (!(bend_radius > 0) || !(arc_angle > 1e-3) || arc_angle > 2 * kPi)
@@ -267,12 +267,13 @@ Mesh bent_tube(double bend_radius, double arc_angle, const std::vector<double>& 
     const Eigen::Vector3d centre(bend_radius * std::sin(phi), 0, bend_radius * (1 - std::cos(phi)));
     const Eigen::Vector3d inward(-std::sin(phi), 0, std::cos(phi));  // towards the bend centre
     const double r = (s == 0 || s == stations - 1) ? 0.0 : interpolate(radii, t);
+    const Eigen::Vector3d shift(0, flat_side ? r : 0.0, 0);
     for (int c = 0; c < columns; ++c) {
       const double u = static_cast<double>(c) / segments;
       const double a = 2 * kPi * u;
       // Frame (−inward, y) spans the cross-section; with tangent x-ward, (−inward) × y = tangent.
       mesh.positions.push_back(
-          centre + r * (-std::cos(a) * inward + std::sin(a) * Eigen::Vector3d::UnitY()));
+          centre + shift + r * (-std::cos(a) * inward + std::sin(a) * Eigen::Vector3d::UnitY()));
       mesh.uvs.emplace_back(u, t);
     }
   }

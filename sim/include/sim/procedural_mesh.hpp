@@ -71,8 +71,11 @@ Mesh extrude(const std::vector<Eigen::Vector2d>& polygon_xz, double width);
 // radians, centred on the +z axis at height bend_radius (the arc's lowest point at the origin,
 // symmetric in x). The tube radius at stations t ∈ [0, 1] is interpolated from `radii` (at least 3
 // values, first and last 0 so the ends close). `arc_angle` → 0 is not allowed (use revolve).
+// With `flat_side`, every section is shifted along +y by its radius, so the −y extremes of all
+// sections lie on y = 0 (a banana lying on its side touches the table along its length); the
+// shear keeps the volume.
 Mesh bent_tube(double bend_radius, double arc_angle, const std::vector<double>& radii, int stations,
-               int segments);
+               int segments, bool flat_side = false);
 
 // Exact volume of a bent tube: ∫ π r(s)² ds along the arc (valid while r < bend_radius).
 double bent_tube_volume(double bend_radius, double arc_angle, const std::vector<double>& radii,

@@ -28,8 +28,8 @@ robot faces world +x).
 Hands (ours, sized from FACTS: phalanges 0.0259/0.022 m index, 0.026/0.022 m thumb), in the hand
 DH frame (origin at the palm centre, x towards the fingers, +z out of the palm for the right
 hand, -z for the left, which mirrors it):
-  <s>_hand_thumb_0  thumb opposition: swings the thumb from beside the palm up over it
-  <s>_hand_thumb_1, <s>_hand_thumb_2  thumb proximal / distal flexion
+  <s>_hand_thumb_0  thumb opposition: lifts the thumb (lying beside the palm) up from the palm
+  <s>_hand_thumb_1, <s>_hand_thumb_2  thumb proximal / distal flexion, towards the fingers
   <s>_hand_index_1, <s>_hand_index_2   index proximal / distal flexion
   <s>_hand_middle_1, <s>_hand_middle_2 middle proximal / distal flexion
   <s>_hand_ring_1, <s>_hand_ring_2     ring proximal / distal flexion
@@ -436,7 +436,7 @@ FINGERS = [  # name, base (right hand), phalanx lengths, radius
     ("ring", [0.0, 0.007, -0.008], [0.0259, 0.036], 0.0065),
     ("little", [-0.004, 0.021, -0.008], [0.0219, 0.032], 0.006),
 ]
-THUMB_BASE = [-0.045, -0.03, -0.01]
+THUMB_BASE = [-0.068, -0.02, -0.008]  # at the heel of the palm, index side
 THUMB_LENGTHS = [0.0211, 0.026, 0.03]
 FINGER_RANGE = (0.0, 90.0)
 
@@ -473,9 +473,10 @@ def add_fingers(robot, s, hand_frame):
         robot.fixed("%s_hand_%s_tip_fixed" % (s, finger), previous,
                     "%s_hand_%s_tip" % (s, finger), trans(lengths[-1] + radius * 0.8, 0, 0))
         robot.link("%s_hand_%s_tip" % (s, finger))
-    # Thumb: lies beside the palm pointing away from it (-y of the right hand) when open;
-    # thumb_0 swings it up over the palm, thumb_1/2 curl it across.
-    thumb_axis = (-1, 0, 0) if s == "r" else (1, 0, 0)
+    # Thumb: lies in the palm plane pointing away from the hand (-y) when open; thumb_0
+    # (opposition) lifts it up from the palm, thumb_1/2 curl it towards the fingers (+x), so
+    # an object on the palm is squeezed between the thumb and the fingers.
+    opposition_axis = (-1, 0, 0) if s == "r" else (1, 0, 0)
     previous = parent
     origin = mat_mul(hand_frame, trans(*mirror(s, THUMB_BASE)))
     ranges = [(0.0, 90.0), (0.0, 90.0), (0.0, 90.0)]
@@ -483,7 +484,7 @@ def add_fingers(robot, s, hand_frame):
         joint = "%s_hand_thumb_%d" % (s, k)
         link = joint + "_link"
         robot.revolute(joint, previous, link, origin, ranges[k][0] * DEG, ranges[k][1] * DEG,
-                       axis=thumb_axis, effort=1.0, velocity=6.0)
+                       axis=opposition_axis if k == 0 else (0, 0, 1), effort=1.0, velocity=6.0)
         end = [0, -length, 0]
         shapes = [bone([0, 0, 0], end, 0.0075, "skin", collision=True)]
         if k == len(THUMB_LENGTHS) - 1:

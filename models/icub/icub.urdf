@@ -473,20 +473,20 @@
   </joint>
   <joint name="r_hand_thumb_0" type="revolute">
     <parent link="r_hand"/><child link="r_hand_thumb_0_link"/>
-    <origin xyz="-0.0175 0.03 0.01598" rpy="0 0 3.14159265"/>
+    <origin xyz="0.0055 0.02 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_1" type="revolute">
     <parent link="r_hand_thumb_0_link"/><child link="r_hand_thumb_1_link"/>
     <origin xyz="0 -0.0211 0" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_2" type="revolute">
     <parent link="r_hand_thumb_1_link"/><child link="r_hand_thumb_2_link"/>
     <origin xyz="0 -0.026 0" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_tip_fixed" type="fixed">
@@ -605,20 +605,20 @@
   </joint>
   <joint name="l_hand_thumb_0" type="revolute">
     <parent link="l_hand"/><child link="l_hand_thumb_0_link"/>
-    <origin xyz="0.0175 -0.03 -0.01598" rpy="0 0 0"/>
+    <origin xyz="-0.0055 -0.02 -0.01798" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_1" type="revolute">
     <parent link="l_hand_thumb_0_link"/><child link="l_hand_thumb_1_link"/>
     <origin xyz="0 -0.0211 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_2" type="revolute">
     <parent link="l_hand_thumb_1_link"/><child link="l_hand_thumb_2_link"/>
     <origin xyz="0 -0.026 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_tip_fixed" type="fixed">

@@ -1,0 +1,165 @@
+// The method comparison and the dictionary sweep on a tiny synthetic two-class folder (vertical
+// vs horizontal stripes): every row present with its size, accuracies high, JSON/Markdown shape,
+// the sweep plot written; and the CLI's usage errors.
+#include "recognition/comparison.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "common/error.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace icub::recognition;
+
+// <root>/{horizontal,vertical}/NN.png, 64 × 64 grey stripes with random period, phase and noise.
+void write_stripes(const fs::path& root, int per_class, std::uint32_t seed) {
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> period(6, 12), phase(0, 11);
+  std::normal_distribution<float> noise(0.0f, 12.0f);
+  for (const std::string name : {"horizontal", "vertical"}) {
+    fs::create_directories(root / name);
+    for (int i = 0; i < per_class; ++i) {
+      cv::Mat image(64, 64, CV_8UC1);
+      const int p = period(random), o = phase(random);
+      for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+          const int t = name == "vertical" ? x : y;
+          const float v = ((t + o) / (p / 2)) % 2 == 0 ? 60.0f : 190.0f;
+          image.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(v + noise(random));
+        }
+      cv::imwrite((root / name / (std::to_string(i) + ".png")).string(), image);
+    }
+  }
+}
+
+class ComparisonTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("icub_comparison_" + std::to_string(::getpid()));
+    write_stripes(root_ / "train", 8, 1);
+    write_stripes(root_ / "test", 6, 2);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static ComparisonOptions small_options() {
+    ComparisonOptions options;
+    options.dictionary.size = 16;
+    options.dictionary.max_samples = 5000;
+    options.pooling.mwl_clusters = 4;
+    options.pooling.mlcw_level = 2;
+    options.pooling.mlcw_folds = 2;
+    options.threads = 2;
+    return options;
+  }
+  static fs::path root_;
+};
+fs::path ComparisonTest::root_;
+
+TEST(ComparisonMethods, FollowThePaperTables) {
+  const auto methods = paper_comparison_methods();
+  ASSERT_EQ(methods.size(), 10u);
+  int coding = 0, pooling = 0, combined = 0, flat = 0;
+  for (const auto& m : methods) {
+    coding += m.group == "coding" && m.pooling == "max" ? 1 : 0;
+    pooling += m.group == "pooling" && m.coder == CoderType::llc ? 1 : 0;
+    combined += m.group == "combined" && m.coder == CoderType::bce && m.pooling == "mlcw" ? 1 : 0;
+    flat +=
+        m.group == "no pyramid" && (m.levels == std::vector<int>{0} || m.levels.empty()) ? 1 : 0;
+  }
+  EXPECT_EQ(coding, 4);
+  EXPECT_EQ(pooling, 2);  // mwl and mlcw; llc + max is the coding table's row
+  EXPECT_EQ(combined, 1);
+  EXPECT_EQ(flat, 3);
+}
+
+TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
+  const ComparisonOptions options = small_options();
+  const ComparisonReport report =
+      run_comparison(scan_image_folder((root_ / "train").string()),
+                     scan_image_folder((root_ / "test").string()), options);
+  ASSERT_EQ(report.rows.size(), 10u);
+  EXPECT_EQ(report.n_train, 16);
+  EXPECT_EQ(report.n_test, 12);
+  const int K = 16;
+  for (const auto& row : report.rows) {
+    SCOPED_TRACE(to_string(row.method.coder) + " + " + row.method.pooling);
+    EXPECT_GE(row.accuracy, 0.75);  // stripes are easy; chance is 0.5
+    EXPECT_GT(row.times.coding_ms, 0.0);
+    EXPECT_GT(row.times.pooling_ms, 0.0);
+    const int S = row.method.levels == std::vector<int>{0} ? 1 : 21;
+    int expected = 0;
+    if (row.method.pooling == "max") expected = K * S;
+    if (row.method.pooling == "mwl") expected = K * S * 4;
+    if (row.method.pooling == "mlcw") expected = K * (21 + 2);
+    if (row.method.pooling == "mlcw-fsr") expected = K * 2;
+    EXPECT_EQ(row.representation_dim, expected);
+  }
+  const nlohmann::json json = to_json(report, true);
+  ASSERT_EQ(json.at("rows").size(), 10u);
+  const auto& row = json.at("rows").at(5);
+  EXPECT_EQ(row.at("pooling"), "mlcw");
+  EXPECT_EQ(row.at("coder"), "llc");
+  EXPECT_EQ(row.at("levels"), nlohmann::json({0, 1, 2}));
+  for (const char* key : {"features", "coding", "pooling", "classify", "fit"})
+    EXPECT_TRUE(row.at("timing_ms").contains(key)) << key;
+  EXPECT_DOUBLE_EQ(row.at("details").at("spatial_weight_dS").get<double>(), 0.5);
+  EXPECT_TRUE(row.contains("mean_ap"));
+  EXPECT_FALSE(to_json(report, false).at("rows").at(0).contains("mean_ap"));
+  const std::string table = to_markdown(report, true);
+  EXPECT_NE(table.find("| no pyramid | llc | mlcw-fsr | - |"), std::string::npos) << table;
+  EXPECT_NE(table.find("mAP (%)"), std::string::npos);
+}
+
+TEST_F(ComparisonTest, SweepReportsEveryCoderAndSizeAndPlots) {
+  const SweepReport report = run_dictionary_sweep(
+      scan_image_folder((root_ / "train").string()), scan_image_folder((root_ / "test").string()),
+      {8, 16}, {CoderType::vq, CoderType::bce}, small_options());
+  ASSERT_EQ(report.points.size(), 4u);
+  for (const auto& p : report.points) {
+    EXPECT_GE(p.accuracy, 0.75);
+    EXPECT_GT(p.coding_ms, 0.0);
+  }
+  EXPECT_EQ(report.points[1].dictionary_size, 8);
+  EXPECT_EQ(report.points[1].coder, CoderType::bce);
+  const std::string plot = (root_ / "sweep.png").string();
+  write_sweep_plot(report, plot);
+  const cv::Mat image = cv::imread(plot);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 1040);
+  EXPECT_LT(cv::mean(image)[0], 254.0);  // something was drawn on the white canvas
+  EXPECT_THROW(write_sweep_plot(report, (root_ / "missing" / "x.png").string()), icub::Error);
+}
+
+TEST_F(ComparisonTest, CliRejectsBadValuesWithUsageErrors) {
+  const std::string base = std::string(ICUB_TWIN_CLI) + " compare --train " +
+                           (root_ / "train").string() + " --test " + (root_ / "test").string();
+  const auto combine = icub::testing::run_command(base + " --combine sum");
+  EXPECT_EQ(combine.exit_code, 2);
+  EXPECT_NE(combine.err.find("--combine"), std::string::npos) << combine.err;
+  const auto sweep = icub::testing::run_command(std::string(ICUB_TWIN_CLI) + " sweep --train " +
+                                                (root_ / "train").string() + " --test " +
+                                                (root_ / "test").string() + " --dict-sizes 8,x");
+  EXPECT_EQ(sweep.exit_code, 2);
+  EXPECT_NE(sweep.err.find("--dict-sizes"), std::string::npos) << sweep.err;
+}
+
+TEST_F(ComparisonTest, CliWritesJsonAndTable) {
+  const fs::path json = root_ / "compare.json", table = root_ / "compare.md";
+  const auto result = icub::testing::run_command(
+      std::string(ICUB_TWIN_CLI) + " compare --train " + (root_ / "train").string() + " --test " +
+      (root_ / "test").string() +
+      " --dict-size 16 --dict-samples 5000 --mwl-clusters 4 --mlcw-level 2 --map --json " +
+      json.string() + " --table " + table.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(json));
+  EXPECT_TRUE(fs::exists(table));
+  EXPECT_NE(result.out.find("| combined | bce | mlcw |"), std::string::npos);
+}
+
+}  // namespace

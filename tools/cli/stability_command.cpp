@@ -182,7 +182,9 @@ void run_stability(const StabilityArguments& arguments) {
   json["coders"] = nlohmann::json::object();
   for (size_t i = 0; i < names.size(); ++i) {
     const CodeStability& s = result.per_coder.at(coders[i]->name());
-    json["coders"][names[i]] = {{"msd", s.msd}, {"support_overlap", s.support_overlap}};
+    json["coders"][names[i]] = {{"msd", s.msd},
+                                {"normalized_msd", s.normalized_msd},
+                                {"support_overlap", s.support_overlap}};
   }
   json["images"] = result.images;
   json["pairs"] = result.pairs;

@@ -49,6 +49,7 @@ GlContext::~GlContext() {
 }
 
 void GlContext::make_current() {
+  if (eglGetCurrentContext() == impl_->context) return;  // already current: nothing to do
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context)) {
     throw Error("eglMakeCurrent failed");
   }

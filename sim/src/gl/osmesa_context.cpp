@@ -25,6 +25,7 @@ GlContext::~GlContext() {
 }
 
 void GlContext::make_current() {
+  if (OSMesaGetCurrentContext() == impl_->context) return;  // already current: nothing to do
   if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, 16, 16)) {
     throw Error("OSMesaMakeCurrent failed");
   }

@@ -13,6 +13,8 @@
 #include "common/error.hpp"
 #include "sim/mujoco_model.hpp"
 #include "sim/object_fragment.hpp"
+#include "sim/object_shapes.hpp"
+#include "sim/procedural_mesh.hpp"
 
 namespace icub::sim {
 namespace {
@@ -146,6 +148,36 @@ TEST(ObjectCatalogue, MalformedYamlIsAnErrorNamingFileLineAndField) {
   EXPECT_EQ(repeated.line().value_or(0), 12);
 
   EXPECT_THROW(ObjectCatalogue::load("/nonexistent/catalogue.yaml"), Error);
+}
+
+TEST(ObjectShapes, EveryPartIsClosedAndTheObjectFillsItsBoundingBox) {
+  for (const ObjectSpec& spec : catalogue().objects()) {
+    SCOPED_TRACE(spec.name);
+    const std::vector<ObjectPart> parts = build_parts(spec, 32);
+    EXPECT_FALSE(parts.empty());
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    std::set<std::string> names;
+    double total = 0;
+    for (const ObjectPart& p : parts) {
+      EXPECT_TRUE(names.insert(p.name).second) << p.name;
+      EXPECT_EQ(open_edge_count(p.mesh), 0) << p.name;
+      EXPECT_GT(volume(p.mesh), 0) << p.name;
+      total += volume(p.mesh);
+      lo = lo.cwiseMin(bounds_min(p.mesh));
+      hi = hi.cwiseMax(bounds_max(p.mesh));
+    }
+    EXPECT_LT((hi - lo - spec.size).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_NEAR(lo.z(), 0.0, 1e-12);  // the origin is the bottom of the bounding box
+    EXPECT_NEAR(lo.x() + hi.x(), 0.0, 1e-9);
+    EXPECT_NEAR(lo.y() + hi.y(), 0.0, 1e-9);
+    // Solid objects fill a good part of their box; a density far from water means a bad builder.
+    const double fill = total / spec.size.prod();
+    EXPECT_GT(fill, 0.08);
+    EXPECT_LE(fill, 1.0 + 1e-9);
+  }
+  ObjectSpec unknown = catalogue().get("ball_1");
+  unknown.shape = "blob";
+  EXPECT_THROW(build_parts(unknown, 32), Error);
 }
 
 // A floor (plane, or a box "table" top at z = 0) plus the object dropped from 3 cm.

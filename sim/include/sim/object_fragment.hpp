@@ -4,11 +4,21 @@
 // One body per object (name = ObjectPlacement::body_name), so the scene maps every geom of the
 // body to the object's segmentation id. Every asset, geom and file name is prefixed by the body
 // name, so several objects — even the same catalogue object twice — coexist in one model.
-// Geoms: one per part (object_shapes.hpp), each a mesh that is both visual (group 2) and
-// collision (its convex hull in MuJoCo 2.2; a cup's cavity is filled for contacts), with
-// condim 4 (torsional friction for grasps), friction (spec.friction, 0.01, 0.001) and an explicit
-// `mass` per geom (spec.mass split by part volume), so MuJoCo's body mass equals spec.mass and
-// the inertia comes from the meshes. With `free_joint`, the body gets a <freejoint/>.
+// Geoms:
+//   - one per part (object_shapes.hpp): a mesh that is both visual (group 2) and collision (its
+//     convex hull in MuJoCo 2.2; a cup's cavity is filled for contacts), condim 4 (torsional
+//     friction for grasps), friction (spec.friction, 0.01, 0.001) and an explicit `mass` per geom
+//     (spec.mass split by part volume), so MuJoCo's body mass equals spec.mass and the inertia
+//     comes from the meshes;
+//   - "<body>_foot_<k>": up to 8 massless collision spheres (r 2 mm, group 3 = hidden by default)
+//     at the extremes of the object's footprint, reaching 1 mm below the mesh. MuJoCo 2.2 collides
+//     a mesh with a box (a table top) through libccd with ONE contact point, so a flat-bottomed
+//     mesh rocks forever on a box; the feet rest on dedicated sphere-box/plane contacts. An
+//     object standing on a surface therefore rests with its origin ≈ 1 mm above it.
+// With `free_joint`, the body gets a <freejoint/>.
+// Scene header: MuJoCo's default (legacy) mesh inertia is not exact (≈ 0.92× the volume of a
+// bottle profile); add <compiler exactmeshinertia="true"/> for exact inertias (masses are exact
+// either way, being explicit).
 // Variation (issue 6, "acquisition day"): a non-zero `variation_seed` perturbs the colours
 // (hue, saturation, value) and reseeds the texture grain; seed 0 gives the catalogue's look.
 //

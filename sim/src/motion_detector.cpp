@@ -1,0 +1,195 @@
+#include "sim/motion_detector.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.hpp"
+
+namespace icub::sim {
+namespace {
+
+Error bad_option(const std::string& message, const std::string& field) {
+  return usage_error(message, "MotionDetectorOptions." + field);
+}
+
+cv::Mat to_grey(const cv::Mat& image, double blur_sigma) {
+  if (image.empty()) throw Error("empty image").field("MotionDetector.update.image");
+  if (image.depth() != CV_8U)
+    throw Error("the motion detector needs an 8-bit image").field("MotionDetector.update.image");
+  cv::Mat grey;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() == 4) {
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  } else if (image.channels() == 1) {
+    grey = image.clone();
+  } else {
+    throw Error("the motion detector needs a grey, BGR or BGRA image")
+        .field("MotionDetector.update.image");
+  }
+  if (blur_sigma > 0.0) cv::GaussianBlur(grey, grey, cv::Size(0, 0), blur_sigma);
+  return grey;
+}
+
+cv::Mat disc(int radius) {
+  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
+}
+
+ImageBox blend(const ImageBox& old_box, const ImageBox& new_box, double weight) {
+  return {old_box.x + weight * (new_box.x - old_box.x),
+          old_box.y + weight * (new_box.y - old_box.y),
+          old_box.width + weight * (new_box.width - old_box.width),
+          old_box.height + weight * (new_box.height - old_box.height)};
+}
+
+}  // namespace
+
+void MotionDetectorOptions::check() const {
+  if (!(blur_sigma >= 0.0)) throw bad_option("must be ≥ 0", "blur_sigma");
+  if (!(difference_threshold > 0.0 && difference_threshold < 255.0))
+    throw bad_option("must be in (0, 255)", "difference_threshold");
+  if (border_margin < 0) throw bad_option("must be ≥ 0", "border_margin");
+  if (open_radius < 0) throw bad_option("must be ≥ 0", "open_radius");
+  if (close_radius < 0) throw bad_option("must be ≥ 0", "close_radius");
+  if (!(min_blob_fraction >= 0.0 && min_blob_fraction < 1.0))
+    throw bad_option("must be in [0, 1)", "min_blob_fraction");
+  if (min_persistence_frames < 1) throw bad_option("must be ≥ 1", "min_persistence_frames");
+  if (!(gate_iou >= 0.0 && gate_iou <= 1.0)) throw bad_option("must be in [0, 1]", "gate_iou");
+  if (!(gate_centre_fraction >= 0.0)) throw bad_option("must be ≥ 0", "gate_centre_fraction");
+  if (max_missed_frames < 0) throw bad_option("must be ≥ 0", "max_missed_frames");
+  if (!(smoothing > 0.0 && smoothing <= 1.0)) throw bad_option("must be in (0, 1]", "smoothing");
+}
+
+Eigen::Matrix3d ego_motion_homography(const Eigen::Matrix3d& K,
+                                      const Eigen::Matrix3d& world_from_camera_previous,
+                                      const Eigen::Matrix3d& world_from_camera_current) {
+  // A world direction d is seen along R_prev⁻¹ d before and R_cur⁻¹ d now; R⁻¹ = Rᵀ.
+  return K * world_from_camera_current.transpose() * world_from_camera_previous * K.inverse();
+}
+
+MotionDetector::MotionDetector(MotionDetectorOptions options) : options_(options) {
+  options_.check();
+}
+
+void MotionDetector::reset() {
+  previous_grey_.release();
+  foreground_.release();
+  track_.reset();
+  candidate_.reset();
+}
+
+std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
+                                                      const Eigen::Matrix3d& K,
+                                                      const Eigen::Matrix3d& world_from_camera) {
+  cv::Mat grey = to_grey(image, options_.blur_sigma);
+  std::optional<Blob> blob;
+  if (!previous_grey_.empty() && previous_grey_.size() == grey.size()) {
+    blob = largest_blob(grey, K, world_from_camera);
+  } else {
+    track_.reset();
+    candidate_.reset();
+    foreground_ = cv::Mat::zeros(grey.size(), CV_8U);
+  }
+  previous_grey_ = grey;
+  previous_rotation_ = world_from_camera;
+  return advance_track(blob);
+}
+
+std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
+    const cv::Mat& grey, const Eigen::Matrix3d& K, const Eigen::Matrix3d& world_from_camera) {
+  const cv::Size size = grey.size();
+  cv::Mat valid(size, CV_8U, cv::Scalar(255));
+  cv::Mat warped;
+  if (options_.compensate_ego_motion) {
+    cv::Mat H;
+    cv::eigen2cv(ego_motion_homography(K, previous_rotation_, world_from_camera), H);
+    cv::warpPerspective(previous_grey_, warped, H, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::warpPerspective(valid, valid, H, size, cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+                        cv::Scalar(0));
+  } else {
+    warped = previous_grey_;
+  }
+  if (options_.border_margin > 0) {
+    // The image edge counts as invalid too, so the margin also trims the frame border.
+    cv::Mat padded;
+    cv::copyMakeBorder(valid, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::erode(padded, padded, disc(options_.border_margin));
+    valid = padded(cv::Rect(1, 1, size.width, size.height)).clone();
+  }
+
+  cv::Mat difference, moving;
+  cv::absdiff(grey, warped, difference);
+  cv::threshold(difference, moving, options_.difference_threshold, 255, cv::THRESH_BINARY);
+  moving &= valid;
+  if (options_.open_radius > 0)
+    cv::morphologyEx(moving, moving, cv::MORPH_OPEN, disc(options_.open_radius));
+  if (options_.close_radius > 0)
+    cv::morphologyEx(moving, moving, cv::MORPH_CLOSE, disc(options_.close_radius));
+  foreground_ = moving;
+
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(moving, labels, stats, centroids, 8, CV_32S);
+  int best = 0, best_area = 0;
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area > best_area) best = label, best_area = area;
+  }
+  const double min_area = options_.min_blob_fraction * size.area();
+  if (best == 0 || best_area < min_area) return std::nullopt;
+  return Blob{
+      {double(stats.at<int>(best, cv::CC_STAT_LEFT)), double(stats.at<int>(best, cv::CC_STAT_TOP)),
+       double(stats.at<int>(best, cv::CC_STAT_WIDTH)),
+       double(stats.at<int>(best, cv::CC_STAT_HEIGHT))},
+      best_area};
+}
+
+bool MotionDetector::matches(const ImageBox& track, const ImageBox& blob) const {
+  if (iou(track, blob) >= options_.gate_iou) return true;
+  const cv::Point2d d = track.centre() - blob.centre();
+  const double gate = options_.gate_centre_fraction * std::max(track.width, track.height);
+  return std::hypot(d.x, d.y) <= gate;
+}
+
+std::optional<MotionDetection> MotionDetector::advance_track(const std::optional<Blob>& blob) {
+  const int confirmed_age = options_.min_persistence_frames;
+  if (blob && track_ && matches(track_->box, blob->box)) {
+    track_->box = blend(track_->box, blob->box, options_.smoothing);
+    ++track_->age;
+    track_->missed = 0;
+    candidate_.reset();
+  } else if (blob && track_ && track_->age >= confirmed_age) {
+    // A blob elsewhere: the confirmed track is held, the blob grows as a challenger.
+    ++track_->missed;
+    if (candidate_ && matches(candidate_->box, blob->box)) {
+      candidate_->box = blend(candidate_->box, blob->box, options_.smoothing);
+      ++candidate_->age;
+    } else {
+      candidate_ = Track{blob->box, 1, 0};
+    }
+    if (candidate_->age >= confirmed_age || track_->missed > options_.max_missed_frames) {
+      track_ = candidate_;
+      candidate_.reset();
+    }
+  } else if (blob) {
+    track_ = Track{blob->box, 1, 0};  // no track, or an unconfirmed one that did not continue
+  } else if (track_) {
+    ++track_->missed;
+    if (track_->age < confirmed_age || track_->missed > options_.max_missed_frames) track_.reset();
+  }
+  if (!track_ || track_->age < confirmed_age) return std::nullopt;
+
+  MotionDetection detection;
+  detection.box = track_->box;
+  detection.age_frames = track_->age;
+  const bool measured = track_->missed == 0;
+  detection.blob_pixels = measured && blob ? blob->pixels : 0;
+  const double growth = std::min(1.0, double(track_->age) / (2.0 * confirmed_age));
+  const double hold = 1.0 - double(track_->missed) / double(options_.max_missed_frames + 1);
+  detection.confidence = growth * hold;
+  return detection;
+}
+
+}  // namespace icub::sim

@@ -27,21 +27,19 @@ class ExactBceCoder final : public Coder {
     CodeWriter writer(dictionary_->size(), columns, neighbours_);
     std::vector<std::pair<int, float>> entries;
     TopK best(neighbours_);
-    for_each_product_block(dictionary_->atoms, descriptors,
-                           [&](int first, const Eigen::MatrixXf& p) {
-                             for (int j = 0; j < p.cols(); ++j) {
-                               const int column = first + j;
-                               entries.clear();
-                               if (!is_zero_descriptor(descriptors, column)) {
-                                 best.reset();
-                                 const float* scores = p.col(j).data();
-                                 for (int k = 0; k < p.rows(); ++k) best.offer(k, scores[k]);
-                                 for (int i = 0; i < best.size(); ++i)
-                                   entries.emplace_back(best.index(i), best.score(i));
-                               }
-                               writer.write_column(column, entries);
-                             }
-                           });
+    const auto code_block = [&](int first, const Eigen::MatrixXf& products) {
+      for (int j = 0; j < products.cols(); ++j) {
+        const int column = first + j;
+        entries.clear();
+        if (!is_zero_descriptor(descriptors, column)) {
+          best.reset();
+          best.offer_all(products.col(j).data(), static_cast<int>(products.rows()));
+          for (int i = 0; i < best.size(); ++i) entries.emplace_back(best.index(i), best.score(i));
+        }
+        writer.write_column(column, entries);
+      }
+    };
+    for_each_product_block(dictionary_->atoms, descriptors, code_block);
     return writer.finish();
   }
   std::string name() const override { return "bce"; }

@@ -4,7 +4,7 @@
 //   computed block by block of columns with OpenBLAS sgemm (single-threaded per call) so that a
 //   block of P stays in cache while a coder consumes it.
 // - `TopK`: the k best scores of one column in a single pass (k ≪ K), identical in result to a
-//   partial sort.
+//   partial sort (`offer_all` skips hopeless blocks of scores with SSE2).
 // - `CodeWriter`: writes K × M sparse codes column by column without reallocation.
 #pragma once
 
@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <array>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "recognition/types.hpp"
 
@@ -58,9 +61,31 @@ class TopK {
     scores_[position] = score;
     indices_[position] = index;
   }
-  int size() const { return size_; }
-  int index(int i) const { return indices_[i]; }
-  float score(int i) const { return scores_[i]; }
+  // Offers scores[0 .. n) with indices 0 .. n−1. Blocks of 8 scores that cannot enter the top k
+  // are skipped with one SSE2 comparison (baseline x86-64), which is most of them once k are held.
+  void offer_all(const float* scores, int n) {
+    int i = 0;
+    for (; i < n && size_ < k_; ++i) offer(i, scores[i]);
+#if defined(__SSE2__)
+    for (; i + 8 <= n; i += 8) {
+      const __m128 threshold = _mm_set1_ps(scores_[k_ - 1]);
+      const __m128 above = _mm_or_ps(_mm_cmpgt_ps(_mm_loadu_ps(scores + i), threshold),
+                                     _mm_cmpgt_ps(_mm_loadu_ps(scores + i + 4), threshold));
+      if (_mm_movemask_ps(above) == 0) continue;
+      for (int j = i; j < i + 8; ++j) offer(j, scores[j]);
+    }
+#endif
+    for (; i < n; ++i) offer(i, scores[i]);
+  }
+  int size() const {
+    return size_;
+  }
+  int index(int i) const {
+    return indices_[i];
+  }
+  float score(int i) const {
+    return scores_[i];
+  }
 
  private:
   int k_;

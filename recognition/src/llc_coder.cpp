@@ -21,46 +21,56 @@ class LlcCoder final : public Coder {
 
   Codes encode(const Eigen::MatrixXf& descriptors) const override {
     const int columns = static_cast<int>(descriptors.cols());
-    const int d = dictionary_->dimension();
     CodeWriter writer(dictionary_->size(), columns, neighbours_);
     std::vector<std::pair<int, float>> entries;
-    TopK nearest(neighbours_);
-    Eigen::MatrixXd shifted(d, neighbours_);
-    for_each_product_block(
-        dictionary_->atoms, descriptors, [&](int first, const Eigen::MatrixXf& p) {
-          for (int j = 0; j < p.cols(); ++j) {
-            const int column = first + j;
-            entries.clear();
-            if (!is_zero_descriptor(descriptors, column)) {
-              // Nearest = largest −(||μ||² − 2 μᵀx).
-              nearest.reset();
-              const float* products = p.col(j).data();
-              for (int k = 0; k < p.rows(); ++k)
-                nearest.offer(k, 2.0f * products[k] - squared_norms_[k]);
-              const int count = nearest.size();
-              const Eigen::VectorXd x = descriptors.col(column).cast<double>();
-              for (int i = 0; i < count; ++i)
-                shifted.col(i) = dictionary_->atoms.col(nearest.index(i)).cast<double>() - x;
-              Eigen::MatrixXd covariance =
-                  shifted.leftCols(count).transpose() * shifted.leftCols(count);
-              const double trace = covariance.trace();
-              covariance.diagonal().array() += ridge_ * (trace > 0 ? trace : 1.0);
-              Eigen::VectorXd w = covariance.ldlt().solve(Eigen::VectorXd::Ones(count));
-              if (!w.allFinite() || w.sum() == 0.0)
-                w = covariance.fullPivLu().solve(Eigen::VectorXd::Ones(count));
-              w /= w.sum();
-              for (int i = 0; i < count; ++i)
-                entries.emplace_back(nearest.index(i), static_cast<float>(w[i]));
-            }
-            writer.write_column(column, entries);
-          }
-        });
+    Scratch scratch(dictionary_->dimension(), neighbours_);
+    Eigen::MatrixXf closeness;
+    const auto code_block = [&](int first, const Eigen::MatrixXf& products) {
+      // Nearest atom = largest 2 μᵀx − ||μ||² (= ||x||² − ||x − μ||²).
+      closeness = (2.0f * products).colwise() - squared_norms_;
+      for (int j = 0; j < products.cols(); ++j) {
+        const int column = first + j;
+        entries.clear();
+        if (!is_zero_descriptor(descriptors, column)) {
+          scratch.nearest.reset();
+          scratch.nearest.offer_all(closeness.col(j).data(), static_cast<int>(closeness.rows()));
+          local_weights(descriptors.col(column), scratch);
+          for (int i = 0; i < scratch.nearest.size(); ++i)
+            entries.emplace_back(scratch.nearest.index(i), static_cast<float>(scratch.weights[i]));
+        }
+        writer.write_column(column, entries);
+      }
+    };
+    for_each_product_block(dictionary_->atoms, descriptors, code_block);
     return writer.finish();
   }
   std::string name() const override { return "llc"; }
   int dictionary_size() const override { return dictionary_->size(); }
 
  private:
+  struct Scratch {
+    Scratch(int dimension, int k) : nearest(k), shifted(dimension, k) {}
+    TopK nearest;
+    Eigen::MatrixXd shifted;     // B − x 1ᵀ, d × k
+    Eigen::MatrixXd covariance;  // k × k
+    Eigen::VectorXd weights;     // k
+  };
+
+  // Solves C w = 1 on the k nearest atoms and normalises w to sum 1.
+  void local_weights(const Eigen::Ref<const Eigen::VectorXf>& x, Scratch& s) const {
+    const int count = s.nearest.size();
+    for (int i = 0; i < count; ++i)
+      s.shifted.col(i) = (dictionary_->atoms.col(s.nearest.index(i)) - x).cast<double>();
+    s.covariance.noalias() = s.shifted.leftCols(count).transpose() * s.shifted.leftCols(count);
+    const double trace = s.covariance.trace();
+    s.covariance.diagonal().array() += ridge_ * (trace > 0 ? trace : 1.0);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(count);
+    s.weights = s.covariance.ldlt().solve(ones);
+    if (!s.weights.allFinite() || s.weights.sum() == 0.0)
+      s.weights = s.covariance.fullPivLu().solve(ones);
+    s.weights /= s.weights.sum();
+  }
+
   int neighbours_;
   double ridge_;
   std::shared_ptr<const Dictionary> dictionary_;

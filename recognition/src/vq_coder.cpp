@@ -1,8 +1,6 @@
 // Vector quantisation / BOW coder, eq. 3: u has a single 1 at the atom nearest to x (Euclidean).
-// ||x − μ_k||² = ||x||² − 2 μ_kᵀx + ||μ_k||², so the nearest atom minimises ||μ_k||² − 2 μ_kᵀx,
+// ||x − μ_k||² = ||x||² − 2 μ_kᵀx + ||μ_k||², so the nearest atom maximises 2 μ_kᵀx − ||μ_k||²,
 // read off one matrix product Dᵀ X.
-#include <limits>
-
 #include "coders.hpp"
 #include "coding_kernels.hpp"
 
@@ -19,19 +17,22 @@ class VqCoder final : public Coder {
     const int columns = static_cast<int>(descriptors.cols());
     CodeWriter writer(dictionary_->size(), columns, 1);
     std::vector<std::pair<int, float>> entries;
-    for_each_product_block(dictionary_->atoms, descriptors,
-                           [&](int first, const Eigen::MatrixXf& p) {
-                             for (int j = 0; j < p.cols(); ++j) {
-                               const int column = first + j;
-                               entries.clear();
-                               if (!is_zero_descriptor(descriptors, column)) {
-                                 Eigen::Index best = 0;
-                                 (squared_norms_ - 2.0f * p.col(j)).minCoeff(&best);
-                                 entries.emplace_back(static_cast<int>(best), 1.0f);
-                               }
-                               writer.write_column(column, entries);
-                             }
-                           });
+    Eigen::MatrixXf closeness;
+    TopK nearest(1);
+    const auto code_block = [&](int first, const Eigen::MatrixXf& products) {
+      closeness = (2.0f * products).colwise() - squared_norms_;  // largest = nearest
+      for (int j = 0; j < products.cols(); ++j) {
+        const int column = first + j;
+        entries.clear();
+        if (!is_zero_descriptor(descriptors, column)) {
+          nearest.reset();
+          nearest.offer_all(closeness.col(j).data(), static_cast<int>(closeness.rows()));
+          entries.emplace_back(nearest.index(0), 1.0f);
+        }
+        writer.write_column(column, entries);
+      }
+    };
+    for_each_product_block(dictionary_->atoms, descriptors, code_block);
     return writer.finish();
   }
   std::string name() const override { return "vq"; }

@@ -17,6 +17,7 @@
 #include "common/error.hpp"
 #include "recognition/dataset.hpp"
 #include "recognition/evaluation.hpp"
+#include "recognition/mlcw_pooler.hpp"
 #include "recognition/pipeline.hpp"
 
 namespace icub::cli {
@@ -45,6 +46,10 @@ struct EvaluateArguments {
   bool flip = false;
   int dict_samples = 1'000'000;
   int threads = 0;
+  // Supervised pooling (issue 4):
+  int mlcw_level = 4;
+  int mwl_clusters = 16;
+  std::string combine = "concat";
 };
 
 std::vector<int> parse_int_list(const std::string& text, const std::string& flag) {
@@ -99,6 +104,9 @@ PipelineOptions pipeline_options(const EvaluateArguments& a) {
   o.dictionary.seed = a.seed;
   o.classifier.seed = a.seed;
   o.pooling.seed = a.seed;
+  o.pooling.mlcw_level = a.mlcw_level;
+  o.pooling.mwl_clusters = a.mwl_clusters;
+  o.pooling.combine = a.combine;
   o.sift.patch_sizes = parse_int_list(a.scales, "--scales");
   o.sift.step = a.step;
   o.normalization.power = a.power;
@@ -112,6 +120,9 @@ PipelineOptions pipeline_options(const EvaluateArguments& a) {
   const std::map<std::string, std::string> flag_of{{"sift.patch_sizes", "--scales"},
                                                    {"sift.step", "--step"},
                                                    {"pooling.levels", "--levels"},
+                                                   {"pooling.mlcw_level", "--mlcw-level"},
+                                                   {"pooling.mwl_clusters", "--mwl-clusters"},
+                                                   {"pooling.combine", "--combine"},
                                                    {"normalization.power", "--power"},
                                                    {"dictionary.size", "--dict-size"},
                                                    {"classifier.type", "--classifier"},
@@ -195,6 +206,11 @@ void run_evaluate(const EvaluateArguments& a) {
     report["n_train"] = train_folder.items.size();
     report["options"] = to_json(options);
     report["representation_dim"] = pipeline.representation_dimension();
+    if (const auto* mlcw = dynamic_cast<const MlcwPooler*>(&pipeline.pooler())) {
+      report["mlcw"] = {{"spatial_weight_dS", mlcw->spatial_weight()},
+                        {"feature_space_weight_dP", 1.0 - mlcw->spatial_weight()},
+                        {"mkl_validation", mlcw->mkl_validation()}};
+    }
     report["train_seconds"] = train_seconds;
     write_text_atomically(a.json, report.dump(2) + "\n");
   }
@@ -211,9 +227,15 @@ void register_evaluate_command(CLI::App& app) {
   command->add_option("--train", a->train, "Training image folder <dir>/<class>/*")->required();
   command->add_option("--test", a->test, "Test image folder with the same classes")->required();
   command->add_option("--coder", a->coder, "vq | sc | llc | bce")->capture_default_str();
-  command->add_option("--pooling", a->pooling, "max | avg (and the supervised poolers)")
+  command->add_option("--pooling", a->pooling, "max | avg | mwl | mlcw | mlcw-fsr")
       ->capture_default_str();
   command->add_option("--levels", a->levels, "Pyramid levels, comma-separated")
+      ->capture_default_str();
+  command->add_option("--mlcw-level", a->mlcw_level, "MLCW: pyramid level of the mid-level cells")
+      ->capture_default_str();
+  command->add_option("--mwl-clusters", a->mwl_clusters, "MWL: feature-space clusters P")
+      ->capture_default_str();
+  command->add_option("--combine", a->combine, "MLCW: concat | mkl (validated grid over d_S)")
       ->capture_default_str();
   command->add_option("--dict-size", a->dict_size, "Dictionary atoms K")->capture_default_str();
   command->add_option("--dict", a->dict, "random | kmeans")->capture_default_str();

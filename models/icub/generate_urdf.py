@@ -308,7 +308,7 @@ ARM_ROWS = {  # joint, A, D, alpha, offset, range [deg] (iKin iCubArm v2 rows 4-
 }
 ARM_LINKS = ["shoulder_1", "shoulder_2", "upper_arm", "elbow_1", "forearm", "wrist_1", "hand"]
 ARM_MASSES = [0.25, 0.35, 0.95, 0.2, 0.6, 0.05, 0.25]
-ARM_EFFORT = [20.0, 20.0, 12.0, 12.0, 5.0, 5.0, 5.0]
+ARM_EFFORT = [30.0, 30.0, 20.0, 20.0, 8.0, 8.0, 8.0]
 HEAD_ROWS = [  # joint, A, D, alpha, offset (iKin iCubEye v1 rows 4-6); head limits of FACTS [deg]
     ("neck_pitch", 0.033, 0.0, math.pi / 2, math.pi / 2, -30.0, 22.0),
     ("neck_roll", 0.0, 0.001, -math.pi / 2, -math.pi / 2, -20.0, 20.0),
@@ -436,7 +436,7 @@ FINGERS = [  # name, base (right hand), phalanx lengths, radius
     ("ring", [0.0, 0.007, -0.008], [0.0259, 0.036], 0.0065),
     ("little", [-0.004, 0.021, -0.008], [0.0219, 0.032], 0.006),
 ]
-THUMB_BASE = [-0.068, -0.02, -0.008]  # at the heel of the palm, index side
+THUMB_BASE = [-0.068, -0.01, -0.008]  # at the heel of the palm, index side
 THUMB_LENGTHS = [0.0211, 0.026, 0.03]
 FINGER_RANGE = (0.0, 90.0)
 

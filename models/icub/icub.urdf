@@ -365,43 +365,43 @@
     <parent link="chest"/><child link="r_shoulder_1"/>
     <origin xyz="0.00604722934 0.0225685672 -0.1433" rpy="1.57079633 0 -1.83259571"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.66678944" upper="0.0872664626" effort="20" velocity="3"/>
+    <limit lower="-1.66678944" upper="0.0872664626" effort="30" velocity="3"/>
   </joint>
   <joint name="r_shoulder_roll" type="revolute">
     <parent link="r_shoulder_1"/><child link="r_shoulder_2"/>
     <origin xyz="0 0 -0.10774" rpy="1.57079633 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="2.80648944" effort="20" velocity="3"/>
+    <limit lower="0" upper="2.80648944" effort="30" velocity="3"/>
   </joint>
   <joint name="r_shoulder_yaw" type="revolute">
     <parent link="r_shoulder_2"/><child link="r_upper_arm"/>
     <origin xyz="0 0 0" rpy="-1.57079633 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.645771823" upper="1.74532925" effort="12" velocity="3"/>
+    <limit lower="-0.645771823" upper="1.74532925" effort="20" velocity="3"/>
   </joint>
   <joint name="r_elbow" type="revolute">
     <parent link="r_upper_arm"/><child link="r_elbow_1"/>
     <origin xyz="0.00388228568 0.0144888874 -0.15228" rpy="-1.57079633 0 -1.83259571"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0.0959931089" upper="1.85004901" effort="12" velocity="3"/>
+    <limit lower="0.0959931089" upper="1.85004901" effort="20" velocity="3"/>
   </joint>
   <joint name="r_wrist_prosup" type="revolute">
     <parent link="r_elbow_1"/><child link="r_forearm"/>
     <origin xyz="0.015 0 0" rpy="1.57079633 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.872664626" upper="0.872664626" effort="5" velocity="3"/>
+    <limit lower="-0.872664626" upper="0.872664626" effort="8" velocity="3"/>
   </joint>
   <joint name="r_wrist_pitch" type="revolute">
     <parent link="r_forearm"/><child link="r_wrist_1"/>
     <origin xyz="0 0 -0.1413" rpy="1.57079633 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.13446401" upper="0.174532925" effort="5" velocity="3"/>
+    <limit lower="-1.13446401" upper="0.174532925" effort="8" velocity="3"/>
   </joint>
   <joint name="r_wrist_yaw" type="revolute">
     <parent link="r_wrist_1"/><child link="r_hand"/>
     <origin xyz="0 0 0" rpy="1.57079633 0 1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.436332313" upper="0.436332313" effort="5" velocity="3"/>
+    <limit lower="-0.436332313" upper="0.436332313" effort="8" velocity="3"/>
   </joint>
   <joint name="r_hand_dh_frame_fixed" type="fixed">
     <parent link="r_hand"/><child link="r_hand_dh_frame"/>
@@ -473,7 +473,7 @@
   </joint>
   <joint name="r_hand_thumb_0" type="revolute">
     <parent link="r_hand"/><child link="r_hand_thumb_0_link"/>
-    <origin xyz="0.0055 0.02 0.01798" rpy="0 0 3.14159265"/>
+    <origin xyz="0.0055 0.01 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
@@ -497,43 +497,43 @@
     <parent link="chest"/><child link="l_shoulder_1"/>
     <origin xyz="-0.00604722934 0.0225685672 -0.1433" rpy="-1.57079633 0 1.83259571"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.66678944" upper="0.0872664626" effort="20" velocity="3"/>
+    <limit lower="-1.66678944" upper="0.0872664626" effort="30" velocity="3"/>
   </joint>
   <joint name="l_shoulder_roll" type="revolute">
     <parent link="l_shoulder_1"/><child link="l_shoulder_2"/>
     <origin xyz="0 0 0.10774" rpy="-1.57079633 0 1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="2.80648944" effort="20" velocity="3"/>
+    <limit lower="0" upper="2.80648944" effort="30" velocity="3"/>
   </joint>
   <joint name="l_shoulder_yaw" type="revolute">
     <parent link="l_shoulder_2"/><child link="l_upper_arm"/>
     <origin xyz="0 0 0" rpy="1.57079633 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.645771823" upper="1.74532925" effort="12" velocity="3"/>
+    <limit lower="-0.645771823" upper="1.74532925" effort="20" velocity="3"/>
   </joint>
   <joint name="l_elbow" type="revolute">
     <parent link="l_upper_arm"/><child link="l_elbow_1"/>
     <origin xyz="0.00388228568 0.0144888874 0.15228" rpy="-1.57079633 0 1.30899694"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0.0959931089" upper="1.85004901" effort="12" velocity="3"/>
+    <limit lower="0.0959931089" upper="1.85004901" effort="20" velocity="3"/>
   </joint>
   <joint name="l_wrist_prosup" type="revolute">
     <parent link="l_elbow_1"/><child link="l_forearm"/>
     <origin xyz="-0.015 0 0" rpy="1.57079633 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.872664626" upper="0.872664626" effort="5" velocity="3"/>
+    <limit lower="-0.872664626" upper="0.872664626" effort="8" velocity="3"/>
   </joint>
   <joint name="l_wrist_pitch" type="revolute">
     <parent link="l_forearm"/><child link="l_wrist_1"/>
     <origin xyz="0 0 0.1413" rpy="1.57079633 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.13446401" upper="0.174532925" effort="5" velocity="3"/>
+    <limit lower="-1.13446401" upper="0.174532925" effort="8" velocity="3"/>
   </joint>
   <joint name="l_wrist_yaw" type="revolute">
     <parent link="l_wrist_1"/><child link="l_hand"/>
     <origin xyz="0 0 0" rpy="1.57079633 0 1.57079633"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.436332313" upper="0.436332313" effort="5" velocity="3"/>
+    <limit lower="-0.436332313" upper="0.436332313" effort="8" velocity="3"/>
   </joint>
   <joint name="l_hand_dh_frame_fixed" type="fixed">
     <parent link="l_hand"/><child link="l_hand_dh_frame"/>
@@ -605,7 +605,7 @@
   </joint>
   <joint name="l_hand_thumb_0" type="revolute">
     <parent link="l_hand"/><child link="l_hand_thumb_0_link"/>
-    <origin xyz="-0.0055 -0.02 -0.01798" rpy="0 0 0"/>
+    <origin xyz="-0.0055 -0.01 -0.01798" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
   </joint>

@@ -33,7 +33,7 @@
 namespace icub::sim {
 
 // Servo and joint dynamics of one joint group. The position servo is torque = kp (target - q)
-// clipped to ±force_limit; with joint damping d the step response is about d / kp seconds.
+// clipped to ±force_limit; joint damping d caps the speed at force_limit / d when saturated.
 struct JointGains {
   double kp = 100.0;          // position gain [N m / rad]
   double damping = 5.0;       // joint viscous damping [N m s / rad]
@@ -49,9 +49,9 @@ struct RobotModelOptions {
   Eigen::Vector3d base_position{0.0, 0.0, 0.6};  // root_link (waist) in the world [m]
   double base_yaw = 3.14159265358979323846;      // about world z; pi: the robot faces +x [rad]
   JointGains torso{600.0, 40.0, 0.05, 60.0};
-  JointGains head{60.0, 4.0, 0.02, 10.0};
+  JointGains head{60.0, 2.0, 0.02, 10.0};
   JointGains eyes{10.0, 0.3, 0.003, 2.0};
-  JointGains arm{250.0, 15.0, 0.03, 40.0};
+  JointGains arm{300.0, 3.0, 0.03, 40.0};
   JointGains hand{3.0, 0.08, 0.0005, 1.0};
   std::string left_eye_frame = "l_eye_camera";   // URDF link of the left eye's camera frame
   std::string right_eye_frame = "r_eye_camera";  // URDF link of the right eye's camera frame

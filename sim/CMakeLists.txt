@@ -15,5 +15,5 @@ target_include_directories(sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(sim PRIVATE ICUB_TWIN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(sim
   PUBLIC icub_common mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE icub_twin::gl opencv_imgcodecs yaml-cpp urdfdom::urdfdom Threads::Threads)
+  PRIVATE icub_twin::gl opencv_imgcodecs nlohmann_json::nlohmann_json yaml-cpp urdfdom::urdfdom Threads::Threads)
 icub_twin_target_defaults(sim)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "common/error.hpp"
 
@@ -101,23 +102,34 @@ std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
 std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
     const cv::Mat& grey, const Eigen::Matrix3d& K, const Eigen::Matrix3d& world_from_camera) {
   const cv::Size size = grey.size();
-  cv::Mat valid(size, CV_8U, cv::Scalar(255));
+  // Valid pixels: those that see the inside of the previous frame, minus a margin. The previous
+  // frame's rectangle, inset by the margin, maps to a convex quadrilateral under H.
+  const double m = options_.border_margin;
+  std::vector<cv::Point2d> corners = {{m, m},
+                                      {size.width - 1 - m, m},
+                                      {size.width - 1 - m, size.height - 1 - m},
+                                      {m, size.height - 1 - m}};
   cv::Mat warped;
   if (options_.compensate_ego_motion) {
     cv::Mat H;
     cv::eigen2cv(ego_motion_homography(K, previous_rotation_, world_from_camera), H);
     cv::warpPerspective(previous_grey_, warped, H, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    cv::warpPerspective(valid, valid, H, size, cv::INTER_NEAREST, cv::BORDER_CONSTANT,
-                        cv::Scalar(0));
+    cv::perspectiveTransform(std::vector<cv::Point2d>(corners), corners, H);
   } else {
     warped = previous_grey_;
   }
-  if (options_.border_margin > 0) {
-    // The image edge counts as invalid too, so the margin also trims the frame border.
-    cv::Mat padded;
-    cv::copyMakeBorder(valid, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-    cv::erode(padded, padded, disc(options_.border_margin));
-    valid = padded(cv::Rect(1, 1, size.width, size.height)).clone();
+  std::vector<cv::Point> polygon;
+  for (const cv::Point2d& c : corners)
+    polygon.emplace_back(int(std::lround(c.x)), int(std::lround(c.y)));
+  cv::Mat valid = cv::Mat::zeros(size, CV_8U);
+  cv::fillConvexPoly(valid, polygon, cv::Scalar(255));
+  // The current frame's own edge margin as well.
+  const int margin = options_.border_margin;
+  if (margin > 0) {
+    valid.rowRange(0, std::min(margin, size.height)).setTo(0);
+    valid.rowRange(std::max(0, size.height - margin), size.height).setTo(0);
+    valid.colRange(0, std::min(margin, size.width)).setTo(0);
+    valid.colRange(std::max(0, size.width - margin), size.width).setTo(0);
   }
 
   cv::Mat difference, moving;

@@ -1,0 +1,229 @@
+// `icub-twin bench recognition`: per-stage time per 160×160 image of the recognition pipeline
+// (dense SIFT step 4 / patch 16, K = 1024, k = 5, max pooling over levels 0,1,2, one-vs-all SVM
+// over 10 classes) for each coder, plus BCE approximate (kd-forest, c = 500) at K = 1024 and 4096
+// — the paper's Fig. 11 / Table 5 measured on this machine. Single thread; medians over
+// repetitions. The images are synthetic and deterministic (seeded oriented gratings, blobs and
+// noise, one texture family per class) so the benchmark needs no dataset; the dictionaries are
+// k-means on their descriptors (few iterations: the timing, not the accuracy, is measured).
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "recognition/classifier.hpp"
+#include "recognition/coder.hpp"
+#include "recognition/dense_sift.hpp"
+#include "recognition/dictionary.hpp"
+#include "recognition/normalization.hpp"
+#include "recognition/pooling.hpp"
+
+namespace icub::cli {
+namespace {
+
+using namespace icub::recognition;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSide = 160;
+constexpr int kClasses = 10;
+
+struct BenchArguments {
+  std::string json;
+  int repetitions = 5;
+  int train_per_class = 3;
+};
+
+// Class c: a grating at angle c·18° and a class-specific period, seeded blobs, Gaussian noise.
+cv::Mat synthetic_image(int c, unsigned seed) {
+  std::mt19937 random(seed * 7919u + static_cast<unsigned>(c));
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  const float angle = static_cast<float>(c) * 0.314159f, period = 6.0f + 1.5f * (c % 5);
+  const float phase = 6.2831f * uniform(random);
+  cv::Mat image(kSide, kSide, CV_32F);
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x)
+      image.at<float>(y, x) =
+          0.5f +
+          0.3f * std::sin((x * std::cos(angle) + y * std::sin(angle)) * 6.2831f / period + phase);
+  for (int b = 0; b < 6; ++b) {
+    const cv::Point centre(static_cast<int>(uniform(random) * kSide),
+                           static_cast<int>(uniform(random) * kSide));
+    const cv::Size axes(5 + static_cast<int>(uniform(random) * 20),
+                        5 + static_cast<int>(uniform(random) * 20));
+    cv::ellipse(image, centre, axes, 30.0 * c, 0, 360, cv::Scalar(uniform(random)), cv::FILLED);
+  }
+  cv::Mat noise(kSide, kSide, CV_32F);
+  cv::randn(noise, 0.0, 0.05);  // cv's RNG state is seeded below, per image
+  image += noise;
+  cv::Mat out;
+  image.convertTo(out, CV_8U, 255.0);
+  cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
+  return out;
+}
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+struct Row {
+  std::string name;
+  double features_ms, coding_ms, pooling_ms, predict_ms;
+};
+
+Row bench_row(const std::string& name, const CoderOptions& coder_options,
+              std::shared_ptr<const Dictionary> dictionary, const DenseSift& sift,
+              const std::vector<Descriptors>& train, const std::vector<int>& labels,
+              const std::vector<cv::Mat>& test, int repetitions) {
+  const auto coder = make_coder(coder_options, dictionary);
+  const auto pooler = make_pooler(PoolingOptions{});
+  const NormalizationOptions normalization;
+  const auto represent = [&](const Descriptors& d) {
+    Representation z =
+        pooler->pool({coder->encode(d.values), d.keypoints, d.image_width, d.image_height}, d);
+    normalize(z, normalization);
+    return z;
+  };
+  Eigen::MatrixXf X(pooler->output_dimension(dictionary->size()),
+                    static_cast<Eigen::Index>(train.size()));
+  for (std::size_t i = 0; i < train.size(); ++i)
+    X.col(static_cast<Eigen::Index>(i)) = represent(train[i]);
+  LinearSvmClassifier classifier(ClassifierOptions{});
+  classifier.fit(X, labels, kClasses);
+
+  std::vector<double> features, coding, pooling, predict;
+  int checksum = 0;  // keeps the predictions observable
+  for (int r = 0; r < repetitions; ++r)
+    for (const auto& image : test) {
+      auto start = Clock::now();
+      const Descriptors d = sift.compute(image);
+      features.push_back(ms_since(start));
+      start = Clock::now();
+      const EncodedImage encoded{coder->encode(d.values), d.keypoints, d.image_width,
+                                 d.image_height};
+      coding.push_back(ms_since(start));
+      start = Clock::now();
+      Representation z = pooler->pool(encoded, d);
+      normalize(z, normalization);
+      pooling.push_back(ms_since(start));
+      start = Clock::now();
+      checksum += classifier.predict(represent(sift.compute(image)));
+      predict.push_back(ms_since(start));
+    }
+  spdlog::debug("{}: prediction checksum {}", name, checksum);
+  return {name, median(features), median(coding), median(pooling), median(predict)};
+}
+
+void run_bench(const BenchArguments& a) {
+  if (a.repetitions < 1) throw usage_error("must be at least 1", "--repetitions");
+  if (a.train_per_class < 1) throw usage_error("must be at least 1", "--train-per-class");
+  cv::setNumThreads(1);
+  const DenseSift sift(DenseSiftOptions{});  // step 4, patch 16
+  std::vector<Descriptors> train;
+  std::vector<int> labels;
+  std::vector<cv::Mat> test;
+  for (int c = 0; c < kClasses; ++c) {
+    for (int i = 0; i < a.train_per_class; ++i) {
+      cv::theRNG().state = 1000u + static_cast<unsigned>(c * 100 + i);
+      train.push_back(sift.compute(synthetic_image(c, 1 + i)));
+      labels.push_back(c);
+    }
+    cv::theRNG().state = 5000u + static_cast<unsigned>(c);
+    test.push_back(synthetic_image(c, 1000));
+  }
+  Eigen::Index total = 0;
+  for (const auto& d : train) total += d.count();
+  Eigen::MatrixXf sample(train.front().dimension(), total);
+  for (Eigen::Index i = 0, at = 0; i < static_cast<Eigen::Index>(train.size()); ++i) {
+    sample.middleCols(at, train[i].count()) = train[i].values;
+    at += train[i].count();
+  }
+  const auto dictionary_of = [&](int size) {
+    spdlog::info("learning a K = {} dictionary on {} synthetic descriptors", size, total);
+    DictionaryOptions options;
+    options.size = size;
+    options.max_iterations = 8;
+    return std::make_shared<const Dictionary>(learn_dictionary(sample, options));
+  };
+  const auto d1024 = dictionary_of(1024);
+  const auto d4096 = dictionary_of(4096);
+
+  std::vector<Row> rows;
+  for (const auto type : {CoderType::vq, CoderType::sc, CoderType::llc, CoderType::bce}) {
+    spdlog::info("timing {}", to_string(type));
+    CoderOptions options;
+    options.type = type;
+    rows.push_back(
+        bench_row(to_string(type), options, d1024, sift, train, labels, test, a.repetitions));
+  }
+  for (const auto& [name, dictionary] : {std::pair{std::string("bce-ann-1024"), d1024},
+                                         std::pair{std::string("bce-ann-4096"), d4096}}) {
+    spdlog::info("timing {}", name);
+    CoderOptions options;
+    options.type = CoderType::bce;
+    options.bce_approximate = true;
+    rows.push_back(bench_row(name, options, dictionary, sift, train, labels, test, a.repetitions));
+  }
+
+  nlohmann::json report{{"image", std::to_string(kSide) + "x" + std::to_string(kSide)},
+                        {"rows", nlohmann::json::object()}};
+  std::cout << "ms per 160x160 image (median of " << a.repetitions * kClasses << ", one thread)\n"
+            << std::left << std::setw(14) << "coder" << std::right << std::setw(10) << "features"
+            << std::setw(10) << "coding" << std::setw(10) << "pooling" << std::setw(10) << "predict"
+            << '\n'
+            << std::fixed << std::setprecision(2);
+  for (const auto& row : rows) {
+    std::cout << std::left << std::setw(14) << row.name << std::right << std::setw(10)
+              << row.features_ms << std::setw(10) << row.coding_ms << std::setw(10)
+              << row.pooling_ms << std::setw(10) << row.predict_ms << '\n';
+    report["rows"][row.name] = {{"features_ms", row.features_ms},
+                                {"coding_ms", row.coding_ms},
+                                {"pooling_ms", row.pooling_ms},
+                                {"predict_ms", row.predict_ms}};
+  }
+  if (!a.json.empty()) {
+    const std::string temporary = a.json + ".tmp";
+    {
+      std::ofstream out(temporary, std::ios::trunc);
+      out << report.dump(2) << '\n';
+      if (!out) throw Error("cannot write the benchmark report").file(a.json);
+    }
+    if (std::rename(temporary.c_str(), a.json.c_str()) != 0)
+      throw Error("cannot move the benchmark report into place").file(a.json);
+  }
+}
+
+void register_bench_recognition(CLI::App& app) {
+  auto* command = bench_command(app).add_subcommand(
+      "recognition",
+      "Per-stage time per 160x160 image of the recognition pipeline for each coder (VQ, SC, LLC,\n"
+      "BCE exact, BCE approximate at K = 1024 and 4096), one thread, synthetic images.");
+  auto a = std::make_shared<BenchArguments>();
+  command->add_option("--json", a->json, "Write the table as JSON to this file");
+  command->add_option("--repetitions", a->repetitions, "Passes over the 10 test images")
+      ->capture_default_str();
+  command
+      ->add_option("--train-per-class", a->train_per_class,
+                   "Synthetic training images per class (dictionary and SVMs)")
+      ->capture_default_str();
+  command->callback([a] { run_bench(*a); });
+}
+
+const CommandRegistration registration{"bench recognition", register_bench_recognition};
+
+}  // namespace
+}  // namespace icub::cli

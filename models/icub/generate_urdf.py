@@ -438,7 +438,7 @@ FINGERS = [  # name, base (right hand), phalanx lengths, radius
 ]
 THUMB_BASE = [-0.068, -0.01, -0.008]  # at the heel of the palm, index side
 THUMB_LENGTHS = [0.0211, 0.026, 0.03]
-FINGER_RANGE = (0.0, 90.0)
+FINGER_RANGE = (-5.0, 90.0)  # a little hyperextension: the open hand (0) rests off its limit
 
 
 def mirror(s, p):
@@ -479,7 +479,7 @@ def add_fingers(robot, s, hand_frame):
     opposition_axis = (-1, 0, 0) if s == "r" else (1, 0, 0)
     previous = parent
     origin = mat_mul(hand_frame, trans(*mirror(s, THUMB_BASE)))
-    ranges = [(0.0, 90.0), (0.0, 90.0), (0.0, 90.0)]
+    ranges = [FINGER_RANGE] * 3
     for k, length in enumerate(THUMB_LENGTHS):
         joint = "%s_hand_thumb_%d" % (s, k)
         link = joint + "_link"

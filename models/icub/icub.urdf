@@ -411,13 +411,13 @@
     <parent link="r_hand"/><child link="r_hand_index_1_link"/>
     <origin xyz="-0.0625 0.021 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_index_2" type="revolute">
     <parent link="r_hand_index_1_link"/><child link="r_hand_index_2_link"/>
     <origin xyz="0.0259 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_index_tip_fixed" type="fixed">
     <parent link="r_hand_index_2_link"/><child link="r_hand_index_tip"/>
@@ -427,13 +427,13 @@
     <parent link="r_hand"/><child link="r_hand_middle_1_link"/>
     <origin xyz="-0.0645 0.007 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_middle_2" type="revolute">
     <parent link="r_hand_middle_1_link"/><child link="r_hand_middle_2_link"/>
     <origin xyz="0.0285 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_middle_tip_fixed" type="fixed">
     <parent link="r_hand_middle_2_link"/><child link="r_hand_middle_tip"/>
@@ -443,13 +443,13 @@
     <parent link="r_hand"/><child link="r_hand_ring_1_link"/>
     <origin xyz="-0.0625 -0.007 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_ring_2" type="revolute">
     <parent link="r_hand_ring_1_link"/><child link="r_hand_ring_2_link"/>
     <origin xyz="0.0259 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_ring_tip_fixed" type="fixed">
     <parent link="r_hand_ring_2_link"/><child link="r_hand_ring_tip"/>
@@ -459,13 +459,13 @@
     <parent link="r_hand"/><child link="r_hand_little_1_link"/>
     <origin xyz="-0.0585 -0.021 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_little_2" type="revolute">
     <parent link="r_hand_little_1_link"/><child link="r_hand_little_2_link"/>
     <origin xyz="0.0219 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_little_tip_fixed" type="fixed">
     <parent link="r_hand_little_2_link"/><child link="r_hand_little_tip"/>
@@ -475,19 +475,19 @@
     <parent link="r_hand"/><child link="r_hand_thumb_0_link"/>
     <origin xyz="0.0055 0.01 0.01798" rpy="0 0 3.14159265"/>
     <axis xyz="-1 0 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_1" type="revolute">
     <parent link="r_hand_thumb_0_link"/><child link="r_hand_thumb_1_link"/>
     <origin xyz="0 -0.0211 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_2" type="revolute">
     <parent link="r_hand_thumb_1_link"/><child link="r_hand_thumb_2_link"/>
     <origin xyz="0 -0.026 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="r_hand_thumb_tip_fixed" type="fixed">
     <parent link="r_hand_thumb_2_link"/><child link="r_hand_thumb_tip"/>
@@ -543,13 +543,13 @@
     <parent link="l_hand"/><child link="l_hand_index_1_link"/>
     <origin xyz="0.0625 -0.021 -0.01798" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_index_2" type="revolute">
     <parent link="l_hand_index_1_link"/><child link="l_hand_index_2_link"/>
     <origin xyz="0.0259 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_index_tip_fixed" type="fixed">
     <parent link="l_hand_index_2_link"/><child link="l_hand_index_tip"/>
@@ -559,13 +559,13 @@
     <parent link="l_hand"/><child link="l_hand_middle_1_link"/>
     <origin xyz="0.0645 -0.007 -0.01798" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_middle_2" type="revolute">
     <parent link="l_hand_middle_1_link"/><child link="l_hand_middle_2_link"/>
     <origin xyz="0.0285 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_middle_tip_fixed" type="fixed">
     <parent link="l_hand_middle_2_link"/><child link="l_hand_middle_tip"/>
@@ -575,13 +575,13 @@
     <parent link="l_hand"/><child link="l_hand_ring_1_link"/>
     <origin xyz="0.0625 0.007 -0.01798" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_ring_2" type="revolute">
     <parent link="l_hand_ring_1_link"/><child link="l_hand_ring_2_link"/>
     <origin xyz="0.0259 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_ring_tip_fixed" type="fixed">
     <parent link="l_hand_ring_2_link"/><child link="l_hand_ring_tip"/>
@@ -591,13 +591,13 @@
     <parent link="l_hand"/><child link="l_hand_little_1_link"/>
     <origin xyz="0.0585 0.021 -0.01798" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_little_2" type="revolute">
     <parent link="l_hand_little_1_link"/><child link="l_hand_little_2_link"/>
     <origin xyz="0.0219 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_little_tip_fixed" type="fixed">
     <parent link="l_hand_little_2_link"/><child link="l_hand_little_tip"/>
@@ -607,19 +607,19 @@
     <parent link="l_hand"/><child link="l_hand_thumb_0_link"/>
     <origin xyz="-0.0055 -0.01 -0.01798" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_1" type="revolute">
     <parent link="l_hand_thumb_0_link"/><child link="l_hand_thumb_1_link"/>
     <origin xyz="0 -0.0211 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_2" type="revolute">
     <parent link="l_hand_thumb_1_link"/><child link="l_hand_thumb_2_link"/>
     <origin xyz="0 -0.026 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079633" effort="1" velocity="6"/>
+    <limit lower="-0.0872664626" upper="1.57079633" effort="1" velocity="6"/>
   </joint>
   <joint name="l_hand_thumb_tip_fixed" type="fixed">
     <parent link="l_hand_thumb_2_link"/><child link="l_hand_thumb_tip"/>

@@ -99,6 +99,21 @@ TEST(BceCoder, ApproximateAgreesWithExactOnWellSeparatedAtoms) {
   EXPECT_GT(agree, 0.8 * 5 * x.cols()) << agree << " of " << 5 * x.cols() << " entries agree";
 }
 
+TEST(BceCoder, ExactIsThreadSafe) {
+  const auto dictionary = testing::unit_dictionary(128, 512, 7);
+  const Eigen::MatrixXf x = testing::random_descriptors(128, 700, 8);
+  const auto coder = make_coder(CoderOptions{.type = CoderType::bce}, dictionary);
+  const Eigen::MatrixXf reference(coder->encode(x));
+  std::vector<Eigen::MatrixXf> results(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 5; ++repeat) results[t] = Eigen::MatrixXf(coder->encode(x));
+    });
+  for (auto& thread : threads) thread.join();
+  for (const auto& r : results) EXPECT_EQ(r, reference);
+}
+
 TEST(BceCoder, ApproximateIsDeterministicAndThreadSafe) {
   const auto dictionary = testing::unit_dictionary(32, 200, 5);
   const Eigen::MatrixXf x = testing::random_descriptors(32, 500, 6);

@@ -54,6 +54,16 @@ TEST(DenseSift, NonSquareImageCount) {
   EXPECT_EQ(d.keypoints.back().grid_y, (30 - 16) / 4);
 }
 
+TEST(DenseSift, OddBinSizeCountAndCentre) {
+  DenseSiftOptions options;
+  options.patch_sizes = {12};  // bin size 3
+  options.step = 3;
+  const Descriptors d = DenseSift(options).compute(textured(41, 20));
+  EXPECT_EQ(d.count(), ((41 - 12) / 3 + 1) * ((20 - 12) / 3 + 1));
+  EXPECT_FLOAT_EQ(d.keypoints.front().x, 6.0f);  // patch [0, 12)
+  EXPECT_FLOAT_EQ(d.keypoints[1].x, 9.0f);
+}
+
 TEST(DenseSift, MultiScaleCountsEveryScale) {
   DenseSiftOptions options;
   options.patch_sizes = {8, 16, 24, 32};

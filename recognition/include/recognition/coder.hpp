@@ -5,11 +5,19 @@
 //   vq   Vector quantisation / BOW, eq. 3: a single 1 at the nearest atom.
 //   sc   Sparse coding, eq. 4: argmin_u ||x − D u||² + λ ||u||₁ (feature-sign search).
 //   llc  Locality-constrained linear coding, eq. 5 (approximated LLC: k nearest atoms, ridge term).
-//   bce  Best Code Entries, eq. 7: the k atoms with the largest dot product, value = dot product;
-//        exact (one matrix product) or approximate (VLFeat kd-forest, c comparisons).
+//   bce  Best Code Entries, eq. 7: the k atoms with the largest dot product, value = dot product
+//        (no clipping, no normalisation); exact (one matrix product) or approximate ("bce-ann":
+//        the k nearest atoms in L2 from a VLFeat kd-forest with c comparisons, as the iCub coder
+//        does; the same atoms as exact when the atoms have equal norms), value = dot product.
 // A zero descriptor (low-contrast patch) always gets a zero code.
 //
-// Coders are immutable after construction and safe to share between threads.
+// Cost: vq, llc and exact bce are one K × d × M matrix product (OpenBLAS, one thread per call)
+// plus an O(K) top-k scan per descriptor; sc adds the active-set iterations of feature-sign
+// search (O(K·T) per iteration, T active atoms); bce-ann costs c distance evaluations per
+// descriptor, independent of K (VLFeat's scalar L2 makes it slower than the GEMM at K = 1024).
+//
+// Coders are immutable after construction and safe to share between threads (the approximate
+// BCE creates a VLFeat searcher per encode call).
 //
 //   auto coder = make_coder(CoderOptions{.type = CoderType::bce}, dictionary);
 //   Codes u = coder->encode(descriptors.values);   // K × M sparse

@@ -39,7 +39,8 @@ ModelPtr build_scene(const MjcfFragment& extra = {},
       "friction='1.2 0.01 0.0002' condim='4'/></body>\n";
   scene.append(extra);
   return compile_model_text(compose_document(
-      scene, "robot_control", robot_compiler_settings() + "<option timestep='0.002'/>"));
+      scene, "robot_control",
+      robot_compiler_settings() + "<option timestep='0.002' " + kRobotGraspOptions + "/>"));
 }
 
 void step(const mjModel& model, mjData& data, const Robot& robot) {

@@ -15,7 +15,10 @@
 // camera_model.hpp). The real iCub's fx = fy ≈ 219 px at 320×240 is the default.
 //
 // The fragment writes angles in RADIANS: the composed document must declare
-// `robot_compiler_settings()` (<compiler angle="radian"/>) in its header.
+// `robot_compiler_settings()` (<compiler angle="radian"/>) in its header. For physical grasps,
+// add kRobotGraspOptions to the document's <option> element: MuJoCo's default soft friction
+// (impratio 1) lets a squeezed object creep out of the fingers; impratio 10 holds it (measured:
+// a 100 g box moved 0.4-0.6 mm in the hand through a 12 cm lift, versus 4-120 mm at impratio 1).
 //
 //   auto description = load_robot_description(default_robot_urdf_path());
 //   MjcfFragment robot = robot_fragment(description, RobotModelOptions{});
@@ -76,6 +79,9 @@ MjcfFragment robot_fragment(const RobotDescription& description,
 
 // The <compiler> element the document must carry for the robot fragment (angles in radians).
 std::string robot_compiler_settings();
+
+// Attributes for the document's <option> element recommended with the robot (grasping).
+inline constexpr const char* kRobotGraspOptions = "impratio=\"10\"";
 
 // Names used in the generated model.
 inline constexpr const char* kLeftEyeCamera = "left_eye";

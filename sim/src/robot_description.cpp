@@ -1,5 +1,6 @@
 #include "sim/robot_description.hpp"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -244,11 +245,16 @@ const std::vector<std::string>& joint_group(const std::string& group_name) {
 RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const std::string& source_name) {
   urdf::ModelInterfaceSharedPtr model;
+  // urdfdom reports through console_bridge (stderr); the library reports through icub::Error.
+  const auto level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   try {
     model = urdf::parseURDF(urdf_text);
   } catch (const std::exception& e) {
+    console_bridge::setLogLevel(level);
     throw Error(std::string("malformed URDF: ") + e.what()).file(source_name);
   }
+  console_bridge::setLogLevel(level);
   if (!model)
     throw Error(
         "malformed URDF (urdfdom could not parse it: XML syntax, a link or joint "

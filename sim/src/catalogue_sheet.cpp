@@ -89,12 +89,13 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
   camera.type = mjCAMERA_FREE;
   const mjrRect viewport{0, 0, options.tile, options.tile};
 
-  const int rows = (static_cast<int>(objects.size()) + options.columns - 1) / options.columns;
+  const int columns = std::min(options.columns, static_cast<int>(objects.size()));
+  const int rows = (static_cast<int>(objects.size()) + columns - 1) / columns;
   const int label_height = options.labels ? 14 : 0;
   const int cell_h = options.tile + label_height;
   CatalogueSheet sheet;
   sheet.image =
-      cv::Mat(rows * cell_h, options.columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
+      cv::Mat(rows * cell_h, columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const ObjectSpec& o = *objects[i];
     const Eigen::Vector3d at = world_position(i);
@@ -136,8 +137,8 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
     const cv::Scalar floor_mean = cv::mean(view.rgb, 255 - view.mask);
     for (int k = 0; k < 3; ++k) view.contrast += std::abs(object_mean[k] - floor_mean[k]);
 
-    const int column = static_cast<int>(i) % options.columns;
-    const int row = static_cast<int>(i) / options.columns;
+    const int column = static_cast<int>(i) % columns;
+    const int row = static_cast<int>(i) / columns;
     view.rgb.copyTo(
         sheet.image(cv::Rect(column * options.tile, row * cell_h, options.tile, options.tile)));
     if (options.labels) {

@@ -1,0 +1,63 @@
+// Tests of `icub-twin objects`: the table and JSON lines list the catalogue, filters work, a bad
+// set or category is a usage error (exit 2) naming close categories, --sheet writes a PNG.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "support/run_command.hpp"
+
+namespace {
+
+using icub::testing::run_command;
+
+int count_lines(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) n += !line.empty();
+  return n;
+}
+
+TEST(ObjectsCommand, ListsTheCatalogueAsTableAndJsonLines) {
+  const auto all = run_command(std::string(ICUB_TWIN_CLI) + " objects --json");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_GE(count_lines(all.out), 47);
+  EXPECT_NE(all.out.find("\"name\":\"mug_2\""), std::string::npos);
+  const auto mugs = run_command(std::string(ICUB_TWIN_CLI) + " objects --category mug");
+  ASSERT_EQ(mugs.exit_code, 0) << mugs.err;
+  EXPECT_EQ(count_lines(mugs.out), 4);
+  const auto icw = run_command(std::string(ICUB_TWIN_CLI) + " objects --set icubworld1");
+  EXPECT_EQ(count_lines(icw.out), 7);
+  EXPECT_NE(icw.out.find("octopus"), std::string::npos);
+}
+
+TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
+  const auto category = run_command(std::string(ICUB_TWIN_CLI) + " objects --category mugg");
+  EXPECT_EQ(category.exit_code, 2);
+  EXPECT_NE(category.err.find("--category"), std::string::npos) << category.err;
+  EXPECT_NE(category.err.find("mug"), std::string::npos) << category.err;
+  const auto set = run_command(std::string(ICUB_TWIN_CLI) + " objects --set nothing");
+  EXPECT_EQ(set.exit_code, 2);
+  const auto catalogue =
+      run_command(std::string(ICUB_TWIN_CLI) + " objects --catalogue /nonexistent.yaml");
+  EXPECT_EQ(catalogue.exit_code, 1);
+  EXPECT_NE(catalogue.err.find("/nonexistent.yaml"), std::string::npos) << catalogue.err;
+}
+
+TEST(ObjectsCommand, SheetWritesAPngWithOneViewPerObject) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "icub-twin-objects-sheet-test.png").string();
+  std::filesystem::remove(path);
+  const auto r = run_command(std::string(ICUB_TWIN_CLI) +
+                             " objects --category ball --tile 64 --sheet " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat sheet = cv::imread(path);
+  ASSERT_FALSE(sheet.empty());
+  EXPECT_EQ(sheet.cols, 4 * 64);
+  EXPECT_GT(sheet.rows, 64);
+  std::filesystem::remove(path);
+}
+
+}  // namespace

@@ -154,6 +154,8 @@ void SceneBuildOptions::check() const {
           "must lie in [0, 8192]");
   require(offscreen_height >= 0 && offscreen_height <= 8192, "offscreen_height",
           "must lie in [0, 8192]");
+  require(object_mesh_segments >= 8 && object_mesh_segments <= 256, "object_mesh_segments",
+          "must lie in [8, 256]");
   require(minimum_offscreen_width >= 1 && minimum_offscreen_width <= 8192,
           "minimum_offscreen_width", "must lie in [1, 8192]");
   require(minimum_offscreen_height >= 1 && minimum_offscreen_height <= 8192,
@@ -221,7 +223,9 @@ BuiltScene build_scene(const SceneSpec& input, const SceneBuildOptions& options)
     placement.quaternion = {q.w(), q.x(), q.y(), q.z()};
     placement.free_joint = object.free;
     placement.variation_seed = spec.variation.object_look ? spec.variation.seed + 1 + i : 0;
-    built.fragment.append(object_fragment(entry, placement));
+    ObjectFragmentOptions object_options;
+    object_options.segments = options.object_mesh_segments;
+    built.fragment.append(object_fragment(entry, placement, object_options));
     // Clutter is scenery: it gets the room's id (sim/object_catalogue.hpp).
     const int id = i < explicit_count ? entry.id : segmentation_id::room;
     built.labels.push_back({placement.body_name, id});

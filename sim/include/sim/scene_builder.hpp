@@ -41,6 +41,9 @@ struct SceneBuildOptions {
   int offscreen_height = 0;
   int minimum_offscreen_width = 640;  // so 640×480 renders work on a 320×240-camera scene
   int minimum_offscreen_height = 480;
+  // Mesh segments around the axes of the catalogue objects (ObjectFragmentOptions::segments):
+  // llvmpipe's cost per frame grows with the triangle count, so fewer segments render faster.
+  int object_mesh_segments = 32;
   void check() const;  // throws icub::Error naming the bad field
 };
 

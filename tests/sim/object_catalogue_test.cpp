@@ -187,7 +187,9 @@ ModelPtr drop_model(const ObjectSpec& spec, bool box_table, VirtualFiles& files)
                         ? "  <geom name='table' type='box' size='0.5 0.5 0.02' pos='0 0 -0.02'/>\n"
                         : "  <geom name='floor' type='plane' size='1 1 0.1'/>\n";
   scene.append(object_fragment(spec, {.body_name = "obj_" + spec.name, .position = {0, 0, 0.03}}));
-  files.add("scene.xml", compose_document(scene, "drop", "<option timestep='0.002'/>"));
+  files.add("scene.xml",
+            compose_document(scene, "drop",
+                             "<compiler exactmeshinertia='true'/><option timestep='0.002'/>"));
   for (const auto& [name, bytes] : scene.files) files.add(name, bytes);
   return compile_model(files, "scene.xml");
 }

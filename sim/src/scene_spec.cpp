@@ -359,6 +359,8 @@ void SceneSpec::check() const {
             "object name '" + objects[i].name + "' is used twice");
     require(std::abs(objects[i].orientation.norm() - 1.0) < 1e-6, field + ".pose",
             "the orientation must be a unit quaternion");
+    require(table.enabled || !objects[i].on_table, field + ".pose",
+            "[x, y] stands the object on the table, but the scene has no table: give x, y, z");
   }
   require(clutter.count >= 0 && clutter.count <= 50, "clutter.count", "must lie in [0, 50]");
   require(clutter.margin >= 0.0, "clutter.margin", "must not be negative");

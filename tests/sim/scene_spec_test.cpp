@@ -89,6 +89,10 @@ TEST(SceneSpec, ErrorsNameFileLineAndField) {
             "scene.yaml:2: objects[0].catalogue: missing (the catalogue object name)");
   // A YAML syntax error carries the line too.
   EXPECT_NE(parse_error("table: {height: 0.6\nroom: [\n").find("scene.yaml:"), std::string::npos);
+  EXPECT_EQ(
+      parse_error("table: {enabled: false}\nobjects:\n  - {catalogue: mug_1, pose: [0.4, 0]}\n"),
+      "scene.yaml: objects[0].pose: [x, y] stands the object on the table, but the scene has "
+      "no table: give x, y, z");
   // Range checks after reading name the field (and the file).
   EXPECT_EQ(parse_error("table: {height: -1}\n"), "scene.yaml: table.height: must lie in (0, 3) m");
   EXPECT_EQ(parse_error("table: {surface: {texture: marble}}\n"),

@@ -19,7 +19,8 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
-  // Makes this context current on the calling thread again.
+  // Makes this context current on the calling thread (a no-op if it already is), e.g. before
+  // rendering when several contexts live on one thread.
   void make_current();
 
   // "OSMesa" or "EGL", and the GL_RENDERER string (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").

@@ -126,6 +126,14 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
   return report;
 }
 
+void fit_pooler(Pooler& pooler, const Coder& coder, const std::vector<Descriptors>& train,
+                const std::vector<int>& labels, int n_classes, int sample_cap, std::uint64_t seed) {
+  if (!pooler.needs_fit()) return;
+  const detail::EncodedSet codes = detail::encode_all(coder, train, 1, {}, "");
+  pooler.fit(
+      {codes.encoded, labels, n_classes, detail::dictionary_sample(train, sample_cap, seed)});
+}
+
 nlohmann::json to_json(const ComparisonReport& report, bool with_map) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& r : report.rows) {

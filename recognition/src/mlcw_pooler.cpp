@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "common/error.hpp"
-#include "max_bins.hpp"
 #include "recognition/normalization.hpp"
 
 namespace icub::recognition {
@@ -26,6 +26,57 @@ Eigen::MatrixXf pooled_cells(const EncodedImage& encoded, const PyramidGrid& gri
     if (norm > 0.0f) cells.col(s) /= norm;
   }
   return cells;
+}
+
+// f_p(φ_s) for every cell s of `grid` and class p (N × cells) straight from the sparse codes:
+// φ_s is max-pooled (rule of pooling.hpp) and l2-normalised, and only its non-zero entries meet
+// the weights — no dense K × cells matrix (an empty cell scores b). Descriptors are bucketed by
+// cell (counting sort); a K-long scratch with a per-cell stamp pools each cell in O(its entries).
+Eigen::MatrixXf sparse_cell_scores(const EncodedImage& encoded, const PyramidGrid& grid,
+                                   const LinearModel& model) {
+  const int cells = grid.cols * grid.rows;
+  const int K = static_cast<int>(encoded.codes.rows());
+  const auto M = static_cast<std::size_t>(encoded.codes.cols());
+  std::vector<int> cell_of(M), start(cells + 1, 0);
+  for (std::size_t i = 0; i < M; ++i) {
+    const auto& kp = encoded.keypoints[i];
+    cell_of[i] = pyramid_cell(grid, kp.x, kp.y, encoded.image_width, encoded.image_height);
+    ++start[cell_of[i] + 1];
+  }
+  for (int s = 0; s < cells; ++s) start[s + 1] += start[s];
+  std::vector<int> order(M), next(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < M; ++i) order[next[cell_of[i]]++] = static_cast<int>(i);
+
+  const Eigen::MatrixXf weights_t = model.weights.transpose();  // N × K: class scores per atom
+  Eigen::MatrixXf scores = model.bias.replicate(1, cells);
+  std::vector<float> value(K);
+  std::vector<int> stamp(K, -1), stored(K, 0), atoms;
+  for (int s = 0; s < cells; ++s) {
+    atoms.clear();
+    for (int r = start[s]; r < start[s + 1]; ++r)
+      for (Codes::InnerIterator it(encoded.codes, order[r]); it; ++it) {
+        const auto j = static_cast<int>(it.row());
+        if (stamp[j] != s) {
+          stamp[j] = s;
+          value[j] = it.value();
+          stored[j] = 1;
+          atoms.push_back(j);
+        } else {
+          value[j] = std::max(value[j], it.value());
+          ++stored[j];
+        }
+      }
+    const int members = start[s + 1] - start[s];
+    float squared_norm = 0;
+    for (int j : atoms) {
+      if (stored[j] < members) value[j] = std::max(value[j], 0.0f);
+      squared_norm += value[j] * value[j];
+    }
+    if (squared_norm <= 0) continue;
+    const float scale = 1.0f / std::sqrt(squared_norm);
+    for (int j : atoms) scores.col(s) += (scale * value[j]) * weights_t.col(j);
+  }
+  return scores;
 }
 
 // Mid-level SVMs on the non-empty cells of the images with `use[i]`.
@@ -125,17 +176,24 @@ Representation weighted_feature_space_pool(const EncodedImage& encoded, const Py
     throw Error("one weight column per mid-level cell is needed").field("weights");
   if (static_cast<int>(encoded.keypoints.size()) != M)
     throw Error("codes and keypoints disagree in count").field("EncodedImage.keypoints");
-  detail::MaxBins bins(N, K);
-  for (int p = 0; p < N; ++p)
-    for (int i = 0; i < M; ++i) bins.add_member(p);  // X_p: every descriptor (eq. 13)
+  // Atom-major scratch (the N class bins of atom j side by side); every descriptor is a member
+  // of every bin (X_p: all descriptors, eq. 13), so one stored-count per atom serves all bins.
+  Eigen::MatrixXf best = Eigen::MatrixXf::Constant(N, K, -std::numeric_limits<float>::infinity());
+  std::vector<int> stored(K, 0);
   for (int i = 0; i < M; ++i) {
     const auto& kp = encoded.keypoints[i];
     const int cell = pyramid_cell(grid, kp.x, kp.y, encoded.image_width, encoded.image_height);
-    for (Codes::InnerIterator it(codes, i); it; ++it)
-      for (int p = 0; p < N; ++p)
-        bins.offer(p, static_cast<int>(it.row()), weights(p, cell) * it.value());
+    const auto w = weights.col(cell);
+    for (Codes::InnerIterator it(codes, i); it; ++it) {
+      best.col(it.row()) = best.col(it.row()).cwiseMax(w * it.value());
+      ++stored[it.row()];
+    }
   }
-  return bins.finish();
+  for (int j = 0; j < K; ++j)
+    if (M == 0 || stored[j] < M) best.col(j) = best.col(j).cwiseMax(0.0f);
+  Representation psi(static_cast<Eigen::Index>(N) * K);  // [Ψ_1 … Ψ_N], K entries each
+  Eigen::Map<Eigen::MatrixXf>(psi.data(), K, N) = best.transpose();
+  return psi;
 }
 
 MlcwPooler::MlcwPooler(const PoolingOptions& options, bool with_spatial_pyramid)
@@ -173,9 +231,11 @@ Eigen::MatrixXf MlcwPooler::cell_weights(const EncodedImage& encoded) const {
     throw Error("codes have " + std::to_string(encoded.codes.rows()) +
                 " atoms, the mid-level classifiers " + std::to_string(model.dimension()))
         .field("EncodedImage.codes");
-  const Eigen::MatrixXf scores =
-      (model.weights.transpose() * cell_descriptors(encoded)).colwise() + model.bias;
-  return scores.unaryExpr([](float s) { return mlcw_confidence(s); });
+  if (static_cast<Eigen::Index>(encoded.keypoints.size()) != encoded.codes.cols())
+    throw Error("codes and keypoints disagree in count").field("EncodedImage.keypoints");
+  return sparse_cell_scores(encoded, mid_grid_, model).unaryExpr([](float s) {
+    return mlcw_confidence(s);
+  });
 }
 
 Representation MlcwPooler::spatial_block(const EncodedImage& encoded) const {

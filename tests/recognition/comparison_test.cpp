@@ -11,6 +11,7 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "recognition/mlcw_pooler.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -134,6 +135,41 @@ TEST_F(ComparisonTest, SweepReportsEveryCoderAndSizeAndPlots) {
   EXPECT_EQ(image.cols, 1040);
   EXPECT_LT(cv::mean(image)[0], 254.0);  // something was drawn on the white canvas
   EXPECT_THROW(write_sweep_plot(report, (root_ / "missing" / "x.png").string()), icub::Error);
+}
+
+// The pipeline re-encodes its training images after fitting the pooler: MLCW must recognise
+// them (cross-fitting), and a saved and loaded pipeline must predict alike.
+TEST_F(ComparisonTest, PipelineWithMlcwCrossFitsItsTrainingImages) {
+  const ImageFolder train = scan_image_folder((root_ / "train").string());
+  const std::vector<cv::Mat> images = load_images(train);
+  PipelineOptions options;
+  options.dictionary.size = 16;
+  options.dictionary.max_samples = 5000;
+  options.pooling.type = "mlcw";
+  options.pooling.mlcw_level = 2;
+  options.pooling.mlcw_folds = 2;
+  options.pooling.combine = "mkl";
+  Pipeline pipeline(options);
+  pipeline.fit(images, train.labels(), train.class_names);
+  EXPECT_EQ(pipeline.representation_dimension(), 16 * (21 + 2));
+  const auto& mlcw = dynamic_cast<const MlcwPooler&>(pipeline.pooler());
+  const auto coder = make_coder(options.coder, std::make_shared<Dictionary>(pipeline.dictionary()));
+  const DenseSift sift(options.sift);
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const Descriptors d = sift.compute(images[i]);
+    const EncodedImage e{coder->encode(d.values), d.keypoints, d.image_width, d.image_height};
+    EXPECT_EQ(mlcw.training_fold_of(e), mlcw.training_folds()[i]) << "image " << i;
+  }
+  const ImageFolder test = scan_image_folder((root_ / "test").string());
+  const std::vector<cv::Mat> test_images = load_images(test);
+  const std::string path = (root_ / "mlcw.icubrec").string();
+  pipeline.save(path);
+  const Pipeline again = Pipeline::load(path);
+  for (std::size_t i = 0; i < test_images.size(); ++i)
+    EXPECT_TRUE(
+        again.predict(test_images[i]).scores.isApprox(pipeline.predict(test_images[i]).scores));
+  EXPECT_DOUBLE_EQ(dynamic_cast<const MlcwPooler&>(again.pooler()).spatial_weight(),
+                   mlcw.spatial_weight());
 }
 
 TEST_F(ComparisonTest, CliRejectsBadValuesWithUsageErrors) {

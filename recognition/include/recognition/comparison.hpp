@@ -81,6 +81,13 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
 nlohmann::json to_json(const ComparisonReport& report, bool with_map);
 std::string to_markdown(const ComparisonReport& report, bool with_map);
 
+// Fits a trainable pooler (MWL, MLCW) on training images' descriptors: encodes them with
+// `coder` and hands the pooler the encodings, the labels and at most `sample_cap` of the
+// descriptors (seeded sample). Does nothing for a pooler that needs no fit. Used by the benchmark.
+void fit_pooler(Pooler& pooler, const Coder& coder, const std::vector<Descriptors>& train,
+                const std::vector<int>& labels, int n_classes, int sample_cap = 200'000,
+                std::uint64_t seed = 1);
+
 // Accuracy and coding time per coder and dictionary size (max pooling, options.pooling.levels).
 struct SweepPoint {
   CoderType coder = CoderType::llc;

@@ -22,6 +22,7 @@
 #include "common/error.hpp"
 #include "recognition/classifier.hpp"
 #include "recognition/coder.hpp"
+#include "recognition/comparison.hpp"
 #include "recognition/dense_sift.hpp"
 #include "recognition/dictionary.hpp"
 #include "recognition/normalization.hpp"
@@ -88,9 +89,13 @@ struct Row {
 Row bench_row(const std::string& name, const CoderOptions& coder_options,
               std::shared_ptr<const Dictionary> dictionary, const DenseSift& sift,
               const std::vector<Descriptors>& train, const std::vector<int>& labels,
-              const std::vector<cv::Mat>& test, int repetitions) {
+              const std::vector<cv::Mat>& test, int repetitions,
+              const std::string& pooling_type = "max") {
   const auto coder = make_coder(coder_options, dictionary);
-  const auto pooler = make_pooler(PoolingOptions{});
+  PoolingOptions pooling_options;
+  pooling_options.type = pooling_type;  // "mwl" / "mlcw": fitted on the training images (issue 4)
+  const auto pooler = make_pooler(pooling_options);
+  fit_pooler(*pooler, *coder, train, labels, kClasses);
   const NormalizationOptions normalization;
   const auto represent = [&](const Descriptors& d) {
     Representation z =
@@ -177,6 +182,11 @@ void run_bench(const BenchArguments& a) {
     options.type = CoderType::bce;
     options.bce_approximate = true;
     rows.push_back(bench_row(name, options, dictionary, sift, train, labels, test, a.repetitions));
+  }
+  for (const std::string pooling : {"mwl", "mlcw"}) {  // LLC coding, supervised pooling
+    spdlog::info("timing llc + {}", pooling);
+    rows.push_back(bench_row(pooling, CoderOptions{.type = CoderType::llc}, d1024, sift, train,
+                             labels, test, a.repetitions, pooling));
   }
 
   nlohmann::json report{{"image", std::to_string(kSide) + "x" + std::to_string(kSide)},

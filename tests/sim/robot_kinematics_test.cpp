@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <random>
@@ -234,20 +234,19 @@ TEST_F(RobotKinematics, ServosTrackTargetsAndPhysicsSpeed) {
       {"eyes", {0.1, 0.2, -0.1}},
   };
   for (const auto& [group, values] : targets) robot.set_targets(*data, group, values);
-  const auto start = std::chrono::steady_clock::now();
-  const int steps = 1500;  // 3 s
+  const std::clock_t start = std::clock();  // process CPU time: the machine may be shared
+  const int steps = 1500;                   // 3 s
   for (int i = 0; i < steps; ++i) {
     robot.compensate_gravity(*model_, *data);
     mj_step(model_, data.get());
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   for (const auto& [group, values] : targets) {
     const auto q = robot.positions(*data, group);
     for (size_t k = 0; k < values.size(); ++k)
       EXPECT_NEAR(q[k], values[k], 0.005) << robot.group(group)[k];
   }
-  std::cout << "physics, robot alone: " << steps / seconds << " steps/s ("
+  std::cout << "physics, robot alone: " << steps / seconds << " steps/s of CPU time ("
             << steps * model_->opt.timestep / seconds << "x real time)\n";
 }
 

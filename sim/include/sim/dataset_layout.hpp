@@ -13,7 +13,8 @@
 //  transformations (sets: ROT2D, ROT3D, SCALE, TRANSL, MIX; days 1, 2):
 //    frames  DIR/Images/<category>/<instance>/<set>/day<N>/{left,right}/NNNNN.jpg
 //    crops   DIR/crops/<set>/day<N>/<category>/<instance>_NNNNN.png
-//  every frame directory holds an img_info.txt in the iCubWorld Transformations format;
+//  every frame directory (the left one for transformations) holds an img_info.txt in the
+//  iCubWorld Transformations format, with the detected boxes;
 //  sequence manifests DIR/sequences/<id>.jsonl (see dataset_writer.hpp).
 // Every crop root (DIR/crops/<mode>/<split>, DIR/crops/<set>, DIR/crops/<set>/day<N>) is an
 // image-folder dataset (`<root>/<class>/*.png`) that `icub-twin evaluate` reads as is.

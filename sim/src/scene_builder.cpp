@@ -129,9 +129,13 @@ std::string header_text(const SceneSpec& spec, const SceneBuildOptions& options)
                          ? options.offscreen_height
                          : std::max(spec.robot.camera_height, options.minimum_offscreen_height);
   std::ostringstream header;
-  header << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
+  // exactmeshinertia: MuJoCo 2.2's default mesh inertia underestimates the catalogue's hollow
+  // shapes (a bottle's volume by 8%); impratio 10 keeps squeezed objects in the robot's fingers
+  // (sim/robot_mjcf.hpp, kRobotGraspOptions).
+  header << "<compiler angle=\"radian\" autolimits=\"true\" exactmeshinertia=\"true\"/>\n"
          << (spec.robot.enabled ? robot_compiler_settings() + "\n" : std::string())
-         << "<option timestep=\"" << spec.timestep << "\"/>\n"
+         << "<option timestep=\"" << spec.timestep << "\" "
+         << (spec.robot.enabled ? kRobotGraspOptions : "") << "/>\n"
          << "<size njmax=\"2000\" nconmax=\"500\"/>\n"
          << "<visual>\n"
          << "  <global offwidth=\"" << width << "\" offheight=\"" << height << "\"/>\n"

@@ -20,6 +20,7 @@ World::World(BuiltScene scene) : scene_(std::move(scene)) {
   model_ = compile_scene(scene_);
   data_ = make_data(*model_);
   index_bodies();
+  if (scene_.spec.robot.enabled) robot_ = std::make_unique<Robot>(*model_);
   joint_actuator_.assign(model_->njnt, -1);
   for (int a = model_->nu - 1; a >= 0; --a) {  // the first actuator of a joint wins
     if (model_->actuator_trntype[a] == mjTRN_JOINT)
@@ -60,7 +61,10 @@ void World::index_bodies() {
 }
 
 void World::step(int steps) {
-  for (int i = 0; i < steps; ++i) mj_step(model_.get(), data_.get());
+  for (int i = 0; i < steps; ++i) {
+    if (robot_) robot_->compensate_gravity(*model_, *data_);
+    mj_step(model_.get(), data_.get());
+  }
 }
 
 void World::step_for(double seconds) {

@@ -20,11 +20,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "sim/mujoco_model.hpp"
+#include "sim/robot.hpp"
 #include "sim/robot_description.hpp"  // Pose (position + rotation)
 #include "sim/scene_builder.hpp"
 #include "sim/scene_spec.hpp"
@@ -67,7 +69,11 @@ class World {
   const BuiltScene& scene() const { return scene_; }
   const SceneSpec& spec() const { return scene_.spec; }
 
-  // Time.
+  // The robot's view (joint groups, cameras, hands), or nullptr for a scene without a robot.
+  const Robot* robot() const { return robot_.get(); }
+
+  // Time. With a robot, every step first applies its gravity compensation (MuJoCo 2.2 has none
+  // built in; without it the position servos sag below their targets, sim/robot.hpp).
   void step(int steps = 1);
   void step_for(double seconds);  // whole steps, at least the given time
   void forward();                 // recompute positions etc. after editing the state (mj_forward)
@@ -126,6 +132,7 @@ class World {
   std::vector<std::string> body_entity_;  // per body
   std::vector<int> joint_actuator_;       // per joint, -1: none
   std::unordered_map<std::string, size_t> object_index_;
+  std::unique_ptr<Robot> robot_;
 };
 
 }  // namespace icub::sim

@@ -94,8 +94,7 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
   const int label_height = options.labels ? 14 : 0;
   const int cell_h = options.tile + label_height;
   CatalogueSheet sheet;
-  sheet.image =
-      cv::Mat(rows * cell_h, columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
+  sheet.image = cv::Mat(rows * cell_h, columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const ObjectSpec& o = *objects[i];
     const Eigen::Vector3d at = world_position(i);

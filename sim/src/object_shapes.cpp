@@ -79,7 +79,8 @@ Mesh flat_bottomed_ellipsoid(const V3& radii, double cut, const V3& centre, int 
 Mesh banana_tube(double chord, double sag, double diameter, int segments) {
   const double bend = (chord * chord / 4 + sag * sag) / (2 * sag);
   const double arc = 2 * std::atan2(chord / 2, bend - sag);
-  std::vector<double> radii{0, 0.55, 0.85, 0.97, 1.0, 1.0, 1.0, 0.97, 0.9, 0.75, 0.45, 0.28, 0.25, 0};
+  std::vector<double> radii{0,    0.55, 0.85, 0.97, 1.0,  1.0,  1.0,
+                            0.97, 0.9,  0.75, 0.45, 0.28, 0.25, 0};
   for (double& r : radii) r *= diameter / 2;
   // Built in the x-z plane (tips up); turning +90° about x lays it down with the tips at −y.
   const int around = std::max(8, segments / 8 * 4);  // a multiple of 4: a seam line at the bottom
@@ -256,9 +257,9 @@ Parts bananas(const Builder& b) {
     m.translate({chord * (1 - lengths[k]) / 2, 0.9 * d * k, 0});
     parts.push_back({"banana_" + std::to_string(k + 1), m, PartSurface::textured});
   }
-  parts.push_back({"crown",
-                   ellipsoid_at({0.35 * d, 1.1 * d, 0.3 * d}, {chord / 2, 0.9 * d - sag, 0.5 * d}, 16),
-                   PartSurface::detail});
+  parts.push_back(
+      {"crown", ellipsoid_at({0.35 * d, 1.1 * d, 0.3 * d}, {chord / 2, 0.9 * d - sag, 0.5 * d}, 16),
+       PartSurface::detail});
   return parts;
 }
 

@@ -18,9 +18,9 @@ TEST(WorldRobot, ArmsHoldTheirTargetsUnderGravity) {
   // them against gravity.
   for (const auto& joint : joints) {
     const double margin = 0.1;
-    world.set_joint_target(joint, std::clamp(world.joint_position(joint) + 0.05,
-                                             robot.lower_limit(joint) + margin,
-                                             robot.upper_limit(joint) - margin));
+    world.set_joint_target(
+        joint, std::clamp(world.joint_position(joint) + 0.05, robot.lower_limit(joint) + margin,
+                          robot.upper_limit(joint) - margin));
   }
   world.step_for(3.0);
   for (const auto& joint : joints) {

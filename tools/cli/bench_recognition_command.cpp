@@ -27,6 +27,7 @@
 #include "recognition/dictionary.hpp"
 #include "recognition/normalization.hpp"
 #include "recognition/pooling.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -205,16 +206,7 @@ void run_bench(const BenchArguments& a) {
                                 {"pooling_ms", row.pooling_ms},
                                 {"predict_ms", row.predict_ms}};
   }
-  if (!a.json.empty()) {
-    const std::string temporary = a.json + ".tmp";
-    {
-      std::ofstream out(temporary, std::ios::trunc);
-      out << report.dump(2) << '\n';
-      if (!out) throw Error("cannot write the benchmark report").file(a.json);
-    }
-    if (std::rename(temporary.c_str(), a.json.c_str()) != 0)
-      throw Error("cannot move the benchmark report into place").file(a.json);
-  }
+  if (!a.json.empty()) sim::write_file_atomically(a.json, report.dump(2) + "\n");
 }
 
 void register_bench_recognition(CLI::App& app) {

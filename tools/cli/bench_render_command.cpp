@@ -18,6 +18,7 @@
 
 #include "cli/command_registry.hpp"
 #include "common/error.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/camera_renderer.hpp"
 #include "sim/robot_mjcf.hpp"
 #include "sim/scene_spec.hpp"
@@ -98,16 +99,7 @@ void run_bench_render(const BenchRenderArguments& args) {
             << "x per second of CPU time; load average " << load[0] << "; " << world.model().nbody
             << " bodies, " << world.model().nv << " dofs, time step " << world.timestep() << " s)\n"
             << "scene " << args.scene << ", " << renderer.gl_renderer() << '\n';
-  if (!args.json.empty()) {
-    const std::filesystem::path target(args.json);
-    const std::filesystem::path temporary = target.string() + ".tmp";
-    {
-      std::ofstream out(temporary);
-      out << result.dump(2) << '\n';
-      if (!out) throw Error("cannot write the JSON file").file(args.json);
-    }
-    std::filesystem::rename(temporary, target);
-  }
+  if (!args.json.empty()) sim::write_file_atomically(args.json, result.dump(2) + "\n");
 }
 
 void register_bench_render_command(CLI::App& app) {

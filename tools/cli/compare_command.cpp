@@ -10,6 +10,7 @@
 #include "cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -30,18 +31,6 @@ struct CompareArguments {
   std::string json;
   std::string table;
 };
-
-void write_text(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << text;
-    if (!out) throw Error("cannot write").file(path);
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw Error("cannot move into place: " + error.message()).file(path);
-}
 
 void run_compare(const CompareArguments& a) {
   ComparisonOptions options;
@@ -73,8 +62,8 @@ void run_compare(const CompareArguments& a) {
       });
   const std::string table = to_markdown(report, a.map);
   std::cout << table;
-  if (!a.json.empty()) write_text(a.json, to_json(report, a.map).dump(2) + "\n");
-  if (!a.table.empty()) write_text(a.table, table);
+  if (!a.json.empty()) sim::write_file_atomically(a.json, to_json(report, a.map).dump(2) + "\n");
+  if (!a.table.empty()) sim::write_file_atomically(a.table, table);
 }
 
 void register_compare_command(CLI::App& app) {

@@ -15,6 +15,7 @@
 #include "cli/version.hpp"
 #include "common/error.hpp"
 #include "scenarios/tabletop_teaching.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -41,16 +42,6 @@ cv::Mat contact_sheet(const std::vector<scenarios::ViewCrop>& crops, int columns
                 right ? cv::Scalar(0, 140, 0) : cv::Scalar(0, 0, 220), 1, cv::LINE_AA);
   }
   return sheet;
-}
-
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out.flush()) throw Error("cannot write").file(temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
 }
 
 void run_demo(const DemoArguments& arguments) {
@@ -90,7 +81,7 @@ void run_demo(const DemoArguments& arguments) {
         {"predict_per_crop", result.predict_ms_per_crop}}},
       {"gl_renderer", result.gl_renderer},
   };
-  write_text_atomically(dir / "report.json", report.dump(2) + "\n");
+  sim::write_file_atomically(dir / "report.json", report.dump(2) + "\n");
 
   std::cout << "demo (table-top teaching): " << result.objects.size() << " objects, "
             << result.train_crops << " training views, " << result.test_crops.size()

@@ -19,6 +19,7 @@
 #include "recognition/evaluation.hpp"
 #include "recognition/mlcw_pooler.hpp"
 #include "recognition/pipeline.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -138,22 +139,6 @@ PipelineOptions pipeline_options(const EvaluateArguments& a) {
   return o;
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << text;
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw Error("cannot write the file").file(path);
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error("cannot move the file into place").file(path);
-  }
-}
-
 Progress log_progress() {
   return [](const std::string& what, std::size_t done, std::size_t total) {
     if (total <= 1)
@@ -212,7 +197,7 @@ void run_evaluate(const EvaluateArguments& a) {
                         {"mkl_validation", mlcw->mkl_validation()}};
     }
     report["train_seconds"] = train_seconds;
-    write_text_atomically(a.json, report.dump(2) + "\n");
+    sim::write_file_atomically(a.json, report.dump(2) + "\n");
   }
   if (!a.confusion.empty()) write_confusion_png(evaluation, a.confusion);
 }

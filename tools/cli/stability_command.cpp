@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "recognition/image.hpp"
 #include "recognition/stability.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -72,18 +73,6 @@ CoderOptions coder_options(const std::string& name) {
     }
   }
   return options;
-}
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << text;
-    if (!out) throw Error("cannot write").file(path);
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) throw Error("cannot move into place: " + error.message()).file(path);
 }
 
 // Two bar charts side by side: msd (scaled to the largest) and support overlap in [0, 1].
@@ -199,7 +188,7 @@ void run_stability(const StabilityArguments& arguments) {
     std::cout << "  " << names[i] << ": msd " << s.msd << ", support overlap " << s.support_overlap
               << '\n';
   }
-  if (!arguments.json.empty()) write_atomically(arguments.json, json.dump(2) + "\n");
+  if (!arguments.json.empty()) sim::write_file_atomically(arguments.json, json.dump(2) + "\n");
   if (!arguments.plot.empty()) {
     StabilityResult by_name = result;
     by_name.per_coder.clear();

@@ -10,6 +10,7 @@
 #include "cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace icub::cli {
 namespace {
@@ -73,17 +74,7 @@ void run_sweep(const SweepArguments& a) {
   for (const auto& p : report.points)
     std::cout << "| " << to_string(p.coder) << " | " << p.dictionary_size << " | "
               << 100 * p.accuracy << " | " << p.coding_ms << " |\n";
-  if (!a.json.empty()) {
-    const std::string temporary = a.json + ".tmp";
-    {
-      std::ofstream out(temporary, std::ios::trunc);
-      out << to_json(report).dump(2) << '\n';
-      if (!out) throw Error("cannot write").file(a.json);
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, a.json, error);
-    if (error) throw Error("cannot move into place: " + error.message()).file(a.json);
-  }
+  if (!a.json.empty()) sim::write_file_atomically(a.json, to_json(report).dump(2) + "\n");
   if (!a.plot.empty()) write_sweep_plot(report, a.plot);
 }
 

@@ -6,6 +6,12 @@ include(GoogleTest)
 
 set(ICUB_TWIN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, datasets)")
 
+# Sanitizer builds: Mesa keeps driver allocations until exit; LeakSanitizer is told to skip them.
+set(test_environment "")
+if(ICUB_TWIN_SANITIZE)
+  set(test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+endif()
+
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${test_sources})
   get_filename_component(stem ${source} NAME_WE)
@@ -29,5 +35,6 @@ foreach(source ${test_sources})
     ICUB_TWIN_CLI="$<TARGET_FILE:icub-twin>")
   icub_twin_target_defaults(${name})
   add_dependencies(${name} icub-twin)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 ENVIRONMENT "${test_environment}"
+                       DISCOVERY_TIMEOUT 60)
 endforeach()

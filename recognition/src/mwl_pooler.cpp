@@ -74,18 +74,13 @@ Representation MwlPooler::pool(const EncodedImage& encoded, const Descriptors& d
   const std::vector<int> cluster = assign(descriptors.values);
 
   detail::MaxBins bins(cells_ * clusters_, K);
-  std::vector<int> bin_of(static_cast<std::size_t>(M) * grids_.size());
-  int first_cell = 0;
+  std::vector<int> bin_of = layout_cells(grids_, encoded);  // cells, then (cell, cluster) bins
   for (std::size_t g = 0; g < grids_.size(); ++g) {
     for (int i = 0; i < M; ++i) {
-      const auto& kp = encoded.keypoints[i];
-      const int cell = first_cell + pyramid_cell(grids_[g], kp.x, kp.y, encoded.image_width,
-                                                 encoded.image_height);
-      const int bin = cell * clusters_ + cluster[i];
-      bin_of[g * M + i] = bin;
+      int& bin = bin_of[g * M + i];
+      bin = bin * clusters_ + cluster[i];
       bins.add_member(bin);
     }
-    first_cell += grids_[g].cols * grids_[g].rows;
   }
   for (int i = 0; i < M; ++i)
     for (Codes::InnerIterator it(codes, i); it; ++it)

@@ -101,6 +101,21 @@ int SpatialPyramidPooler::output_dimension(int dictionary_size) const {
   return dictionary_size * cells_;
 }
 
+std::vector<int> layout_cells(const std::vector<PyramidGrid>& grids, const EncodedImage& encoded) {
+  const std::size_t M = encoded.keypoints.size();
+  std::vector<int> cell_of(M * grids.size());
+  int first_cell = 0;
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    for (std::size_t i = 0; i < M; ++i) {
+      const auto& kp = encoded.keypoints[i];
+      cell_of[g * M + i] = first_cell + pyramid_cell(grids[g], kp.x, kp.y, encoded.image_width,
+                                                     encoded.image_height);
+    }
+    first_cell += grids[g].cols * grids[g].rows;
+  }
+  return cell_of;
+}
+
 Representation SpatialPyramidPooler::pool(const EncodedImage& encoded) const {
   const Codes& codes = encoded.codes;
   const int K = static_cast<int>(codes.rows());
@@ -110,20 +125,9 @@ Representation SpatialPyramidPooler::pool(const EncodedImage& encoded) const {
   if (encoded.image_width <= 0 || encoded.image_height <= 0)
     throw Error("image size must be positive").field("EncodedImage.image_width");
 
-  // Cell of every descriptor in every grid (global cell index over the whole layout).
-  std::vector<int> cell_of(static_cast<std::size_t>(M) * grids_.size());
+  const std::vector<int> cell_of = layout_cells(grids_, encoded);
   std::vector<int> members(cells_, 0);
-  int first_cell = 0;
-  for (std::size_t g = 0; g < grids_.size(); ++g) {
-    for (int i = 0; i < M; ++i) {
-      const auto& kp = encoded.keypoints[i];
-      const int cell = first_cell + pyramid_cell(grids_[g], kp.x, kp.y, encoded.image_width,
-                                                 encoded.image_height);
-      cell_of[g * M + i] = cell;
-      ++members[cell];
-    }
-    first_cell += grids_[g].cols * grids_[g].rows;
-  }
+  for (const int cell : cell_of) ++members[cell];
 
   Representation z = Representation::Zero(static_cast<Eigen::Index>(K) * cells_);
   if (op_ == Operator::average) {

@@ -105,4 +105,8 @@ class SpatialPyramidPooler : public Pooler {
 // Index of the cell of `grid` holding a point at (x, y) in a width × height image.
 int pyramid_cell(const PyramidGrid& grid, float x, float y, int width, int height);
 
+// The cell of every descriptor in every grid of `grids`, as a global cell index over the whole
+// layout (grid by grid, cells row-major): entry g·M + i is descriptor i's cell in grid g.
+std::vector<int> layout_cells(const std::vector<PyramidGrid>& grids, const EncodedImage& encoded);
+
 }  // namespace icub::recognition

@@ -1,0 +1,93 @@
+// Table-top session — the paper's second use case (§2.2) in the twin: 3–6 objects stand on the
+// table; the robot finds object candidates *in its images* (table-plane segmentation from the
+// eye's depth image plus colour/saliency blobs — never the ground-truth segmentation), looks at
+// each, crops it, and acts on a requested one: point, touch, push, grasp. Action success is
+// judged physically in the simulation:
+//   point — the fingertip ray passes within 3 cm of the target's centre;
+//   touch — a contact between the robot's hand and the target;
+//   push  — the target moves ≥ 5 cm, every other object < 1 cm;
+//   grasp — the target is lifted ≥ 5 cm and held for 2 s.
+// Recognition is not done here: the scenario runner names the candidates' crops with its
+// pipeline and passes the chosen candidate back.
+//
+//   TabletopSession table({.scene_path = "", .seed = 1});
+//   for (const Candidate& c : table.find_candidates()) {
+//     cv::Mat crop = table.look_at(c).crop;         // fixates c, renders, crops around it
+//     ...label the crop...
+//   }
+//   ActionResult r = table.act(Action::push, candidates[2]);   // r.success, r.detail
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/image_box.hpp"
+
+namespace icub::scenarios {
+
+struct TabletopSessionOptions {
+  std::string scene_path;   // empty: the default table-top scene (models/scenes/tabletop.yaml)
+  std::uint64_t seed = 1;   // variation of the scene and every other choice
+  int width = 320, height = 240;
+  int crop_side = 80;       // crop around a candidate (px at 320×240)
+  void check() const;       // throws icub::Error (bad_usage) naming the bad field
+};
+
+// An object candidate found in the images.
+struct Candidate {
+  int id = 0;                                       // index in the last find_candidates()
+  sim::ImageBox box;                                // in the overview frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate from depth (m)
+  double pixels = 0;                                // blob area in the overview frame
+  // For scoring only (never used to find or choose candidates): the scene object whose
+  // ground-truth mask overlaps the blob most, "" if none.
+  std::string true_object;
+};
+
+struct View {
+  cv::Mat frame;  // the eye frame after fixating the candidate (BGR)
+  cv::Mat crop;   // square crop around the candidate's box in that frame
+  sim::ImageBox box;
+  double time = 0;  // simulated time when the frame was taken (s)
+};
+
+enum class Action { point, touch, push, grasp };
+std::string_view action_name(Action action);
+Action parse_action(std::string_view name);  // icub::Error (bad_usage) if unknown
+
+struct ActionResult {
+  Action action = Action::point;
+  bool success = false;
+  std::string detail;       // what was measured, e.g. "target moved 6.2 cm, others ≤ 0.3 cm"
+  double measured = 0;      // the judged quantity (m or s, see detail)
+  double duration_s = 0;    // simulated time the action took
+};
+
+class TabletopSession {
+ public:
+  explicit TabletopSession(const TabletopSessionOptions& options);
+  ~TabletopSession();
+  TabletopSession(const TabletopSession&) = delete;
+  TabletopSession& operator=(const TabletopSession&) = delete;
+
+  // Looks over the table and returns the candidates found in the images, left to right.
+  std::vector<Candidate> find_candidates();
+  // Fixates the candidate and returns the view with a crop around it.
+  View look_at(const Candidate& candidate);
+  // Performs the action on the candidate, judges it physically, then returns the arm home.
+  ActionResult act(Action action, const Candidate& candidate);
+  std::vector<std::string> object_names() const;  // scene objects (for scoring/reports)
+  double time() const;                            // simulated seconds
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace icub::scenarios

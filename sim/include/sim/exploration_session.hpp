@@ -31,6 +31,7 @@
 
 #include "sim/image_box.hpp"
 #include "sim/scene_spec.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icub::sim {
 
@@ -63,6 +64,7 @@ struct Frame {
   std::string object;                 // catalogue name of the object shown
   std::string category, instance;     // from the catalogue
   cv::Mat rgb;                        // CV_8UC3 BGR, left eye, after camera effects
+  cv::Mat right_rgb;                  // right eye, only with SessionOutputs::right_eye
   cv::Mat depth;                      // CV_32F metres, empty unless requested
   cv::Mat segmentation;               // CV_32S catalogue ids, empty unless requested
   std::optional<ImageBox> box_detected;  // human: motion detector; robot: FK projection
@@ -81,6 +83,7 @@ struct SessionOutputs {
   int crop_side = 0;              // 0: the real app's default for the mode (image_crop.hpp)
   double frame_rate = 20.0;       // frames per simulated second
   bool depth = false, segmentation_image = false;  // keep these images in the Frame
+  bool right_eye = false;  // also render the right eye into Frame::right_rgb (transformations)
 };
 
 struct HumanSessionOptions {
@@ -89,6 +92,9 @@ struct HumanSessionOptions {
   std::uint64_t seed = 1;    // trajectory and every other per-session choice
   AcquisitionDay day;
   double duration_s = 20.0;  // simulated length of the session
+  // Transformations preset: the object follows this iCubWorld Transformations sequence in front
+  // of the eyes (make_transformation_trajectory) instead of a random human trajectory.
+  std::optional<Transformation> transformation;
   SessionOutputs outputs;
   void check() const;        // throws icub::Error (bad_usage) naming the bad field
 };

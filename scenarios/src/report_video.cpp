@@ -1,0 +1,180 @@
+// The eye-stream video (scenarios/scenario_report.hpp): raw BGR frames piped to the ffmpeg
+// binary, which encodes H.264 (libx264, yuv420p, playable in browsers) into an MP4.
+//
+// Why the ffmpeg binary and not cv::VideoWriter: Debian's OpenCV writes MP4 only as MPEG-4
+// part 2 ("mp4v"), which browsers and most CI artefact viewers do not play, and reports nothing
+// useful when it fails; ffmpeg is installed by tools/setup.sh and says why it failed.
+// The frames go through a Unix socket pair rather than a pipe so that ffmpeg dying early is an
+// EPIPE from send(MSG_NOSIGNAL), not a SIGPIPE that would kill the calling process.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "scenarios/scenario_report.hpp"
+
+extern char** environ;
+
+namespace icub::scenarios {
+namespace fs = std::filesystem;
+namespace {
+
+// The last non-empty line of what ffmpeg wrote on stderr.
+std::string last_line(std::FILE* file) {
+  std::rewind(file);
+  std::string text, line, last;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), file)) {
+    line += buffer;
+    if (!line.empty() && line.back() == '\n') {
+      line.pop_back();
+      if (!line.empty()) last = line;
+      line.clear();
+    }
+  }
+  if (!line.empty()) last = line;
+  return last;
+}
+
+cv::Mat to_bgr(const cv::Mat& frame, cv::Size size, std::size_t index, const fs::path& file) {
+  if (frame.empty() || frame.depth() != CV_8U)
+    throw Error("video frame " + std::to_string(index) + " is empty or not 8-bit")
+        .file(file.string());
+  cv::Mat bgr;
+  if (frame.channels() == 3)
+    bgr = frame;
+  else if (frame.channels() == 1)
+    cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
+  else if (frame.channels() == 4)
+    cv::cvtColor(frame, bgr, cv::COLOR_BGRA2BGR);
+  else
+    throw Error("video frame " + std::to_string(index) + " has " +
+                std::to_string(frame.channels()) + " channels")
+        .file(file.string());
+  if (bgr.size() != size) cv::resize(bgr, bgr, size, 0, 0, cv::INTER_AREA);
+  return bgr.isContinuous() ? bgr : bgr.clone();
+}
+
+}  // namespace
+
+void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path& file) {
+  if (file.empty()) throw usage_error("the video file name is empty", "--video");
+  if (frames.empty())
+    throw Error("no video frames to write (the run kept none)").file(file.string());
+  if (!(fps > 0 && fps <= 1000)) throw usage_error("video fps must be in (0, 1000]", "video_fps");
+  const cv::Size size = frames.front().size();
+  if (size.width < 2 || size.height < 2)
+    throw Error("video frames must be at least 2×2 pixels").file(file.string());
+
+  // The temporary beside the final file: same file system, so the rename is atomic.
+  const fs::path directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::string temporary_name = file.filename().string();
+  temporary_name.insert(0, 1, '.');
+  temporary_name.append(".tmp-XXXXXX");
+  std::string temporary = (directory / temporary_name).string();
+  const int temporary_fd = ::mkstemp(temporary.data());
+  if (temporary_fd < 0)
+    throw Error(std::string("cannot create the video file: ") + std::strerror(errno))
+        .file(file.string());
+  ::close(temporary_fd);
+  std::FILE* errors = std::tmpfile();
+  int sockets[2] = {-1, -1};
+  if (!errors || ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
+    const int error = errno;
+    if (errors) std::fclose(errors);
+    std::remove(temporary.c_str());
+    throw Error(std::string("cannot start ffmpeg: ") + std::strerror(error)).file(file.string());
+  }
+  const auto fail = [&](const std::string& message) {
+    if (sockets[1] >= 0) ::close(sockets[1]);
+    std::fclose(errors);
+    std::remove(temporary.c_str());
+    throw Error(message).file(file.string());
+  };
+
+  char fps_text[32];
+  std::snprintf(fps_text, sizeof(fps_text), "%g", fps);
+  const std::string size_text = std::to_string(size.width) + "x" + std::to_string(size.height);
+  std::vector<std::string> arguments = {
+      "ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24",
+      "-s", size_text, "-r", fps_text, "-i", "pipe:0", "-an",
+      // yuv420p needs even dimensions.
+      "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf",
+      "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temporary};
+  std::vector<char*> argv;
+  for (std::string& a : arguments) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, sockets[0], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fileno(errors), STDERR_FILENO);
+  pid_t pid = -1;
+  const int spawned = ::posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(sockets[0]);
+  if (spawned != 0)
+    fail(spawned == ENOENT
+             ? "cannot write the video: ffmpeg is not on PATH (tools/setup.sh installs it)"
+             : std::string("cannot start ffmpeg: ") + std::strerror(spawned));
+
+  bool sent = true;
+  for (std::size_t i = 0; i < frames.size() && sent; ++i) {
+    cv::Mat bgr;
+    try {
+      bgr = to_bgr(frames[i], size, i, file);
+    } catch (...) {
+      ::close(sockets[1]);
+      sockets[1] = -1;
+      ::waitpid(pid, nullptr, 0);
+      std::fclose(errors);
+      std::remove(temporary.c_str());
+      throw;
+    }
+    const auto* data = bgr.ptr<unsigned char>();
+    std::size_t left = bgr.total() * bgr.elemSize();
+    while (left > 0) {
+      const ssize_t n = ::send(sockets[1], data, left, MSG_NOSIGNAL);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        sent = false;  // ffmpeg stopped reading: its status and stderr say why
+        break;
+      }
+      data += n;
+      left -= static_cast<std::size_t>(n);
+    }
+  }
+  ::close(sockets[1]);
+  sockets[1] = -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const std::string reason = last_line(errors);
+    fail("ffmpeg could not write the video" + (reason.empty() ? std::string() : ": " + reason));
+  }
+  std::fclose(errors);
+  if (std::rename(temporary.c_str(), file.c_str()) != 0) {
+    const int error = errno;
+    std::remove(temporary.c_str());
+    throw Error(std::string("cannot move the video into place: ") + std::strerror(error))
+        .file(file.string());
+  }
+}
+
+void write_video(const ScenarioResult& result, const fs::path& file) {
+  write_video(result.video_frames, result.video_fps, file);
+}
+
+}  // namespace icub::scenarios

@@ -95,6 +95,9 @@ std::string manifest_line(const ManifestRecord& r) {
   j["joints"] = r.joints;
   j["camera_pose"] = r.camera_pose;
   j["seed"] = r.seed;
+  j["object_centre_px"] = r.object_centre_px
+                              ? json::array({r.object_centre_px->x, r.object_centre_px->y})
+                              : json(nullptr);
   return j.dump();
 }
 
@@ -124,6 +127,10 @@ ManifestRecord parse_manifest_line(std::string_view line) {
   r.joints = value<std::map<std::string, double>>(j, "joints");
   r.camera_pose = value<std::array<double, 7>>(j, "camera_pose");
   r.seed = value<std::uint64_t>(j, "seed");
+  if (const auto it = j.find("object_centre_px"); it != j.end() && !it->is_null()) {
+    const auto xy = value<std::array<double, 2>>(j, "object_centre_px");
+    r.object_centre_px = cv::Point2d(xy[0], xy[1]);
+  }
   return r;
 }
 

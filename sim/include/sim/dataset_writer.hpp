@@ -5,9 +5,11 @@
 //   {"image": path, "crop": path|null, "t": s, "mode": "human|robot", "split": ..., "set": ...,
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
-//    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n}
-// Paths are relative to the dataset root; "iou" is 0 when either box is missing; camera_pose is
-// the world-from-camera pose (position in m, unit quaternion), camera axes as OpenCV's.
+//    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null}
+// ("object_centre_px", the projection of the object's centre, is an addition to the contract for
+// the robot-mode quality check; lines without it parse as null.) Paths are relative to the dataset
+// root; "iou" is 0 when either box is missing; camera_pose is the world-from-camera pose (position
+// in m, unit quaternion), camera axes as OpenCV's.
 //
 // Completion and resume. A sequence appends its manifest lines to
 // DIR/sequences/<id>.jsonl.partial (one write per line, so a killed run loses at most the line
@@ -56,6 +58,7 @@ struct ManifestRecord {
   std::map<std::string, double> joints;  // name → rad (sorted, so lines are deterministic)
   std::array<double, 7> camera_pose{0, 0, 0, 1, 0, 0, 0};  // x y z qw qx qy qz
   std::uint64_t seed = 0;
+  std::optional<cv::Point2d> object_centre_px;  // projection of the object's centre, if known
 
   bool operator==(const ManifestRecord&) const = default;
 };

@@ -69,6 +69,20 @@ void set_look_at(mjvScene& scene, const LookAtCamera& camera) {
   }
 }
 
+// Drops the robot's geoms from the abstract scene (keeping the others in order, segids intact).
+void remove_robot_geoms(mjvScene& scene, const std::vector<int>& geom_label) {
+  const int robot = scene_ids().robot;
+  int kept = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    const mjvGeom& geom = scene.geoms[i];
+    const bool is_robot = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 &&
+                          geom.objid < static_cast<int>(geom_label.size()) &&
+                          geom_label[geom.objid] == robot;
+    if (!is_robot) scene.geoms[kept++] = geom;
+  }
+  scene.ngeom = kept;
+}
+
 }  // namespace
 
 Eigen::Vector2d CameraImage::project(const Eigen::Vector3d& world_point) const {
@@ -167,6 +181,9 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
   mjData& d = world_.data();
   mjv_updateScene(&m, &d, &mj.option, nullptr, &camera, mjCAT_ALL, &mj.scene);
   if (look_at != nullptr) set_look_at(mj.scene, *look_at);
+  // segids index the scene's geoms as mjv_updateScene made them, also after hide_robot drops some.
+  const int scene_geoms = mj.scene.ngeom;
+  if (request.hide_robot) remove_robot_geoms(mj.scene, geom_label_);
   mjr_setBuffer(mjFB_OFFSCREEN, &mj.context);
   const int w = request.width;
   const int h = request.height;
@@ -176,13 +193,15 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
 
   CameraImage image;
   image.time = d.time;
-  set_flags(mj.scene, options_.quality, false);
-  mjr_render(viewport, &mj.scene, &mj.context);
-  mjr_readPixels(mj.pixels.data(), request.depth ? mj.depth.data() : nullptr, viewport,
-                 &mj.context);
-  cv::Mat bottom_up(h, w, CV_8UC3, mj.pixels.data());
-  cv::flip(bottom_up, image.rgb, 0);
-  cv::cvtColor(image.rgb, image.rgb, cv::COLOR_RGB2BGR);
+  if (request.rgb) {
+    set_flags(mj.scene, options_.quality, false);
+    mjr_render(viewport, &mj.scene, &mj.context);
+    mjr_readPixels(mj.pixels.data(), request.depth ? mj.depth.data() : nullptr, viewport,
+                   &mj.context);
+    cv::Mat bottom_up(h, w, CV_8UC3, mj.pixels.data());
+    cv::flip(bottom_up, image.rgb, 0);
+    cv::cvtColor(image.rgb, image.rgb, cv::COLOR_RGB2BGR);
+  }
 
   // The camera MuJoCo used (the mean of its stereo pair), for K, the pose and the depth scale.
   const mjvGLCamera gl = mjv_averageCamera(&mj.scene.camera[0], &mj.scene.camera[1]);
@@ -205,7 +224,7 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
   image.world_from_camera.linear() = rotation;
   image.world_from_camera.translation() = Eigen::Vector3d(gl.pos[0], gl.pos[1], gl.pos[2]);
 
-  if (request.depth) {
+  if (request.depth && request.rgb) {
     cv::Mat raw(h, w, CV_32F, mj.depth.data());
     cv::Mat flipped;
     cv::flip(raw, flipped, 0);
@@ -222,10 +241,10 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
     mjr_render(viewport, &mj.scene, &mj.context);
     mjr_readPixels(mj.pixels.data(), nullptr, viewport, &mj.context);
     set_flags(mj.scene, options_.quality, false);
-    mj.label_of_segid.assign(mj.scene.ngeom + 1, 0);  // index segid + 1; 0 is the background
+    mj.label_of_segid.assign(scene_geoms + 1, 0);  // index segid + 1; 0 is the background
     for (int i = 0; i < mj.scene.ngeom; ++i) {
       const mjvGeom& geom = mj.scene.geoms[i];
-      if (geom.segid >= 0 && geom.segid < mj.scene.ngeom && geom.objtype == mjOBJ_GEOM &&
+      if (geom.segid >= 0 && geom.segid < scene_geoms && geom.objtype == mjOBJ_GEOM &&
           geom.objid >= 0 && geom.objid < m.ngeom) {
         mj.label_of_segid[geom.segid + 1] = geom_label_[geom.objid];
       }

@@ -46,6 +46,11 @@ struct RenderRequest {
   int height = 240;           // pixels, ≤ the model's off-screen height
   bool depth = false;         // also read the depth buffer (costs a read-back)
   bool segmentation = false;  // also render the segmentation pass (costs a second frame)
+  bool rgb = true;            // false: no colour pass (CameraImage::rgb and depth stay empty)
+  // Leave the robot's geoms (segmentation_id::robot) out of every pass: what the camera would
+  // see without the robot, e.g. the object pixels that the hand hides (robot-mode visible
+  // fraction).
+  bool hide_robot = false;
 };
 
 // A free camera at `position` looking at `target` (world frame, m) with +z up in the image.

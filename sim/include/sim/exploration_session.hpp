@@ -99,13 +99,25 @@ struct HumanSessionOptions {
   void check() const;        // throws icub::Error (bad_usage) naming the bad field
 };
 
+// How the robot's right hand keeps the object it is handed (sim/hand_controller.hpp).
+enum class RobotHold {
+  physical,  // the fingers close on the object and friction alone holds it (it may slip or fall)
+  weld,      // the fingers close, and a weld equality holds the object where it was handed over
+  // physical, and the weld catches the object when the fingers do not hold it after the
+  // hand-over or it slips more than slip_tolerance_m in the hand (sim/robot_session.hpp
+  // reports whether and when)
+  physical_then_weld,
+};
+
 struct RobotSessionOptions {
-  std::string scene_path;
-  std::string object;
-  std::uint64_t seed = 1;
+  std::string scene_path;  // empty: the default table-top scene (its own objects are removed)
+  std::string object;      // catalogue name of the object handed to the robot's right hand
+  std::uint64_t seed = 1;  // exploration waypoints and the calibration error
   AcquisitionDay day;
   double duration_s = 20.0;
   double calibration_error_px = 0.0;  // std-dev of a fixed per-session offset of the FK box
+  RobotHold hold = RobotHold::physical_then_weld;
+  double slip_tolerance_m = 0.01;  // physical_then_weld: slip of the object centre in the hand
   SessionOutputs outputs;
   void check() const;
 };

@@ -1,0 +1,77 @@
+// The eye-stream video: an MP4 with the right frame count (checked with ffprobe), and clear
+// errors without a partial file (scenarios/scenario_report.hpp).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/error.hpp"
+#include "reports/report_test_support.hpp"
+#include "scenarios/scenario_report.hpp"
+#include "support/run_command.hpp"
+
+namespace icub::scenarios {
+namespace {
+
+using icub::testing::files_under;
+using icub::testing::make_result;
+using icub::testing::run_command;
+using icub::testing::TemporaryDirectory;
+using ::testing::HasSubstr;
+
+TEST(Video, Mp4HasEveryFrameAtTheGivenSizeAndRate) {
+  ScenarioResult r = make_result();
+  r.video_frames[3] = cv::Mat(60, 80, CV_8UC3, cv::Scalar(1, 2, 3));  // resized to 160×120
+  cv::Mat grey(120, 160, CV_8UC1, cv::Scalar(128));
+  r.video_frames.push_back(grey);  // grey frames are converted
+  TemporaryDirectory temporary;
+  const auto file = temporary.path() / "eye.mp4";
+  write_video(r, file);
+  const auto probe = run_command(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height,codec_name,r_frame_rate -of default=noprint_wrappers=1 "
+      "'" +
+      file.string() + "'");
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  EXPECT_THAT(probe.out, HasSubstr("nb_read_frames=13"));
+  EXPECT_THAT(probe.out, HasSubstr("width=160"));
+  EXPECT_THAT(probe.out, HasSubstr("height=120"));
+  EXPECT_THAT(probe.out, HasSubstr("codec_name=h264"));
+  EXPECT_THAT(probe.out, HasSubstr("r_frame_rate=10/1"));
+  EXPECT_EQ(files_under(temporary.path()), std::vector<std::string>{"eye.mp4"});
+}
+
+TEST(Video, OddSizesArePadded) {
+  TemporaryDirectory temporary;
+  const auto file = temporary.path() / "odd.mp4";
+  write_video(std::vector<cv::Mat>(3, cv::Mat(31, 45, CV_8UC3, cv::Scalar(0, 0, 255))), 5, file);
+  const auto probe = run_command(
+      "ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" + file.string() + "'");
+  EXPECT_THAT(probe.out, HasSubstr("46,32"));
+}
+
+TEST(Video, ErrorsNameTheFileAndLeaveNothing) {
+  TemporaryDirectory temporary;
+  const auto file = temporary.path() / "eye.mp4";
+  try {
+    write_video(std::vector<cv::Mat>{}, 10, file);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("eye.mp4"));
+    EXPECT_THAT(e.what(), HasSubstr("no video frames"));
+  }
+  try {
+    write_video(make_result().video_frames, 10, temporary.path() / "missing-dir" / "eye.mp4");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("missing-dir/eye.mp4"));
+  }
+  std::vector<cv::Mat> frames = make_result().video_frames;
+  frames[5] = cv::Mat(120, 160, CV_16UC3);
+  EXPECT_THROW(write_video(frames, 10, file), Error);
+  EXPECT_THROW(write_video(make_result().video_frames, 0, file), Error);
+  EXPECT_TRUE(files_under(temporary.path()).empty());
+}
+
+}  // namespace
+}  // namespace icub::scenarios

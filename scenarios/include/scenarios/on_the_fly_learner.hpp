@@ -1,0 +1,78 @@
+// OnTheFlyLearner — the recognition side of the teacher's commands (`train`, `name`, `forget`,
+// `what`), over recognition::Pipeline's learning on the fly.
+//
+// The pipeline needs a dictionary (and, for MLCW/MWL, a fitted pooler) before it can represent
+// anything, and a classifier needs two classes to mean anything. So the first crops are kept
+// until the first question (`classify`) with at least two classes taught: then the pipeline is fit
+// once on everything taught so far (dictionary, pooler, classifier). After that every `teach` is
+// an incremental update — add_examples for a known label, add_class for a new one — that
+// represents only the new crops (old representations are kept by the classifier, never
+// recomputed); `forget` drops a class (`all`: everything, the next question fits again).
+// Each update's wall time is recorded.
+//
+//   OnTheFlyLearner learner(spec.pipeline);
+//   learner.teach("mug", crops);  learner.teach("car", more_crops);
+//   if (auto answer = learner.classify(crop)) use(answer->label, answer->times);
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "recognition/coder.hpp"
+#include "recognition/dense_sift.hpp"
+#include "recognition/pipeline.hpp"
+
+namespace icub::scenarios {
+
+struct LearnerUpdate {
+  std::string what;  // "fit", "add_class", "add_examples", "forget", "deferred"
+  std::string label;
+  int examples = 0;       // crops in this update (fit: all crops)
+  int classes_after = 0;  // classes the classifier knows afterwards
+  double wall_ms = 0;
+};
+
+struct LearnerAnswer {
+  std::string label;
+  int index = -1;                 // in labels()
+  Eigen::VectorXf scores;         // in labels() order
+  recognition::Representation z;  // the pooled representation
+  recognition::StageTimes times;  // wall ms per stage
+};
+
+class OnTheFlyLearner {
+ public:
+  explicit OnTheFlyLearner(recognition::PipelineOptions options);
+
+  // Teaches `label` from crops (a new label or more examples of a known one).
+  LearnerUpdate teach(const std::string& label, const std::vector<cv::Mat>& crops);
+  // Forgets one label, or every label with "all". Unknown labels throw icub::Error.
+  LearnerUpdate forget(const std::string& label);
+  // Fits now if not fitted yet and two classes are taught; true if questions can be answered.
+  bool prepare();
+  // Prepares first; none while fewer than two classes are taught.
+  std::optional<LearnerAnswer> classify(const cv::Mat& crop);
+  // The codes of a crop over the fitted dictionary (shift-stability metrics); needs a fit.
+  recognition::Codes codes(const cv::Mat& crop) const;
+
+  bool fitted() const { return pipeline_ && pipeline_->trained(); }
+  std::vector<std::string> labels() const;  // taught labels (classifier order once fitted)
+  int classes() const { return static_cast<int>(labels().size()); }
+  const std::vector<LearnerUpdate>& updates() const { return updates_; }
+  const recognition::PipelineOptions& options() const { return options_; }
+
+ private:
+  void fit_now();
+
+  recognition::PipelineOptions options_;
+  std::unique_ptr<recognition::Pipeline> pipeline_;
+  // Before the first fit: the crops taught so far, per label in teaching order.
+  std::vector<std::pair<std::string, std::vector<cv::Mat>>> pending_;
+  std::unique_ptr<recognition::DenseSift> sift_;
+  std::unique_ptr<recognition::Coder> coder_;
+  std::vector<LearnerUpdate> updates_;
+};
+
+}  // namespace icub::scenarios

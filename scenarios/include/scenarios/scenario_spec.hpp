@@ -1,0 +1,134 @@
+// ScenarioSpec — one scenario file (scenarios/*.yaml) as a value: the world, the mode, the
+// recognition pipeline, the teacher's script and the criteria to meet. The scenario runner
+// (scenarios/scenario_runner.hpp) acts it out; the reports echo it.
+//
+// The YAML reader is strict, like the scene reader (sim/scene_spec.hpp): unknown keys, wrong
+// types and bad values are errors naming the file, the line and the field, e.g.
+// `on-the-fly-human.yaml:21: script[3].train.seconds: must be > 0`.
+//
+// File shape (every key but `name`, `mode` and `script` is optional):
+//
+//   name: on-the-fly-human
+//   mode: human                   # human | robot | table-top | stability
+//   seed: 1                       # seeds every choice (sessions, dictionary, folds)
+//   realtime: false               # true: drop the frames the pipeline is too slow for
+//   world:
+//     scene: ""                   # scene YAML, relative to the scenario file; "" = default
+//     day: {index: 1, seed: 1}    # acquisition day (sim/exploration_session.hpp)
+//     test_day: {index: 2, seed: 5}  # optional other day for `what` (default: the same day)
+//     frame_rate: 20
+//     objects: {mug: mug_2}       # label → catalogue object, so `train mug` knows what to show
+//   pipeline: {coder: bce, pooling: max, dictionary_size: 128, classifier: rls}
+//   voting: {buffer: 15, share: 0.75}
+//   defaults: {train_seconds: 8, what_seconds: 4}
+//   script:
+//     - train mug                            # shows world.objects[mug] for train_seconds
+//     - train: {label: car, object: toy_car_1, seconds: 6}
+//     - what: {object: mug_2, expect: mug, seconds: 3}
+//     - forget mug                           # or `forget all`
+//     - name: {label: mug, object: mug}      # table-top: the teacher names a scene object
+//     - where mug                            # table-top: which candidate is the mug?
+//     - push mug                             # point | touch | push | grasp
+//   stability: {coders: [sc, llc, bce], shift: 2, objects: [mug_2], seconds: 3}
+//   criteria:
+//     - {metric: voted_accuracy, op: ">=", value: 0.8, units: fraction}
+//
+//   ScenarioSpec spec = load_scenario_spec("scenarios/on-the-fly-human.yaml");
+//   nlohmann::json echo = to_json(spec);
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "recognition/pipeline.hpp"
+#include "sim/exploration_session.hpp"
+
+namespace icub::scenarios {
+
+enum class ScenarioMode { human, robot, tabletop, stability };
+std::string to_string(ScenarioMode mode);  // "human" | "robot" | "table-top" | "stability"
+
+enum class CommandKind { train, forget, what, name, where, point, touch, push, grasp };
+std::string to_string(CommandKind kind);
+
+// One teacher command of the script.
+struct ScenarioCommand {
+  CommandKind kind = CommandKind::what;
+  int line = 0;        // line in the scenario file (for run-time errors)
+  std::string label;   // train/forget/name/where/point...: the class label ("all" for forget)
+  std::string object;  // train/what: catalogue object shown; name/what (table-top): scene object
+  std::string expect;  // what: the expected answer (a label)
+  double seconds = 0;  // train/what (human, robot): how long the object is shown
+  std::optional<int> day;  // train/what: acquisition-day override (1 = world.day, 2 = test_day)
+};
+
+struct WorldOptions {
+  std::string scene;        // resolved path; empty: the default scene (models/scenes/tabletop.yaml)
+  sim::AcquisitionDay day;  // the look of the training sessions
+  std::optional<sim::AcquisitionDay> test_day;  // the look of the `what` sessions (default: day)
+  double frame_rate = 20;                       // eye frames per simulated second
+  std::map<std::string, std::string> objects;   // label → catalogue object (human, robot)
+  double calibration_error_px = 0;              // robot mode: FK box offset std-dev
+};
+
+struct VotingOptions {
+  int buffer = 15;      // frames voted over (FACTS §2: 15)
+  double share = 0.75;  // share of the buffer a label needs to be announced (FACTS §2: 0.75)
+  void check() const;   // throws icub::Error (bad_usage) naming the bad field
+};
+
+// The shift-stability experiment (mode stability): the paper's coder comparison on twin frames.
+struct StabilityExperiment {
+  std::vector<std::string> coders{"sc", "llc", "bce"};  // vq | sc | llc | bce | bce-ann
+  int shift = 2;                                        // grid shift, pixels (paper Fig. 5)
+  std::vector<std::string> objects;  // catalogue objects shown one after another (human mode)
+  double seconds = 3;                // per object
+  int frame_stride = 2;              // use every n-th frame (consecutive pairs: frames n apart)
+};
+
+struct CriterionSpec {
+  std::string metric;
+  std::string op;  // ">=", ">", "<=", "<", "==", "!="
+  double value = 0;
+  std::string units;
+  int line = 0;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string source_file;  // the YAML file it came from
+  ScenarioMode mode = ScenarioMode::human;
+  std::uint64_t seed = 1;
+  bool realtime = false;
+  WorldOptions world;
+  recognition::PipelineOptions pipeline;
+  nlohmann::json pipeline_keys = nlohmann::json::object();  // the pipeline keys as written
+  VotingOptions voting;
+  double train_seconds = 8;  // defaults.train_seconds
+  double what_seconds = 4;   // defaults.what_seconds
+  std::vector<ScenarioCommand> script;
+  StabilityExperiment stability;
+  std::vector<CriterionSpec> criteria;
+};
+
+// Reads a scenario file; errors name the file, line and field.
+ScenarioSpec load_scenario_spec(const std::string& path);
+// Parses YAML text; relative scene paths resolve against `base_directory` (empty: the working
+// directory). `source_name` is used in messages and stored as source_file.
+ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& source_name,
+                                 const std::string& base_directory = "");
+
+// Replaces the scenario's seed (`icub-twin run --seed N`) and every seed derived from it.
+void set_seed(ScenarioSpec& spec, std::uint64_t seed);
+
+// The parsed scenario, for report.json.
+nlohmann::json to_json(const ScenarioSpec& spec);
+
+// The shipped scenarios' directory (scenarios/ of the source tree).
+std::string shipped_scenarios_directory();
+
+}  // namespace icub::scenarios

@@ -227,9 +227,10 @@ DatasetPlan plan_dataset(const GeneratorOptions& options) {
 
 std::uint64_t estimate_disk_bytes(const DatasetPlan& plan) {
   // Average encoded sizes measured on the twin's frames (camera noise on: PNG level 1 compresses
-  // them poorly): PNG ≈ 2.0 bytes per pixel, JPEG (quality 95) ≈ 0.45, a manifest line ≈ 1.6 kB.
-  constexpr double png_bytes_per_pixel = 2.0, jpeg_bytes_per_pixel = 0.45;
-  constexpr double manifest_line_bytes = 1600.0;
+  // them poorly): PNG ≈ 1.75 bytes per pixel for frames and 2.1 for crops, JPEG (quality 95)
+  // ≈ 0.45, a manifest line ≈ 2.3 kB (45 joints).
+  constexpr double png_bytes_per_pixel = 1.75, crop_bytes_per_pixel = 2.1;
+  constexpr double jpeg_bytes_per_pixel = 0.45, manifest_line_bytes = 2300.0;
   double bytes = 0.0;
   for (std::size_t p : plan.shard) {
     const PlannedSequence& s = plan.sequences[p];
@@ -241,7 +242,7 @@ std::uint64_t estimate_disk_bytes(const DatasetPlan& plan) {
     const int side = s.outputs.crop_side > 0
                          ? s.outputs.crop_side
                          : default_crop_side(mode, cv::Size(s.outputs.width, s.outputs.height));
-    const double crop = double(side) * double(side) * png_bytes_per_pixel;
+    const double crop = double(side) * double(side) * crop_bytes_per_pixel;
     bytes += double(s.frames) * (frame + crop + manifest_line_bytes);
   }
   return std::uint64_t(bytes);

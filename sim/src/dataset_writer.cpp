@@ -279,6 +279,10 @@ void SequenceWriter::commit() {
   ::close(directory);
   manifest_.close();
   std::error_code error;
+  // A crop directory the sequence owns stays only if it holds crops (a human-mode sequence whose
+  // detector never fired has none), so every class folder of a crop root has images.
+  if (paths_.crop_prefix.empty() && fs::is_empty(paths_.crops_dir, error))
+    fs::remove(paths_.crops_dir, error);
   fs::rename(paths_.manifest_partial, paths_.manifest, error);
   if (error)
     throw Error("cannot mark the sequence complete: " + error.message())

@@ -109,7 +109,8 @@ class SequenceWriter {
   SequenceWriter(std::filesystem::path root, SequenceKey key, ImageWriteOptions images = {});
 
   void write_frame(FrameOutput frame);
-  // Writes img_info.txt (left/right), closes the manifest and renames it into place.
+  // Writes img_info.txt (left/right), removes an owned crop directory left empty, closes the
+  // manifest and renames it into place.
   void commit();
 
   const SequencePaths& paths() const { return paths_; }

@@ -1,6 +1,8 @@
 // Baselines: a run's metrics stored with tolerances, and the regressions of a later run against
 // them (scenarios/scenario_report.hpp), for `icub-twin run --baseline FILE` in CI.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -96,6 +98,10 @@ Baseline make_baseline(const ScenarioResult& result, const BaselineOptions& opti
           std::max(options.absolute_tolerance, options.relative_tolerance * std::fabs(value));
       entry.regression = regression_direction(result, name);
     }
+    // Four significant digits: a hand-editable file without 0.020000000000000004.
+    char rounded[32];
+    std::snprintf(rounded, sizeof(rounded), "%.4g", entry.tolerance);
+    entry.tolerance = std::strtod(rounded, nullptr);
     baseline.metrics[name] = entry;
   }
   return baseline;

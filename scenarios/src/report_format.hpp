@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace icub::scenarios::detail {
 
@@ -22,6 +24,54 @@ inline std::string format_number(double value) {
     std::snprintf(text, sizeof(text), "%.4g", value);
   }
   return text;
+}
+
+// OpenCV's Hershey fonts draw ASCII only: UTF-8 arrows and signs the runner's texts use are
+// spelled out, any other non-ASCII character becomes '?'.
+inline std::string ascii(const std::string& text) {
+  static const std::pair<const char*, const char*> kSpelled[] = {
+      {"→", "->"}, {"←", "<-"}, {"±", "+-"}, {"×", "x"},   {"≥", ">="},  {"≤", "<="},
+      {"−", "-"},  {"–", "-"},  {"—", "-"},  {"…", "..."}, {"°", " deg"}};
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte < 0x80) {
+      out += text[i++];
+      continue;
+    }
+    bool spelled = false;
+    for (const auto& [utf8, replacement] : kSpelled) {
+      const std::size_t n = std::char_traits<char>::length(utf8);
+      if (text.compare(i, n, utf8) == 0) {
+        out += replacement;
+        i += n;
+        spelled = true;
+        break;
+      }
+    }
+    if (spelled) continue;
+    out += '?';  // skip the whole UTF-8 sequence
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
+// Tick positions between lo and hi at a "nice" step (1, 2 or 5 × 10^k), about `count` of them.
+inline std::vector<double> nice_ticks(double lo, double hi, int count) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || count < 1) return {lo};
+  const double raw = (hi - lo) / count;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+  return ticks;
 }
 
 }  // namespace icub::scenarios::detail

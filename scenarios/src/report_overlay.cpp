@@ -6,15 +6,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
+#include "report_format.hpp"
 #include "scenarios/scenario_report.hpp"
 
 namespace icub::scenarios {
 namespace {
 
 // Text with a dark backing box so it stays readable on any background.
-void put_label(cv::Mat& image, const std::string& text, cv::Point origin, double scale,
+void put_label(cv::Mat& image, const std::string& utf8, cv::Point origin, double scale,
                const cv::Scalar& colour) {
   int baseline = 0;
+  const std::string text = detail::ascii(utf8);
   const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   origin.x = std::clamp(origin.x, 0, std::max(0, image.cols - size.width - 2));
   origin.y =

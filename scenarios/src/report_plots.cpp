@@ -24,7 +24,7 @@ const cv::Scalar kPalette[] = {{200, 90, 30},  {40, 150, 40},  {40, 60, 210}, {1
                                {140, 140, 60}, {60, 200, 120}};
 
 void text(cv::Mat& image, const std::string& s, cv::Point at, double scale = 0.42) {
-  cv::putText(image, s, at, kFont, scale, kBlack, 1, cv::LINE_AA);
+  cv::putText(image, detail::ascii(s), at, kFont, scale, kBlack, 1, cv::LINE_AA);
 }
 
 void check_size(const PlotOptions& options) {
@@ -36,6 +36,7 @@ void check_size(const PlotOptions& options) {
 struct Axes {
   double x0, x1, y0, y1;
   cv::Rect area;
+  bool integer_y = false;  // counts: whole-number ticks only
   cv::Point to_pixel(double x, double y) const {
     const double fx = (x - x0) / (x1 - x0), fy = (y - y0) / (y1 - y0);
     return {area.x + static_cast<int>(std::lround(std::clamp(fx, 0.0, 1.0) * area.width)),
@@ -44,13 +45,16 @@ struct Axes {
   }
   void draw(cv::Mat& image, const PlotOptions& options) const {
     cv::rectangle(image, area, kBlack, 1);
-    for (int i = 0; i <= 4; ++i) {
-      const double x = x0 + (x1 - x0) * i / 4, y = y0 + (y1 - y0) * i / 4;
-      const cv::Point px = to_pixel(x, y0), py = to_pixel(x0, y);
-      cv::line(image, {px.x, area.y + area.height}, {px.x, area.y + area.height + 4}, kBlack);
-      text(image, detail::format_number(x), {px.x - 12, area.y + area.height + 18}, 0.38);
-      cv::line(image, {area.x, py.y}, {area.x + area.width, py.y}, cv::Scalar(230, 230, 230));
-      text(image, detail::format_number(y), {4, py.y + 4}, 0.38);
+    for (double x : detail::nice_ticks(x0, x1, 5)) {
+      const cv::Point p = to_pixel(x, y0);
+      cv::line(image, {p.x, area.y + area.height}, {p.x, area.y + area.height + 4}, kBlack);
+      text(image, detail::format_number(x), {p.x - 12, area.y + area.height + 18}, 0.38);
+    }
+    for (double y :
+         detail::nice_ticks(y0, y1, integer_y ? std::min(4, static_cast<int>(y1 - y0)) : 4)) {
+      const cv::Point p = to_pixel(x0, y);
+      cv::line(image, {area.x, p.y}, {area.x + area.width, p.y}, cv::Scalar(230, 230, 230));
+      text(image, detail::format_number(y), {4, p.y + 4}, 0.38);
     }
     cv::rectangle(image, area, kBlack, 1);
     text(image, options.title, {kLeft, 20}, 0.5);
@@ -173,7 +177,7 @@ cv::Mat draw_timeline(const ScenarioResult& result, int width) {
   std::vector<std::string> kinds;  // lanes in order of first appearance
   for (const TimelineEvent& e : result.timeline)
     if (std::find(kinds.begin(), kinds.end(), e.kind) == kinds.end()) kinds.push_back(e.kind);
-  constexpr int kBand = 18, kLane = 54, kLabelW = 70;
+  constexpr int kBand = 18, kLane = 54, kLabelW = 84;
   const int plot_w = width - kLabelW - kRight;
   const int height = kTop + 2 * (kBand + 6) + static_cast<int>(kinds.size()) * kLane + kBottom;
   cv::Mat image(height, width, CV_8UC3, kWhite);
@@ -213,16 +217,18 @@ cv::Mat draw_timeline(const ScenarioResult& result, int width) {
       // Labels of close events are staggered over three rows, and cut to fit before the next.
       stagger = x - last_x < 120 ? (stagger + 1) % 3 : 0;
       last_x = x;
-      std::string label = e.text.size() > 22 ? e.text.substr(0, 21) + "~" : e.text;
-      cv::putText(image, label, {x + 2, y + 14 + 13 * stagger}, kFont, 0.36, kBlack, 1,
+      std::string label = detail::ascii(e.text);
+      if (label.size() > 24) label = label.substr(0, 23) + "~";
+      const int label_w = cv::getTextSize(label, kFont, 0.36, 1, nullptr).width;
+      const int label_x = x + 2 + label_w <= width - 2 ? x + 2 : x - 2 - label_w;  // keep inside
+      cv::putText(image, label, {label_x, y + 14 + 13 * stagger}, kFont, 0.36, kBlack, 1,
                   cv::LINE_AA);
     }
     y += kLane;
   }
-  for (int i = 0; i <= 10; ++i) {  // time axis
-    const double t = t_end * i / 10;
+  for (double t : detail::nice_ticks(0, t_end, 10)) {  // time axis
     cv::line(image, {x_of(t), y}, {x_of(t), y + 4}, kBlack);
-    text(image, detail::format_number(std::round(t * 100) / 100), {x_of(t) - 10, y + 18}, 0.38);
+    text(image, detail::format_number(t), {x_of(t) - 10, y + 18}, 0.38);
   }
   // Legend of label colours.
   int legend_x = kLabelW;

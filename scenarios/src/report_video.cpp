@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -86,6 +87,7 @@ void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path&
   if (temporary_fd < 0)
     throw Error(std::string("cannot create the video file: ") + std::strerror(errno))
         .file(file.string());
+  ::fchmod(temporary_fd, 0644);  // mkstemp makes it 0600; as sim/atomic_file.cpp does
   ::close(temporary_fd);
   std::FILE* errors = std::tmpfile();
   int sockets[2] = {-1, -1};

@@ -32,9 +32,10 @@ TEST(Baseline, WrittenFromARunAndReadBackTheSameRunPasses) {
   ASSERT_TRUE(baseline.metrics.contains("detection_iou"));
   EXPECT_DOUBLE_EQ(baseline.metrics.at("detection_iou").value, 0.6180339887498949);
   // tolerance = max(0.02, 5% of the value)
-  EXPECT_DOUBLE_EQ(baseline.metrics.at("voted_accuracy").tolerance, 0.05 * 0.875);
+  EXPECT_DOUBLE_EQ(baseline.metrics.at("voted_accuracy").tolerance, 0.04375);
   EXPECT_DOUBLE_EQ(baseline.metrics.at("frames").tolerance, 0.05 * 40);
-  EXPECT_DOUBLE_EQ(baseline.metrics.at("frame_accuracy").tolerance, 0.05 * 0.71);
+  EXPECT_DOUBLE_EQ(baseline.metrics.at("frame_accuracy").tolerance, 0.0355);
+  EXPECT_DOUBLE_EQ(baseline.metrics.at("label_flicker_per_s").tolerance, 0.02);  // the floor
   EXPECT_TRUE(find_regressions(r, baseline).empty());
 }
 

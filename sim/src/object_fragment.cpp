@@ -47,7 +47,8 @@ void check_body_name(const std::string& name) {
 // Support feet: MuJoCo 2.2 collides a mesh with a box (a table top) through libccd with ONE
 // contact point, so a flat-bottomed mesh on a box rocks between rim points forever. Small spheres
 // at the extremes of the object's footprint (the vertices within 1 mm of its bottom), protruding
-// 1 mm below the mesh, rest on dedicated sphere-box / sphere-plane contacts instead.
+// 1 mm below the mesh, rest on dedicated sphere-box / sphere-plane contacts instead. The feet
+// have no torsional friction (condim 3): four spread feet resist turning by sliding friction.
 std::vector<Eigen::Vector3d> support_feet(const std::vector<ObjectPart>& parts, double radius) {
   std::vector<Eigen::Vector2d> footprint;
   for (const ObjectPart& part : parts) {
@@ -59,14 +60,29 @@ std::vector<Eigen::Vector3d> support_feet(const std::vector<ObjectPart>& parts, 
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const auto& p : footprint) centre += p;
   centre /= static_cast<double>(footprint.size());
+  // At most four feet spanning the footprint — every foot is a contact the solver pays for on
+  // every step (eight cost ~25 % of the physics time): the two points farthest apart, then on
+  // each side of the line through them the point farthest from it. For a box these are its
+  // corners, for a disc two diameters, for a crescent (banana) its tips and the middles of its
+  // curves.
+  auto farthest = [&](auto&& score) {
+    const Eigen::Vector2d* best = &footprint.front();
+    for (const auto& p : footprint)
+      if (score(p) > score(*best)) best = &p;
+    return *best;
+  };
+  const Eigen::Vector2d first =
+      farthest([&](const Eigen::Vector2d& p) { return (p - centre).norm(); });
+  const Eigen::Vector2d second =
+      farthest([&](const Eigen::Vector2d& p) { return (p - first).norm(); });
+  const Eigen::Vector2d along = (second - first).normalized();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  auto side_distance = [&](const Eigen::Vector2d& p) { return (p - first).dot(across); };
+  const Eigen::Vector2d left = farthest(side_distance);
+  const Eigen::Vector2d right =
+      farthest([&](const Eigen::Vector2d& p) { return -side_distance(p); });
   std::vector<Eigen::Vector3d> feet;
-  for (int k = 0; k < 8; ++k) {
-    const double angle = std::numbers::pi / 4 * k;
-    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
-    Eigen::Vector2d best = footprint.front();
-    for (const auto& p : footprint) {
-      if (p.dot(direction) > best.dot(direction)) best = p;
-    }
+  for (Eigen::Vector2d best : {first, left, second, right}) {
     const Eigen::Vector2d inward = centre - best;
     if (inward.norm() > radius) best += inward.normalized() * radius;
     const Eigen::Vector3d foot(best.x(), best.y(), radius - 0.001);
@@ -157,7 +173,7 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
   for (std::size_t k = 0; k < feet.size(); ++k) {
     body << "    <geom name=\"" << b << "_foot_" << k << "\" type=\"sphere\" size=\"" << foot_radius
          << "\" pos=\"" << feet[k].x() << ' ' << feet[k].y() << ' ' << feet[k].z()
-         << "\" group=\"3\" condim=\"4\" friction=\"" << spec.friction
+         << "\" group=\"3\" condim=\"3\" friction=\"" << spec.friction
          << " 0.01 0.001\" density=\"0\" rgba=\"0.5 0.5 0.5 1\"/>\n";
   }
   body << "  </body>\n";

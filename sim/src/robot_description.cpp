@@ -97,6 +97,25 @@ JointSpec::Kind to_kind(int type, const std::string& joint, const std::string& s
   }
 }
 
+// icub-models' hands name their joints `<side>_hand_<finger>_<n>_joint` (thumb 0–3, index 0–3
+// with index_0 the adduction, ...), the twin's `<side>_hand_<finger>_<n>` for the same
+// phalanges: a required hand joint that is missing under the twin's name but present with the
+// `_joint` suffix is renamed, and the renaming recorded. Other joints keep their names.
+void adopt_official_hand_names(RobotDescription& description) {
+  for (const auto& [group, names] : required_joint_groups()) {
+    if (group != "left_hand" && group != "right_hand") continue;
+    for (const std::string& name : names) {
+      if (description.has_joint(name)) continue;
+      const std::string official = name + "_joint";
+      for (JointSpec& joint : description.joints) {
+        if (joint.name != official) continue;
+        joint.name = name;
+        description.renamed_joints.emplace_back(official, name);
+      }
+    }
+  }
+}
+
 void check_required_joints(const RobotDescription& description) {
   for (const auto& [group, names] : required_joint_groups()) {
     for (const std::string& name : names) {
@@ -172,6 +191,7 @@ RobotDescription convert(const urdf::ModelInterface& model, const std::string& s
     }
     description.joints.push_back(std::move(spec));
   }
+  adopt_official_hand_names(description);
   check_required_joints(description);
   return description;
 }

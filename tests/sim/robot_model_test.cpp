@@ -3,6 +3,7 @@
 // a malformed URDF or a missing joint is an error naming the file and the joint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,27 @@ TEST(RobotDescription, MissingRequiredJointIsNamed) {
     EXPECT_EQ(e.file().value_or(""), "broken.urdf");
     EXPECT_EQ(e.field().value_or(""), "joint r_elbow");
   }
+}
+
+// An icub-models URDF names its hand joints `r_hand_index_1_joint`: they are renamed to the
+// twin's names (and the renaming recorded), so the hands work; other joints are untouched.
+TEST(RobotDescription, OfficialHandJointNamesAreMapped) {
+  std::string text = read_text(default_robot_urdf_path());
+  text = std::regex_replace(text, std::regex("<joint name=\"([lr]_hand_[a-z]+_[0-9])\""),
+                            "<joint name=\"$1_joint\"");
+  ASSERT_NE(text.find("r_hand_thumb_0_joint"), std::string::npos);
+  const RobotDescription description = parse_robot_description(text, "icub-models.urdf");
+  EXPECT_TRUE(description.has_joint("r_hand_thumb_0"));
+  EXPECT_TRUE(description.has_joint("l_hand_little_2"));
+  EXPECT_FALSE(description.has_joint("r_hand_thumb_0_joint"));
+  EXPECT_EQ(description.renamed_joints.size(), 22u);  // 11 per hand
+  const auto renamed =
+      std::find(description.renamed_joints.begin(), description.renamed_joints.end(),
+                std::pair<std::string, std::string>{"r_hand_index_1_joint", "r_hand_index_1"});
+  EXPECT_NE(renamed, description.renamed_joints.end());
+  EXPECT_TRUE(description.has_joint("r_elbow"));
+  // The twin's own file needs no renaming.
+  EXPECT_TRUE(load_robot_description(default_robot_urdf_path()).renamed_joints.empty());
 }
 
 TEST(RobotDescription, JointWithoutValidLimitsIsNamed) {

@@ -73,6 +73,9 @@ struct RobotDescription {
   std::string root_link;
   std::vector<LinkSpec> links;
   std::vector<JointSpec> joints;
+  // Joints renamed to the twin's convention while loading, (name in the file, twin name): the
+  // hand joints of an icub-models URDF (`r_hand_index_1_joint` → `r_hand_index_1`).
+  std::vector<std::pair<std::string, std::string>> renamed_joints;
 
   // Throw icub::Error naming the file and the missing name.
   const LinkSpec& link(const std::string& link_name) const;
@@ -85,7 +88,8 @@ struct RobotDescription {
 };
 
 // The joint groups the twin needs, with the official iCub names (hands: the twin's convention,
-// see models/icub/generate_urdf.py). Groups: torso, head, eyes, left_arm, right_arm, left_hand,
+// see models/icub/generate_urdf.py; icub-models' `<name>_joint` hand joints are accepted and
+// renamed). Groups: torso, head, eyes, left_arm, right_arm, left_hand,
 // right_hand.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& required_joint_groups();
 const std::vector<std::string>& joint_group(const std::string& group_name);

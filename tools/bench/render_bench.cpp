@@ -3,6 +3,7 @@
 // figures as JSON; this program gives Google Benchmark's statistics (--benchmark_repetitions...).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 #include "sim/camera_renderer.hpp"
@@ -67,6 +68,46 @@ void BM_Physics100Steps(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Physics100Steps)->UseRealTime();
+
+// Where the physics time goes: MuJoCo's per-stage timers (they run only while mjcb_time is set),
+// as fractions of mj_step, plus the mean number of contacts and constraint rows per step.
+double steady_microseconds() {
+  return std::chrono::duration<double, std::micro>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void BM_PhysicsBreakdown(benchmark::State& state) {
+  World& world = *Fixture::get().world;
+  mjData& data = world.data();
+  mjcb_time = [] { return static_cast<mjtNum>(steady_microseconds()); };
+  for (mjTimerStat& timer : data.timer) timer = {};
+  double contacts = 0, constraints = 0;
+  int steps = 0;
+  for (auto _ : state) {
+    world.step(100);
+    contacts += data.ncon;
+    constraints += data.nefc;
+    ++steps;
+  }
+  mjcb_time = nullptr;
+  const double step = data.timer[mjTIMER_STEP].duration;
+  auto fraction = [&](int timer) { return step > 0 ? data.timer[timer].duration / step : 0.0; };
+  state.counters["collision"] = fraction(mjTIMER_POS_COLLISION);
+  state.counters["make_constraint"] = fraction(mjTIMER_POS_MAKE);
+  state.counters["project"] = fraction(mjTIMER_POS_PROJECT);
+  state.counters["kinematics"] = fraction(mjTIMER_POS_KINEMATICS);
+  state.counters["inertia"] = fraction(mjTIMER_POS_INERTIA);
+  state.counters["solver"] = fraction(mjTIMER_CONSTRAINT);
+  state.counters["contacts"] = steps > 0 ? contacts / steps : 0.0;
+  state.counters["constraint_rows"] = steps > 0 ? constraints / steps : 0.0;
+  state.counters["solver_iterations"] = data.solver_iter;
+  // mj_step's own time per step; the rest of the wall time per step is the World's gravity
+  // compensation and bookkeeping.
+  state.counters["mj_step_us"] =
+      steps > 0 ? data.timer[mjTIMER_STEP].duration / (100.0 * steps) : 0.0;
+}
+BENCHMARK(BM_PhysicsBreakdown)->UseRealTime();
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <mutex>
@@ -46,6 +47,12 @@ void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan&
     return;
   }
   write_file_atomically(path, wanted.dump(2) + "\n");
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 int count_pixels_equal(const cv::Mat& segmentation, int id) {
@@ -139,13 +146,21 @@ bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& s
 
 void worker(const GeneratorOptions& options, const SessionFactory& factory, WorkQueue& queue,
             ProgressReporter& progress) {
+  const PlannedSequence* sequence = nullptr;
   try {
-    while (const PlannedSequence* sequence = queue.next())
+    while ((sequence = queue.next()) != nullptr)
       if (generate_sequence(options, *sequence, factory, queue, progress)) queue.count_generated();
-  } catch (const Error&) {
-    queue.fail(std::current_exception());
+  } catch (const Error& e) {
+    // The same error, told which sequence it happened in.
+    Error error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.message(),
+                e.kind());
+    if (e.file()) error.file(*e.file());
+    if (e.line()) error.line(*e.line());
+    if (e.field()) error.field(*e.field());
+    queue.fail(std::make_exception_ptr(error));
   } catch (const std::exception& e) {
-    queue.fail(std::make_exception_ptr(Error(std::string("generation failed: ") + e.what())));
+    queue.fail(std::make_exception_ptr(
+        Error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.what())));
   }
 }
 
@@ -182,6 +197,7 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   if (skipped_frames > 0) progress.skip(skipped_frames);
   WorkQueue queue(std::move(todo));
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   const int jobs = int(std::min<std::size_t>(std::size_t(options.jobs), queue.size()));
   if (jobs <= 1) {
     worker(options, factory, queue, progress);
@@ -193,12 +209,14 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   }
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = process_cpu_seconds() - cpu_start;
   queue.rethrow_if_failed();
   progress.finish();
 
   summary.sequences_generated = queue.generated();
   summary.frames_generated = queue.frames();
   summary.frames_per_s = elapsed > 0.0 ? double(summary.frames_generated) / elapsed : 0.0;
+  summary.cpu_s = cpu;
 
   GeneratorResult result;
   result.manifest = options.out / "manifest.jsonl";

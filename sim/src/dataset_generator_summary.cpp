@@ -89,6 +89,8 @@ std::string summary_json(const GeneratorSummary& s) {
   j["robot_box_contains_centre_fraction"] =
       optional_number(s.quality.robot_box_contains_centre_fraction());
   j["frames_generated"] = s.frames_generated;
+  j["cpu_s"] = s.cpu_s;
+  j["frames_per_cpu_s"] = s.cpu_s > 0.0 ? double(s.frames_generated) / s.cpu_s : 0.0;
   j["sequences"] = {{"complete", s.sequences_complete},
                     {"generated", s.sequences_generated},
                     {"skipped", s.sequences_skipped},

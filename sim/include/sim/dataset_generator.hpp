@@ -125,6 +125,9 @@ struct GeneratorSummary {
   std::uint64_t frames = 0;            // in the assembled manifest (complete sequences)
   std::uint64_t frames_generated = 0;  // by this run
   double frames_per_s = 0.0;           // frames_generated / wall time of the generation
+  // CPU seconds of the whole process (every thread, llvmpipe's included) while generating: on a
+  // shared machine frames_generated / cpu_s is the less load-dependent speed figure.
+  double cpu_s = 0.0;
   std::size_t sequences_complete = 0, sequences_skipped = 0, sequences_generated = 0;
   std::vector<std::string> sequences_missing;  // of the whole plan (other shards, failures)
   DatasetQuality quality;
@@ -140,7 +143,7 @@ using GeneratorProgress = ProgressReporter::Callback;
 
 // Generates the shard's sequences and writes DIR/manifest.jsonl and DIR/summary.json:
 //   {"frames", "frames_per_s", "human_iou_ge_0_5_fraction", "robot_box_contains_centre_fraction",
-//    ...details: frames_generated, sequences, human_iou_histogram}
+//    ...details: frames_generated, cpu_s, frames_per_cpu_s, sequences, human_iou_histogram}
 // (a fraction is null when the dataset has no frame it applies to). The first error of any job
 // stops the others at their next frame and is rethrown (icub::Error naming the file and reason);
 // sequences cut short stay partial, to be redone by --resume. With options.resume, a DIR

@@ -68,51 +68,64 @@ cv::Mat to_bgr(const cv::Mat& frame, cv::Size size, std::size_t index, const fs:
 
 }  // namespace
 
-void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path& file) {
-  if (file.empty()) throw usage_error("the video file name is empty", "--video");
-  if (frames.empty())
-    throw Error("no video frames to write (the run kept none)").file(file.string());
-  if (!(fps > 0 && fps <= 1000)) throw usage_error("video fps must be in (0, 1000]", "video_fps");
-  const cv::Size size = frames.front().size();
-  if (size.width < 2 || size.height < 2)
-    throw Error("video frames must be at least 2×2 pixels").file(file.string());
+VideoEncoder::VideoEncoder(fs::path file, double fps) : file_(std::move(file)), fps_(fps) {
+  if (file_.empty()) throw usage_error("the video file name is empty", "--video");
+  if (!(fps_ > 0 && fps_ <= 1000)) throw usage_error("video fps must be in (0, 1000]", "video_fps");
+}
 
+VideoEncoder::~VideoEncoder() {
+  if (!committed_) discard();
+}
+
+void VideoEncoder::discard() noexcept {
+  if (socket_ >= 0) ::close(socket_);  // ffmpeg sees the end of its input and exits
+  socket_ = -1;
+  if (pid_ > 0) {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  pid_ = -1;
+  if (errors_) std::fclose(errors_);
+  errors_ = nullptr;
+  if (!temporary_.empty()) std::remove(temporary_.c_str());
+  temporary_.clear();
+}
+
+void VideoEncoder::fail(const std::string& message) {
+  discard();
+  throw Error(message).file(file_.string());
+}
+
+void VideoEncoder::start(cv::Size size) {
+  if (size.width < 2 || size.height < 2) fail("video frames must be at least 2×2 pixels");
+  size_ = size;
   // The temporary beside the final file: same file system, so the rename is atomic.
-  const fs::path directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  std::string temporary_name = file.filename().string();
+  const fs::path directory = file_.has_parent_path() ? file_.parent_path() : fs::path(".");
+  std::string temporary_name = file_.filename().string();
   temporary_name.insert(0, 1, '.');
   temporary_name.append(".tmp-XXXXXX");
   std::string temporary = (directory / temporary_name).string();
   const int temporary_fd = ::mkstemp(temporary.data());
-  if (temporary_fd < 0)
-    throw Error(std::string("cannot create the video file: ") + std::strerror(errno))
-        .file(file.string());
+  if (temporary_fd < 0) fail(std::string("cannot create the video file: ") + std::strerror(errno));
+  temporary_ = temporary;
   ::fchmod(temporary_fd, 0644);  // mkstemp makes it 0600; as sim/atomic_file.cpp does
   ::close(temporary_fd);
-  std::FILE* errors = std::tmpfile();
+  errors_ = std::tmpfile();
   int sockets[2] = {-1, -1};
-  if (!errors || ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
-    const int error = errno;
-    if (errors) std::fclose(errors);
-    std::remove(temporary.c_str());
-    throw Error(std::string("cannot start ffmpeg: ") + std::strerror(error)).file(file.string());
-  }
-  const auto fail = [&](const std::string& message) {
-    if (sockets[1] >= 0) ::close(sockets[1]);
-    std::fclose(errors);
-    std::remove(temporary.c_str());
-    throw Error(message).file(file.string());
-  };
+  if (!errors_ || ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
+    fail(std::string("cannot start ffmpeg: ") + std::strerror(errno));
+  socket_ = sockets[1];
 
   char fps_text[32];
-  std::snprintf(fps_text, sizeof(fps_text), "%g", fps);
+  std::snprintf(fps_text, sizeof(fps_text), "%g", fps_);
   const std::string size_text = std::to_string(size.width) + "x" + std::to_string(size.height);
   std::vector<std::string> arguments = {
       "ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24",
       "-s", size_text, "-r", fps_text, "-i", "pipe:0", "-an",
       // yuv420p needs even dimensions.
       "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf",
-      "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temporary};
+      "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temporary_};
   std::vector<char*> argv;
   for (std::string& a : arguments) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -121,7 +134,7 @@ void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path&
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, sockets[0], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fileno(errors), STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fileno(errors_), STDERR_FILENO);
   pid_t pid = -1;
   const int spawned = ::posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -130,49 +143,67 @@ void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path&
     fail(spawned == ENOENT
              ? "cannot write the video: ffmpeg is not on PATH (tools/setup.sh installs it)"
              : std::string("cannot start ffmpeg: ") + std::strerror(spawned));
+  pid_ = pid;
+}
 
-  bool sent = true;
-  for (std::size_t i = 0; i < frames.size() && sent; ++i) {
-    cv::Mat bgr;
-    try {
-      bgr = to_bgr(frames[i], size, i, file);
-    } catch (...) {
-      ::close(sockets[1]);
-      sockets[1] = -1;
-      ::waitpid(pid, nullptr, 0);
-      std::fclose(errors);
-      std::remove(temporary.c_str());
-      throw;
-    }
-    const auto* data = bgr.ptr<unsigned char>();
-    std::size_t left = bgr.total() * bgr.elemSize();
-    while (left > 0) {
-      const ssize_t n = ::send(sockets[1], data, left, MSG_NOSIGNAL);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        sent = false;  // ffmpeg stopped reading: its status and stderr say why
-        break;
+void VideoEncoder::add(const cv::Mat& frame) {
+  if (committed_) throw Error("the video is already committed").file(file_.string());
+  if (frames_ == 0 && pid_ < 0) start(frame.size());
+  cv::Mat bgr;
+  try {
+    bgr = to_bgr(frame, size_, static_cast<std::size_t>(frames_), file_);
+  } catch (...) {
+    discard();
+    throw;
+  }
+  const auto* data = bgr.ptr<unsigned char>();
+  std::size_t left = bgr.total() * bgr.elemSize();
+  while (left > 0) {
+    const ssize_t n = ::send(socket_, data, left, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {  // ffmpeg stopped reading: its stderr says why
+      ::close(socket_);
+      socket_ = -1;
+      int status = 0;
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
       }
-      data += n;
-      left -= static_cast<std::size_t>(n);
+      pid_ = -1;
+      const std::string reason = last_line(errors_);
+      fail("ffmpeg stopped reading frames" + (reason.empty() ? std::string() : ": " + reason));
     }
+    data += n;
+    left -= static_cast<std::size_t>(n);
   }
-  ::close(sockets[1]);
-  sockets[1] = -1;
+  ++frames_;
+}
+
+void VideoEncoder::commit() {
+  if (committed_) return;
+  if (frames_ == 0) fail("no video frames to write (the run kept none)");
+  ::close(socket_);
+  socket_ = -1;
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string reason = last_line(errors);
+  pid_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const std::string reason = last_line(errors_);
     fail("ffmpeg could not write the video" + (reason.empty() ? std::string() : ": " + reason));
   }
-  std::fclose(errors);
-  if (std::rename(temporary.c_str(), file.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw Error(std::string("cannot move the video into place: ") + std::strerror(error))
-        .file(file.string());
-  }
+  if (std::rename(temporary_.c_str(), file_.c_str()) != 0)
+    fail(std::string("cannot move the video into place: ") + std::strerror(errno));
+  temporary_.clear();
+  std::fclose(errors_);
+  errors_ = nullptr;
+  committed_ = true;
+}
+
+void write_video(const std::vector<cv::Mat>& frames, double fps, const fs::path& file) {
+  VideoEncoder video(file, fps);
+  if (frames.empty())
+    throw Error("no video frames to write (the run kept none)").file(file.string());
+  for (const cv::Mat& frame : frames) video.add(frame);
+  video.commit();
 }
 
 void write_video(const ScenarioResult& result, const fs::path& file) {

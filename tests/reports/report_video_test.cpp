@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "common/error.hpp"
@@ -70,6 +71,43 @@ TEST(Video, ErrorsNameTheFileAndLeaveNothing) {
   frames[5] = cv::Mat(120, 160, CV_16UC3);
   EXPECT_THROW(write_video(frames, 10, file), Error);
   EXPECT_THROW(write_video(make_result().video_frames, 0, file), Error);
+  EXPECT_TRUE(files_under(temporary.path()).empty());
+}
+
+TEST(Video, StreamingEncoderCommitsOrLeavesNothing) {
+  TemporaryDirectory temporary;
+  const auto file = temporary.path() / "stream.mp4";
+  {
+    VideoEncoder video(file, 20);
+    for (const cv::Mat& frame : make_result().video_frames) video.add(frame);
+    EXPECT_EQ(video.frames(), 12);
+    EXPECT_FALSE(std::filesystem::exists(file));  // only the temporary so far
+  }                                               // not committed: stopped and removed
+  EXPECT_TRUE(files_under(temporary.path()).empty());
+  VideoEncoder video(file, 20);
+  for (const cv::Mat& frame : make_result().video_frames) video.add(frame);
+  video.commit();
+  const auto probe = run_command(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+      "-of csv=p=0 '" +
+      file.string() + "'");
+  EXPECT_THAT(probe.out, HasSubstr("12"));
+  EXPECT_THROW(video.add(make_result().video_frames[0]), Error);
+}
+
+TEST(Video, MissingFfmpegIsAClearError) {
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", "/nonexistent-directory", 1);
+  TemporaryDirectory temporary;
+  try {
+    write_video(make_result().video_frames, 10, temporary.path() / "eye.mp4");
+    setenv("PATH", path.c_str(), 1);
+    FAIL();
+  } catch (const Error& e) {
+    setenv("PATH", path.c_str(), 1);
+    EXPECT_THAT(e.what(), HasSubstr("ffmpeg is not on PATH"));
+    EXPECT_THAT(e.what(), HasSubstr("eye.mp4"));
+  }
   EXPECT_TRUE(files_under(temporary.path()).empty());
 }
 

@@ -49,6 +49,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -122,6 +123,41 @@ void write_video(const std::vector<cv::Mat>& frames, double fps, const std::file
 
 // write_video(result.video_frames, result.video_fps, file).
 void write_video(const ScenarioResult& result, const std::filesystem::path& file);
+
+// The streaming form of write_video, for runs too long to keep every frame in memory (a 320×240
+// frame is 230 kB): ffmpeg starts with the first add(), whose size every later frame is resized
+// to; commit() finishes the file and renames it into place. Destroyed without commit(), ffmpeg
+// is stopped and the temporary removed. Errors as write_video's.
+//
+//   VideoEncoder video("out/eye.mp4", 20);
+//   for (...) { draw_overlay(frame, record); video.add(frame); }
+//   video.commit();
+class VideoEncoder {
+ public:
+  VideoEncoder(std::filesystem::path file, double fps);  // checks the arguments only
+  ~VideoEncoder();
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  void add(const cv::Mat& frame);  // BGR, grey or BGRA, 8-bit
+  void commit();                   // throws when no frame was added
+  int frames() const { return frames_; }
+
+ private:
+  void start(cv::Size size);
+  [[noreturn]] void fail(const std::string& message);
+  void discard() noexcept;
+
+  std::filesystem::path file_;
+  double fps_;
+  cv::Size size_;
+  std::string temporary_;
+  std::FILE* errors_ = nullptr;  // ffmpeg's stderr
+  int socket_ = -1;              // ffmpeg's stdin
+  int pid_ = -1;
+  int frames_ = 0;
+  bool committed_ = false;
+};
 
 // ---- baselines (CI regression checks) -------------------------------------------------------
 

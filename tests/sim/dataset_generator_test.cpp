@@ -282,7 +282,13 @@ TEST_F(GeneratorTest, ResumeAfterAKilledRunCompletesWithoutDuplicates) {
 
   o.resume = true;
   FakeFactory counting;
-  const GeneratorResult r = generate_dataset(o, counting.factory());
+  std::vector<ProgressReport> reports;
+  const GeneratorResult r = generate_dataset(
+      o, counting.factory(), [&](const ProgressReport& report) { reports.push_back(report); });
+  ASSERT_FALSE(reports.empty());
+  EXPECT_TRUE(reports.back().finished);
+  EXPECT_EQ(reports.back().done, 28u * 4);  // skipped (complete) frames count as done
+  EXPECT_EQ(reports.back().total, 28u * 4);
   EXPECT_EQ(r.summary.sequences_skipped, 5u);
   EXPECT_EQ(r.summary.sequences_generated, 23u);
   EXPECT_EQ(counting.created->load(), 23);

@@ -11,10 +11,14 @@
 
 namespace icub::recognition::detail {
 
-void atom_products(const Eigen::MatrixXf& atoms, const float* descriptors, int count,
-                   Eigen::MatrixXf& out) {
+void use_single_threaded_blas() {
   static std::once_flag single_thread;
   std::call_once(single_thread, [] { openblas_set_num_threads(1); });
+}
+
+void atom_products(const Eigen::MatrixXf& atoms, const float* descriptors, int count,
+                   Eigen::MatrixXf& out) {
+  use_single_threaded_blas();
   const int dimension = static_cast<int>(atoms.rows());
   const int size = static_cast<int>(atoms.cols());
   out.resize(size, count);

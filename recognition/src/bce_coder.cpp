@@ -1,18 +1,12 @@
 // Best Code Entries coder, eq. 7 with the linear kernel: the k atoms most similar to x get the
 // value Ker(x, μ) = μᵀx, every other entry is 0. No clipping and no normalisation (FACTS §2).
 //   exact        the k largest dot products, from one matrix product Dᵀ X and a top-k per column;
-//   approximate  the k nearest atoms in L2 from a VLFeat kd-forest built once on the atoms, at most
-//                c comparisons per query (paper §4: c = 500), whose cost does not grow with K.
-#include <mutex>
-
-extern "C" {
-#include <vl/kdtree.h>
-#include <vl/random.h>
-}
-
+//   approximate  the k nearest atoms in L2 from a randomised kd-forest built once on the atoms, at
+//                least c comparisons per query (paper §4: c = 500), whose cost does not grow with
+//                K (kd_forest.hpp says why it is ours and not VLFeat's).
 #include "coders.hpp"
 #include "coding_kernels.hpp"
-#include "common/error.hpp"
+#include "kd_forest.hpp"
 
 namespace icub::recognition::detail {
 namespace {
@@ -50,55 +44,32 @@ class ExactBceCoder final : public Coder {
   std::shared_ptr<const Dictionary> dictionary_;
 };
 
-struct ForestDeleter {
-  void operator()(VlKDForest* forest) const { vl_kdforest_delete(forest); }
-};
+// Atoms per kd-forest leaf (one sgemv each). Measured on grocery-10 descriptors, K = 1024,
+// c = 500: recall of the exact L2 top 5 is 0.95 (0.80 at K = 4096).
+constexpr int kLeafSize = 16;
 
 class ApproximateBceCoder final : public Coder {
  public:
   ApproximateBceCoder(const CoderOptions& options, std::shared_ptr<const Dictionary> dictionary)
-      : neighbours_(options.neighbours), dictionary_(std::move(dictionary)) {
-    forest_.reset(
-        vl_kdforest_new(VL_TYPE_FLOAT, dictionary_->dimension(), options.bce_trees, VlDistanceL2));
-    if (!forest_) throw Error("VLFeat could not allocate a kd-forest");
-    // The split dimensions are drawn at random: seed VLFeat's (per-thread) generator so that the
-    // same dictionary always gives the same forest.
-    vl_rand_seed(vl_get_rand(), 1);
-    vl_kdforest_build(forest_.get(), dictionary_->size(), dictionary_->atoms.data());
-    vl_kdforest_set_max_num_comparisons(forest_.get(), options.bce_comparisons);
-  }
+      : neighbours_(options.neighbours),
+        comparisons_(options.bce_comparisons),
+        dictionary_(std::move(dictionary)),
+        forest_(dictionary_->atoms, options.bce_trees, kLeafSize, /*seed=*/1) {}
 
   Codes encode(const Eigen::MatrixXf& descriptors) const override {
+    use_single_threaded_blas();
     const int columns = static_cast<int>(descriptors.cols());
-    // A searcher holds the per-query scratch; creating or deleting one edits the forest's list
-    // of searchers, hence the lock (the queries themselves run unlocked).
-    VlKDForestSearcher* searcher = nullptr;
-    {
-      std::lock_guard lock(searchers_mutex_);
-      searcher = vl_kdforest_new_searcher(forest_.get());
-    }
-    struct Release {
-      const ApproximateBceCoder* self;
-      VlKDForestSearcher* searcher;
-      ~Release() {
-        std::lock_guard lock(self->searchers_mutex_);
-        vl_kdforestsearcher_delete(searcher);
-      }
-    } release{this, searcher};
-
     CodeWriter writer(dictionary_->size(), columns, neighbours_);
-    std::vector<VlKDForestNeighbor> found(neighbours_);
+    KdForest::Search search(forest_);  // per-call scratch: encode may run on several threads
+    TopK nearest(neighbours_);
     std::vector<std::pair<int, float>> entries;
     for (int column = 0; column < columns; ++column) {
       entries.clear();
       if (!is_zero_descriptor(descriptors, column)) {
-        const float* x = descriptors.col(column).data();
-        for (VlKDForestNeighbor& neighbour : found) neighbour.index = static_cast<vl_uindex>(-1);
-        vl_kdforestsearcher_query(searcher, found.data(), neighbours_, x);
-        for (const VlKDForestNeighbor& neighbour : found) {
-          // Fewer than k atoms may be reached within c comparisons: unfilled slots are skipped.
-          if (neighbour.index >= static_cast<vl_uindex>(dictionary_->size())) continue;
-          const int atom = static_cast<int>(neighbour.index);
+        forest_.nearest(descriptors.col(column).data(), comparisons_, search, nearest);
+        // The code value is the dot product μᵀx (eq. 7), not the L2 ranking score.
+        for (int i = 0; i < nearest.size(); ++i) {
+          const int atom = nearest.index(i);
           entries.emplace_back(atom, dictionary_->atoms.col(atom).dot(descriptors.col(column)));
         }
       }
@@ -111,9 +82,9 @@ class ApproximateBceCoder final : public Coder {
 
  private:
   int neighbours_;
+  int comparisons_;
   std::shared_ptr<const Dictionary> dictionary_;
-  std::unique_ptr<VlKDForest, ForestDeleter> forest_;
-  mutable std::mutex searchers_mutex_;
+  KdForest forest_;
 };
 
 }  // namespace

@@ -21,6 +21,9 @@
 
 namespace icub::recognition::detail {
 
+// Sets OpenBLAS to one thread per call, once per process (callers parallelise over images).
+void use_single_threaded_blas();
+
 // out (K × count) = atomsᵀ (d × K) · descriptors (d × count, contiguous columns).
 void atom_products(const Eigen::MatrixXf& atoms, const float* descriptors, int count,
                    Eigen::MatrixXf& out);
@@ -50,8 +53,10 @@ class TopK {
   static constexpr int kMaxK = 64;
   explicit TopK(int k) : k_(k) {}
   void reset() { size_ = 0; }
+  // True when offer(·, score) would change the top k.
+  bool would_accept(float score) const { return size_ < k_ || score > scores_[size_ - 1]; }
   void offer(int index, float score) {
-    if (size_ == k_ && !(score > scores_[size_ - 1])) return;
+    if (!would_accept(score)) return;
     int position = size_ < k_ ? size_++ : k_ - 1;
     while (position > 0 && scores_[position - 1] < score) {
       scores_[position] = scores_[position - 1];

@@ -1,8 +1,12 @@
 // BCE coder (eq. 7, linear kernel): exact mode picks the true top-k dot products with value = the
-// dot product; approximate (kd-forest) mode agrees with exact on well-separated atoms.
+// dot product; approximate (kd-forest) mode agrees with exact on well-separated atoms, is exact
+// when its budget covers the dictionary, and finds more true neighbours with a larger budget.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <numeric>
+#include <random>
 #include <thread>
 
 #include "recognition/coder.hpp"
@@ -97,6 +101,59 @@ TEST(BceCoder, ApproximateAgreesWithExactOnWellSeparatedAtoms) {
       EXPECT_NEAR(it.value(), dictionary->atoms.col(it.row()).dot(x.col(c)), 1e-4f);
   }
   EXPECT_GT(agree, 0.8 * 5 * x.cols()) << agree << " of " << 5 * x.cols() << " entries agree";
+}
+
+// With a budget c ≥ K every leaf is visited: the kd-forest returns the exact L2 top k, which for
+// unit-norm atoms is the exact top k of dot products, in every tree configuration.
+TEST(BceCoder, ApproximateWithTheWholeDictionaryAsBudgetIsExact) {
+  const auto dictionary = testing::unit_dictionary(32, 300, 11);
+  const Eigen::MatrixXf x = testing::random_descriptors(32, 200, 12);
+  for (const int trees : {1, 4}) {
+    const auto approximate = make_coder(CoderOptions{.type = CoderType::bce,
+                                                     .bce_approximate = true,
+                                                     .bce_comparisons = 300,
+                                                     .bce_trees = trees},
+                                        dictionary);
+    const Codes codes = approximate->encode(x);
+    for (int c = 0; c < x.cols(); ++c) {
+      EXPECT_EQ(support(codes, c), true_top_k(dictionary->atoms, x.col(c), 5))
+          << trees << " trees, descriptor " << c;
+      for (Codes::InnerIterator it(codes, c); it; ++it)
+        EXPECT_NEAR(it.value(), dictionary->atoms.col(it.row()).dot(x.col(c)), 1e-5f);
+    }
+  }
+}
+
+// With a small budget (c = K/8) the forest still finds most of the true neighbours of
+// descriptors that lie near atoms; more comparisons find more.
+TEST(BceCoder, ApproximateRecallGrowsWithTheBudget) {
+  const auto dictionary = testing::unit_dictionary(64, 1024, 13);
+  std::mt19937 generator(14);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  Eigen::MatrixXf x(64, 300);
+  for (int c = 0; c < x.cols(); ++c) {
+    x.col(c) = dictionary->atoms.col((c * 37) % 1024);
+    for (int r = 0; r < x.rows(); ++r) x(r, c) += noise(generator);
+  }
+  x.colwise().normalize();
+  const auto recall = [&](int comparisons) {
+    const Codes codes = make_coder(CoderOptions{.type = CoderType::bce,
+                                                .bce_approximate = true,
+                                                .bce_comparisons = comparisons},
+                                   dictionary)
+                            ->encode(x);
+    int found = 0;
+    for (int c = 0; c < x.cols(); ++c) {
+      const std::vector<int> truth = true_top_k(dictionary->atoms, x.col(c), 5);
+      for (const int atom : support(codes, c))
+        found += std::binary_search(truth.begin(), truth.end(), atom) ? 1 : 0;
+    }
+    return static_cast<double>(found) / (5.0 * x.cols());
+  };
+  const double small = recall(128), large = recall(512);
+  std::printf("recall@5: c = 128 %.3f, c = 512 %.3f\n", small, large);
+  EXPECT_GT(small, 0.3);
+  EXPECT_GT(large, small);
 }
 
 TEST(BceCoder, ExactIsThreadSafe) {

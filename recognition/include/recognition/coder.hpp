@@ -7,14 +7,16 @@
 //   llc  Locality-constrained linear coding, eq. 5 (approximated LLC: k nearest atoms, ridge term).
 //   bce  Best Code Entries, eq. 7: the k atoms with the largest dot product, value = dot product
 //        (no clipping, no normalisation); exact (one matrix product) or approximate ("bce-ann":
-//        the k nearest atoms in L2 from a VLFeat kd-forest with c comparisons, as the iCub coder
-//        does; the same atoms as exact when the atoms have equal norms), value = dot product.
+//        the k nearest atoms in L2 from a randomised kd-forest with c comparisons, as the iCub
+//        coder does with VLFeat's; the same atoms as exact when the atoms have equal norms),
+//        value = dot product.
 // A zero descriptor (low-contrast patch) always gets a zero code.
 //
 // Cost: vq, llc and exact bce are one K × d × M matrix product (OpenBLAS, one thread per call)
 // plus an O(K) top-k scan per descriptor; sc adds the active-set iterations of feature-sign
 // search (O(K·T) per iteration, T active atoms); bce-ann costs c distance evaluations per
-// descriptor, independent of K (VLFeat's scalar L2 makes it slower than the GEMM at K = 1024).
+// descriptor, independent of K (at K = 1024, c = 500 is half the dictionary, so it is slower
+// than the GEMM there; it pays off for large K).
 //
 // Coders are immutable after construction and safe to share between threads (the approximate
 // BCE creates a VLFeat searcher per encode call).

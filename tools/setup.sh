@@ -12,6 +12,8 @@ packages=(
   libcli11-dev libspdlog-dev
   # libmujoco-dev's CMake config names /usr/include/libqhull_r as an include directory
   libqhull-dev
+  # the optional EGL rendering backend (-DICUB_TWIN_GL_BACKEND=EGL): libEGL + glvnd's libOpenGL
+  libegl-dev libopengl-dev
   # optimised BLAS (run-time CPU dispatch) for the recognition coders' matrix products
   libopenblas-pthread-dev
   # video for scenario reports

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -32,19 +33,28 @@
 namespace icub::scenarios {
 
 struct TabletopSessionOptions {
-  std::string scene_path;   // empty: the default table-top scene (models/scenes/tabletop.yaml)
-  std::uint64_t seed = 1;   // variation of the scene and every other choice
+  std::string scene_path;  // empty: the default table-top scene (models/scenes/tabletop.yaml)
+  std::uint64_t seed = 1;  // variation of the scene and every other choice
   int width = 320, height = 240;
-  int crop_side = 80;       // crop around a candidate (px at 320×240)
-  void check() const;       // throws icub::Error (bad_usage) naming the bad field
+  int crop_side = 80;  // crop around a candidate (px at 320×240)
+  // Added by the implementation (tabletop_session.cpp):
+  int max_objects = 0;             // > 0: keep only the scene's first N objects (CI-sized table)
+  double position_jitter = 0.015;  // seeded jitter of each object's x and y on the table (m)
+  double yaw_jitter = 0.3;         // seeded jitter of each object's rotation about z (rad)
+  // Gaze points of the overview; candidates seen in several views are merged in 3-D. Empty:
+  // one view of the scene's robot.look_at point (or the table centre).
+  std::vector<Eigen::Vector3d> overview_points;
+  void check() const;  // throws icub::Error (bad_usage) naming the bad field
 };
 
 // An object candidate found in the images.
 struct Candidate {
-  int id = 0;                                       // index in the last find_candidates()
-  sim::ImageBox box;                                // in the overview frame
+  int id = 0;                                          // index in the last find_candidates()
+  sim::ImageBox box;                                   // in the overview frame
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate from depth (m)
-  double pixels = 0;                                // blob area in the overview frame
+  double pixels = 0;                                   // blob area in the overview frame
+  // Added: the world box of the blob's depth points (m); `position` is its estimated centre.
+  Eigen::AlignedBox3d bounds;
   // For scoring only (never used to find or choose candidates): the scene object whose
   // ground-truth mask overlaps the blob most, "" if none.
   std::string true_object;
@@ -64,9 +74,9 @@ Action parse_action(std::string_view name);  // icub::Error (bad_usage) if unkno
 struct ActionResult {
   Action action = Action::point;
   bool success = false;
-  std::string detail;       // what was measured, e.g. "target moved 6.2 cm, others ≤ 0.3 cm"
-  double measured = 0;      // the judged quantity (m or s, see detail)
-  double duration_s = 0;    // simulated time the action took
+  std::string detail;     // what was measured, e.g. "target moved 6.2 cm, others ≤ 0.3 cm"
+  double measured = 0;    // the judged quantity (m or s, see detail)
+  double duration_s = 0;  // simulated time the action took
 };
 
 class TabletopSession {
@@ -84,6 +94,11 @@ class TabletopSession {
   ActionResult act(Action action, const Candidate& candidate);
   std::vector<std::string> object_names() const;  // scene objects (for scoring/reports)
   double time() const;                            // simulated seconds
+  // Added: the last overview frame (BGR), and a copy with the candidates' blobs, boxes and ids
+  // drawn on it (for reports); the table plane's estimated height (m).
+  const cv::Mat& overview_frame() const;
+  cv::Mat candidates_picture() const;
+  double table_height() const;
 
  private:
   struct Impl;

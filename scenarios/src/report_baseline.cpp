@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "common/error.hpp"
 #include "report_format.hpp"
@@ -24,10 +25,23 @@ bool ends_with(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Compute timings measured on the machine (not simulated time): they depend on its load.
+// Compute timings measured on the machine (not simulated time): they depend on its load. A name
+// is split into words at '_' and '.': "update_ms_class_2", "latency_ms.total", "fit_ms",
+// "wall_s", "training_time_s" are timings; "reaction_time_s" (simulated) is not.
 bool is_compute_timing(const std::string& metric) {
-  return contains(metric, "latency") || ends_with(metric, "_ms") || contains(metric, "compute") ||
-         contains(metric, "wall") || contains(metric, "training_time");
+  std::vector<std::string> words(1);
+  for (char c : metric) {
+    if (c == '_' || c == '.')
+      words.emplace_back();
+    else
+      words.back() += c;
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (w == "ms" || w == "latency" || w == "wall" || w == "compute") return true;
+    if (w == "training" && i + 1 < words.size() && words[i + 1] == "time") return true;
+  }
+  return false;
 }
 
 RegressionDirection direction_from_string(const std::string& text, const std::string& source,

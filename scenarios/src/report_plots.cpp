@@ -45,7 +45,7 @@ struct Axes {
   }
   void draw(cv::Mat& image, const PlotOptions& options) const {
     cv::rectangle(image, area, kBlack, 1);
-    for (double x : detail::nice_ticks(x0, x1, 5)) {
+    for (double x : detail::nice_ticks(x0, x1, 8)) {
       const cv::Point p = to_pixel(x, y0);
       cv::line(image, {p.x, area.y + area.height}, {p.x, area.y + area.height + 4}, kBlack);
       text(image, detail::format_number(x), {p.x - 12, area.y + area.height + 18}, 0.38);
@@ -209,18 +209,24 @@ cv::Mat draw_timeline(const ScenarioResult& result, int width) {
   for (const std::string& kind : kinds) {
     text(image, kind, {4, y + kLane / 2});
     cv::line(image, {kLabelW, y + kLane - 4}, {kLabelW + plot_w, y + kLane - 4}, kGrey);
-    int stagger = 0, last_x = -1000;
+    // Each label goes into the first of three text rows where it does not overlap the row's
+    // previous label (else the row that ends first); long texts are cut.
+    int row_end[3] = {-1000, -1000, -1000};
     for (const TimelineEvent& e : result.timeline) {
       if (e.kind != kind) continue;
       const int x = x_of(e.t);
       cv::line(image, {x, y + 6}, {x, y + kLane - 4}, kPalette[2], 1);
-      // Labels of close events are staggered over three rows, and cut to fit before the next.
-      stagger = x - last_x < 120 ? (stagger + 1) % 3 : 0;
-      last_x = x;
       std::string label = detail::ascii(e.text);
-      if (label.size() > 24) label = label.substr(0, 23) + "~";
+      if (label.size() > 32) label = label.substr(0, 31) + "~";
       const int label_w = cv::getTextSize(label, kFont, 0.36, 1, nullptr).width;
       const int label_x = x + 2 + label_w <= width - 2 ? x + 2 : x - 2 - label_w;  // keep inside
+      int stagger = static_cast<int>(std::min_element(row_end, row_end + 3) - row_end);
+      for (int row = 0; row < 3; ++row)
+        if (label_x > row_end[row] + 4) {
+          stagger = row;
+          break;
+        }
+      row_end[stagger] = label_x + label_w;
       cv::putText(image, label, {label_x, y + 14 + 13 * stagger}, kFont, 0.36, kBlack, 1,
                   cv::LINE_AA);
     }

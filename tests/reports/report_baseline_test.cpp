@@ -29,6 +29,13 @@ TEST(Baseline, WrittenFromARunAndReadBackTheSameRunPasses) {
   EXPECT_EQ(baseline.realtime, false);
   // Compute timings are left out by default; everything else is kept with its value.
   EXPECT_FALSE(baseline.metrics.contains("latency_features_ms"));
+  ScenarioResult timings = r;
+  timings.metrics = {
+      {"update_ms_class_2", 3211}, {"latency_ms.total", 0.7}, {"fit_ms", 3},    {"wall_s", 12.4},
+      {"training_time_s", 3.2},    {"reaction_time_s", 1.2},  {"msd_mean", 0.7}};
+  const Baseline only_simulated = make_baseline(timings);
+  EXPECT_EQ(only_simulated.metrics.size(), 2u);  // reaction_time_s and msd_mean
+  EXPECT_TRUE(only_simulated.metrics.contains("reaction_time_s"));
   ASSERT_TRUE(baseline.metrics.contains("detection_iou"));
   EXPECT_DOUBLE_EQ(baseline.metrics.at("detection_iou").value, 0.6180339887498949);
   // tolerance = max(0.02, 5% of the value)

@@ -186,8 +186,9 @@ struct BaselineOptions {
   // tolerance = max(absolute_tolerance, relative_tolerance × |value|).
   double absolute_tolerance = 0.02;
   double relative_tolerance = 0.05;
-  // Compute timings (names with "latency", "_ms", "compute", "wall" or "training_time") depend on
-  // the machine and its load: left out of the baseline unless asked for, then with this relative
+  // Compute timings (names with the word "ms", "latency", "compute", "wall" or "training_time",
+  // words split at '_' and '.', e.g. "update_ms_class_2", "latency_ms.total") depend on the
+  // machine and its load: left out of the baseline unless asked for, then with this relative
   // tolerance and direction "higher".
   bool include_compute_timings = false;
   double timing_relative_tolerance = 1.0;

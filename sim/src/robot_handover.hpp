@@ -12,6 +12,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+
+namespace icub::sim {
+class World;
+}
 
 namespace icub::sim::detail {
 
@@ -23,5 +28,12 @@ Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size);
 inline Eigen::Vector3d box_centre(const Eigen::Vector3d& size) {
   return Eigen::Vector3d(0.0, 0.0, 0.5 * size.z());
 }
+
+// Moves the free scene objects (the day's clutter) standing under the hand's exploration box
+// (its x-y footprint grown by `margin`) to free spots on the far half of the table, at least
+// `spacing` from every other object, so that the held object cannot knock them over. Objects
+// for which no spot is found stay. Returns how many were moved.
+int clear_table_under(World& world, const Eigen::AlignedBox3d& workspace, const std::string& keep,
+                      double margin = 0.15, double spacing = 0.12);
 
 }  // namespace icub::sim::detail

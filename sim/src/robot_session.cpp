@@ -254,6 +254,7 @@ RobotSession::RobotSession(const RobotSessionOptions& options) : state_(std::mak
       static_cast<int>(std::ceil(options.duration_s / exploration.min_move_s)) + 1;
   s.waypoints = make_exploration_targets(exploration, mix_seed(options.seed, 0xe7a1));
   s.calibration = calibration_offset(options.calibration_error_px, mix_seed(options.seed, 0xca1b));
+  detail::clear_table_under(*s.world, exploration.workspace, held_object_name);
   s.hand_over(exploration);
   s.t0 = s.world->time();
   s.handed_over = true;

@@ -3,7 +3,8 @@
 // the hand through the exploration, the weld fallback catches an object the fingers cannot hold,
 // the visible fraction is a fraction and drops below 1 when the hand hides part of the object,
 // the same options give the same pixels, the calibration error is one fixed offset per session,
-// and bad options name their field. Also the held-object box on its own.
+// the day's clutter is moved from under the hand, and bad options name their field. Also the
+// held-object box on its own.
 #include "sim/robot_session.hpp"
 
 #include <gtest/gtest.h>
@@ -158,6 +159,26 @@ TEST(RobotSession, SameOptionsSamePixelsAndTheCalibrationErrorIsOneOffset) {
   std::cout << "calibration offset " << *offset << " px (sigma 8)\n";
   EXPECT_GT(length, 0.1);
   EXPECT_LT(length, 8.0 * 5.0);
+}
+
+TEST(RobotSession, ClutterUnderTheHandIsMovedAway) {
+  RobotSessionOptions options = short_session("can_1", 0.1);
+  options.day.clutter_objects = 8;  // some land under the hand's exploration box
+  options.day.seed = 11;
+  RobotSession session(options);
+  const World& world = session.world();
+  const Eigen::Vector2d palm =
+      world.robot()->palm_pose(world.data(), Side::right).position.head<2>();
+  int clutter = 0;
+  for (const std::string& name : world.object_names()) {
+    if (name == RobotSession::held_object_name) continue;
+    ++clutter;
+    const Pose pose = world.object_pose(name);
+    EXPECT_GE((pose.position.head<2>() - palm).norm(), 0.15) << name;
+    // Still standing on the table top.
+    EXPECT_NEAR(pose.position.z(), world.spec().table.height, 0.01) << name;
+  }
+  EXPECT_EQ(clutter, 8);
 }
 
 std::string field_of(const RobotSessionOptions& options) {

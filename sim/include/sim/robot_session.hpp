@@ -3,7 +3,8 @@
 //
 // The session:
 //  1. builds the scene (the default table-top, or options.scene_path) without its own objects,
-//     with the day's variation (apply_day) and the catalogue object to be handed over;
+//     with the day's variation (apply_day) and the catalogue object to be handed over; clutter
+//     standing under the hand's exploration box is moved to the far half of the table;
 //  2. hand-over: the right arm is put in a receiving posture (palm facing the body's mid-plane,
 //     fingers forward), the object is held against the palm (its smallest extent across the
 //     palm, its largest along the fingers' wrapping axis, its centre 3 cm towards the wrist) as a

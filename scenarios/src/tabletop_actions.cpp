@@ -45,6 +45,20 @@ constexpr double kSettle = 0.35;  // wait after each motion: the servos lag thei
 
 }  // namespace
 
+std::string weld_name(sim::Side side, const std::string& object_body) {
+  return "tabletop_weld_" + side_name(side) + "_" + object_body;
+}
+
+sim::MjcfFragment weld_fragments(const sim::BuiltScene& scene) {
+  sim::MjcfFragment all;
+  for (const sim::PlacedObject& object : scene.objects)
+    if (object.free)
+      for (sim::Side side : {sim::Side::left, sim::Side::right})
+        all.append(sim::HandController::grasp_weld_fragment(side, object.body_name,
+                                                            weld_name(side, object.body_name)));
+  return all;
+}
+
 Eigen::Matrix3d hand_orientation(sim::Side side, const Eigen::Vector3d& fingers,
                                  const Eigen::Vector3d& palm_normal) {
   const Eigen::Vector3d x = fingers.normalized();
@@ -370,10 +384,10 @@ ActionResult TabletopActor::grasp(sim::Side side, const ActionTarget& target,
   // Side grasp as in the hand controller's test: fingers forward, palm facing the target from
   // the arm's side, the target's centre a little towards the wrist from the palm centre.
   const Eigen::Vector3d out = -inward(side);
+  // Level fingers, low on the object (as in the hand controller's grasp test).
   const Eigen::Matrix3d orientation = hand_orientation(side, Eigen::Vector3d::UnitX(), -out);
   const double half = 0.5 * target.size.y();
   Eigen::Vector3d palm = target.centre + out * (half + 0.005) + Eigen::Vector3d(0.03, 0, 0);
-  // Level fingers, low on the object (as in the hand controller's grasp test).
   palm.z() = target.table_height + std::clamp(0.5 * target.size.z(), 0.04, 0.06);
   const Eigen::Vector3d approach = palm + out * 0.06;
   const int body = world_.body_id(world_.object(object).body_name);
@@ -389,6 +403,11 @@ ActionResult TabletopActor::grasp(sim::Side side, const ActionTarget& target,
   hands_[k]->grasp(body, world_.time());
   advance(1.2);
   const int fingers = hands_[k]->fingers_in_contact(world_.data());
+  // The weld fallback holds only what the hand really touches. MuJoCo 2.2 keeps a weld's state
+  // in mjModel; the World's model is not const-constructed, so the cast is well defined.
+  const std::string weld = weld_name(side, world_.object(object).body_name);
+  const bool welded = options_.grasp_weld && hand_touches(side, body);
+  if (welded) hands_[k]->attach_weld(const_cast<mjModel&>(world_.model()), world_.data(), weld);
   move_palm(side, palm + Eigen::Vector3d(0, 0, options_.lift_m), orientation, 1.5, 0.2);
   // The hold window: the lowest lift over hold_s seconds.
   double lowest = INFINITY;
@@ -410,7 +429,8 @@ ActionResult TabletopActor::grasp(sim::Side side, const ActionTarget& target,
   ActionResult result;
   result.measured = lowest;
   result.success = lowest >= kLift;
-  result.detail = side_name(side) + " hand (physical grasp, " + std::to_string(fingers) +
+  result.detail = side_name(side) + " hand (" + (welded ? "weld fallback" : "physical grasp") +
+                  ", " + std::to_string(fingers) +
                   " fingers in contact) lifted the target at least " + centimetres(lowest) +
                   " over " + std::to_string(options_.hold_s).substr(0, 3) + " s (≥ 5 cm)" +
                   (holding ? "" : "; not holding at the end");

@@ -48,7 +48,13 @@ struct TabletopActorOptions {
   double hold_s = 2.0;          // grasp hold window (s)
   double lift_m = 0.12;         // palm lift after grasping (m)
   double move_time = 1.2;       // duration of one arm motion (s)
+  // The hand controller's weld fallback for grasps; needs the scene built with weld_fragments().
+  bool grasp_weld = false;
 };
+
+// The inactive welds (one per free object and hand) the weld fallback switches on.
+sim::MjcfFragment weld_fragments(const sim::BuiltScene& scene);
+std::string weld_name(sim::Side side, const std::string& object_body);
 
 class TabletopActor {
  public:

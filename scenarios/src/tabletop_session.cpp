@@ -36,6 +36,18 @@ sim::SceneSpec load_spec(const TabletopSessionOptions& options) {
   return spec;
 }
 
+sim::BuiltScene build(const TabletopSessionOptions& options) {
+  sim::BuiltScene scene = sim::build_scene(load_spec(options), {});
+  if (options.grasp_weld) scene.fragment.append(weld_fragments(scene));
+  return scene;
+}
+
+TabletopActorOptions actor_options(const TabletopSessionOptions& options) {
+  TabletopActorOptions actor;
+  actor.grasp_weld = options.grasp_weld;
+  return actor;
+}
+
 // The box of a world box's corners projected into an image, clipped to the image.
 sim::ImageBox project_bounds(const sim::CameraImage& image, const Eigen::AlignedBox3d& bounds) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -107,10 +119,10 @@ Action parse_action(std::string_view name) {
 struct TabletopSession::Impl {
   explicit Impl(const TabletopSessionOptions& o)
       : options(o),
-        world(load_spec(o)),
+        world(build(o)),
         renderer(world),
         gaze(world.model(), *world.robot()),
-        actor(world) {
+        actor(world, actor_options(o)) {
     finder.seed = o.seed;
     world.step_for(0.5);  // let the objects settle on the table
     for (int body = 0; body < world.model().nbody; ++body) {

@@ -86,6 +86,25 @@ TEST(TabletopSession, ActionsAreJudgedPhysically) {
     EXPECT_LT((again[k].position - candidates[k].position).norm(), 0.02) << again[k].true_object;
 }
 
+TEST(TabletopSession, WeldFallbackHoldsWhatTheHandTouches) {
+  // The explicit fallback: the mug slips out of the physical grasp (0 cm lift, seed 1); with the
+  // weld switched on once the hand touches it, it is lifted and held.
+  TabletopSessionOptions options = ci_table(1);
+  options.grasp_weld = true;
+  TabletopSession table(options);
+  int tried = 0;
+  for (const Candidate& c : table.find_candidates()) {
+    if (c.true_object != "mug") continue;
+    ++tried;
+    const ActionResult r = table.act(Action::grasp, c);
+    std::cout << "grasp (weld fallback) " << c.true_object << ": " << r.detail << "\n";
+    EXPECT_TRUE(r.success) << r.detail;
+    EXPECT_NE(r.detail.find("weld fallback"), std::string::npos) << r.detail;
+    EXPECT_GE(r.measured, 0.05);
+  }
+  EXPECT_EQ(tried, 1);
+}
+
 TEST(TabletopSession, ACandidateThatIsNoObjectCannotSucceed) {
   TabletopSession table(ci_table(1));
   Candidate nothing = table.find_candidates().front();

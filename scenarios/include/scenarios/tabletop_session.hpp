@@ -44,6 +44,10 @@ struct TabletopSessionOptions {
   // Gaze points of the overview; candidates seen in several views are merged in 3-D. Empty:
   // one view of the scene's robot.look_at point (or the table centre).
   std::vector<Eigen::Vector3d> overview_points;
+  // Grasp fallback, off by default (the physical grasp is the point): after the fingers close,
+  // if the hand touches the target, a weld between hand and target (HandController's explicit
+  // weld fallback) holds it through the lift; the result's detail says which grasp was used.
+  bool grasp_weld = false;
   void check() const;  // throws icub::Error (bad_usage) naming the bad field
 };
 

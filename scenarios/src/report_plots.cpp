@@ -50,8 +50,10 @@ struct Axes {
       cv::line(image, {p.x, area.y + area.height}, {p.x, area.y + area.height + 4}, kBlack);
       text(image, detail::format_number(x), {p.x - 12, area.y + area.height + 18}, 0.38);
     }
-    for (double y :
-         detail::nice_ticks(y0, y1, integer_y ? std::min(4, static_cast<int>(y1 - y0)) : 4)) {
+    // Counts: whole-number ticks up to the highest whole number on the axis.
+    const double y_top = integer_y ? std::floor(y1) : y1;
+    const int y_count = integer_y ? std::clamp(static_cast<int>(y_top - y0), 1, 4) : 4;
+    for (double y : detail::nice_ticks(y0, y_top, y_count)) {
       const cv::Point p = to_pixel(x0, y);
       cv::line(image, {area.x, p.y}, {area.x + area.width, p.y}, cv::Scalar(230, 230, 230));
       text(image, detail::format_number(y), {4, p.y + 4}, 0.38);
@@ -153,9 +155,14 @@ cv::Mat draw_histogram(const std::vector<double>& values, const PlotOptions& opt
     ++counts[std::min(bins - 1, static_cast<int>((v - lo) / (hi - lo) * bins))];
   const int top = std::max(1, *std::max_element(counts.begin(), counts.end()));
   cv::Mat image(options.height, options.width, CV_8UC3, kWhite);
+  // Head room above the highest bar for its count; whole-number ticks.
   const Axes axes{
-      lo, hi, 0, static_cast<double>(top),
-      cv::Rect(kLeft, kTop, options.width - kLeft - kRight, options.height - kTop - kBottom)};
+      lo,
+      hi,
+      0,
+      std::max(top + 0.5, 1.15 * top),
+      cv::Rect(kLeft, kTop, options.width - kLeft - kRight, options.height - kTop - kBottom),
+      true};
   axes.draw(image, options);
   for (int b = 0; b < bins; ++b) {
     if (counts[b] == 0) continue;
@@ -210,7 +217,8 @@ cv::Mat draw_timeline(const ScenarioResult& result, int width) {
     text(image, kind, {4, y + kLane / 2});
     cv::line(image, {kLabelW, y + kLane - 4}, {kLabelW + plot_w, y + kLane - 4}, kGrey);
     // Each label goes into the first of three text rows where it does not overlap the row's
-    // previous label (else the row that ends first); long texts are cut.
+    // previous label; when none is free only the tick is drawn (report.md's table lists every
+    // event). Long texts are cut.
     int row_end[3] = {-1000, -1000, -1000};
     for (const TimelineEvent& e : result.timeline) {
       if (e.kind != kind) continue;
@@ -220,15 +228,13 @@ cv::Mat draw_timeline(const ScenarioResult& result, int width) {
       if (label.size() > 32) label = label.substr(0, 31) + "~";
       const int label_w = cv::getTextSize(label, kFont, 0.36, 1, nullptr).width;
       const int label_x = x + 2 + label_w <= width - 2 ? x + 2 : x - 2 - label_w;  // keep inside
-      int stagger = static_cast<int>(std::min_element(row_end, row_end + 3) - row_end);
-      for (int row = 0; row < 3; ++row)
-        if (label_x > row_end[row] + 4) {
-          stagger = row;
-          break;
-        }
-      row_end[stagger] = label_x + label_w;
-      cv::putText(image, label, {label_x, y + 14 + 13 * stagger}, kFont, 0.36, kBlack, 1,
-                  cv::LINE_AA);
+      for (int row = 0; row < 3; ++row) {
+        if (label_x <= row_end[row] + 4) continue;
+        row_end[row] = label_x + label_w;
+        cv::putText(image, label, {label_x, y + 14 + 13 * row}, kFont, 0.36, kBlack, 1,
+                    cv::LINE_AA);
+        break;
+      }
     }
     y += kLane;
   }

@@ -91,25 +91,29 @@ std::vector<SceneObjectSpec> place_clutter(const SceneSpec& spec,
   SeededUniform uniform(clutter.seed * 2246822519u + 0x51u);
   const Eigen::Vector2d half = spec.table.size / 2.0 - Eigen::Vector2d::Constant(clutter.margin);
   for (int k = 0; k < clutter.count; ++k) {
-    const ObjectSpec& choice = *pool[uniform.index(pool.size())];
-    const double radius = footprint_radius(choice);
     bool found = false;
-    for (int attempt = 0; attempt < 500 && !found; ++attempt) {
-      const Eigen::Vector2d xy =
-          spec.table.position + Eigen::Vector2d(uniform(-half.x() + radius, half.x() - radius),
-                                                uniform(-half.y() + radius, half.y() - radius));
-      found = std::all_of(taken.begin(), taken.end(), [&](const auto& other) {
-        return (other.first - xy).norm() > other.second + radius + 0.01;
-      });
-      if (found) {
-        SceneObjectSpec object;
-        object.name = "clutter_" + std::to_string(k);
-        object.catalogue_name = choice.name;
-        object.position = {xy.x(), xy.y(), 0.0};
-        object.on_table = true;
-        object.orientation = yaw_rotation(uniform(-M_PI, M_PI));
-        placed.push_back(object);
-        taken.emplace_back(xy, radius);
+    // An object too big for the free space is swapped for another pick (the first pick's 500
+    // attempts are as before, so scenes that built before build the same).
+    for (int pick = 0; pick < 20 && !found; ++pick) {
+      const ObjectSpec& choice = *pool[uniform.index(pool.size())];
+      const double radius = footprint_radius(choice);
+      for (int attempt = 0; attempt < 500 && !found; ++attempt) {
+        const Eigen::Vector2d xy =
+            spec.table.position + Eigen::Vector2d(uniform(-half.x() + radius, half.x() - radius),
+                                                  uniform(-half.y() + radius, half.y() - radius));
+        found = std::all_of(taken.begin(), taken.end(), [&](const auto& other) {
+          return (other.first - xy).norm() > other.second + radius + 0.01;
+        });
+        if (found) {
+          SceneObjectSpec object;
+          object.name = "clutter_" + std::to_string(k);
+          object.catalogue_name = choice.name;
+          object.position = {xy.x(), xy.y(), 0.0};
+          object.on_table = true;
+          object.orientation = yaw_rotation(uniform(-M_PI, M_PI));
+          placed.push_back(object);
+          taken.emplace_back(xy, radius);
+        }
       }
     }
     if (!found) {

@@ -1,6 +1,8 @@
 // report.json, report.md and the report pictures (scenarios/scenario_report.hpp).
 #include "scenarios/scenario_report.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <functional>
 #include <numeric>
 #include <sstream>
@@ -281,6 +283,29 @@ std::vector<fs::path> create_directories_tracked(const fs::path& directory) {
   return created;
 }
 
+// A report written again into the same DIR would otherwise keep an older run's extra frames
+// (frame_09.png from a run with more pictures) next to this run's: pictures this writer names
+// and this report does not show are removed, nothing else.
+void remove_stale_pictures(const fs::path& pictures, const std::vector<fs::path>& kept) {
+  std::error_code error;
+  if (!fs::is_directory(pictures, error)) return;
+  static const std::vector<std::string> kFixed = {"timeline.png", "confusion.png",
+                                                  "reaction_times.png", "stability.png"};
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(pictures, error)) {
+    if (!entry.is_regular_file(error)) continue;
+    const std::string name = entry.path().filename().string();
+    const bool ours =
+        std::find(kFixed.begin(), kFixed.end(), name) != kFixed.end() ||
+        (name.size() == 12 && name.compare(0, 6, "frame_") == 0 &&
+         std::isdigit(static_cast<unsigned char>(name[6])) &&
+         std::isdigit(static_cast<unsigned char>(name[7])) && name.compare(8, 4, ".png") == 0);
+    if (ours && std::find(kept.begin(), kept.end(), entry.path()) == kept.end())
+      stale.push_back(entry.path());
+  }
+  for (const fs::path& path : stale) fs::remove(path, error);
+}
+
 }  // namespace
 
 nlohmann::json report_json(const ScenarioResult& result) {
@@ -321,6 +346,7 @@ ReportFiles write_report(const ScenarioResult& result, const fs::path& directory
       fs::remove(*it, ignored);  // only removes them if empty
     throw;
   }
+  remove_stale_pictures(directory / "pictures", files.pictures);
   return files;
 }
 

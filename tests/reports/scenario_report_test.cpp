@@ -158,6 +158,20 @@ TEST(Report, MarkdownShowsEveryPictureAndThePicturesAreSane) {
             cv::Size(320, 240));
 }
 
+TEST(Report, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
+  TemporaryDirectory temporary;
+  ScenarioResult r = make_result();
+  write_report(r, temporary.path());
+  { std::ofstream(temporary.path() / "pictures" / "mine.png") << "not ours"; }
+  r.pictures.pop_back();       // frame_02.png is not shown any more
+  r.reaction_times_s.clear();  // nor the histogram
+  write_report(r, temporary.path());
+  EXPECT_EQ(files_under(temporary.path()),
+            (std::vector<std::string>{"pictures/confusion.png", "pictures/frame_01.png",
+                                      "pictures/mine.png", "pictures/stability.png",
+                                      "pictures/timeline.png", "report.json", "report.md"}));
+}
+
 TEST(Report, UnwritableDirectoryIsAnErrorAndCreatesNothing) {
   TemporaryDirectory temporary;
   { std::ofstream(temporary.path() / "a-file") << "x"; }

@@ -110,6 +110,8 @@ struct ReportFiles {
 // Creates DIR (and its parents) if needed and writes report.json, report.md and the pictures.
 // Pictures without data are left out (no confusion matrix without labels, no histogram without
 // reaction times, ...). Throws icub::Error naming the path when anything cannot be written.
+// Written again into the same DIR, the pictures an older report had and this one does not
+// (its names only: frame_NN.png, timeline.png, ...) are removed; other files are left alone.
 ReportFiles write_report(const ScenarioResult& result, const std::filesystem::path& directory);
 
 // ---- video ----------------------------------------------------------------------------------

@@ -12,10 +12,11 @@
 // estimate from depth and the table plane); the ground truth (object poses, contacts) is used
 // only by the judges, and by the hand's contact sensing (a finger stops when it touches the
 // grasped body, as the real hand's tactile skin would tell it). The nearer arm acts (right for
-// targets at y < 0), except that a push picks the arm whose inward push corridor is free of the
-// other candidates. Every action starts and ends at the home posture; afterwards every object
-// that moved is put back where it stood (the teacher tidies the table), so the candidates stay
-// valid.
+// targets at y < 0), except that a push takes the first of: inwards with the nearer arm, inwards
+// with the other arm, forwards with the nearer arm, whose corridor is free of the other
+// candidates (the first one if none is). Every action starts and ends at the home posture;
+// afterwards every object that moved is put back where it stood (the teacher tidies the table), so
+// the candidates stay valid.
 //
 //   TabletopActor actor(world);
 //   ActionResult r = actor.perform(Action::grasp, target, others, "mug");

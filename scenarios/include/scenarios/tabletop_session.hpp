@@ -1,6 +1,7 @@
 // Table-top session — the paper's second use case (§2.2) in the twin: 3–6 objects stand on the
-// table; the robot finds object candidates *in its images* (table-plane segmentation from the
-// eye's depth image plus colour/saliency blobs — never the ground-truth segmentation), looks at
+// table; the robot finds object candidates *in its images* (table-plane segmentation of the
+// left eye's depth image, scenarios/tabletop_candidates.hpp — never the ground-truth
+// segmentation, which only fills Candidate::true_object for scoring), looks at
 // each, crops it, and acts on a requested one: point, touch, push, grasp. Action success is
 // judged physically in the simulation:
 //   point — the fingertip ray passes within 3 cm of the target's centre;

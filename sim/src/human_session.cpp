@@ -120,9 +120,11 @@ class HumanSession final : public ExplorationSession {
     renderer_ = std::make_unique<CameraRenderer>(*world_);
     GazeControllerOptions gaze_options;
     // The eyes alone track the object (the neck holds the posture that looks at the middle of
-    // the demonstration volume): an eye turns about its own optical centre, so the detector's
-    // rotation-only ego-motion compensation is exact, while neck turns also move the eyes and
-    // the parallax of the nearby table (0.3 m) shows as motion.
+    // the demonstration volume): an eye turns about its own optical centre (checked: 0 mm of
+    // camera travel for a 0.2 rad pan or tilt, 13 mm for 0.2 rad of neck yaw), so the
+    // detector's rotation-only ego-motion compensation is exact up to resampling, while neck
+    // turns move the eyes and the parallax of the nearby table showed as motion (measured: the
+    // track jumped to the table edge and the gaze ran away).
     gaze_options.use_neck = false;
     gaze_ = std::make_unique<GazeController>(world_->model(), *world_->robot(), gaze_options);
 

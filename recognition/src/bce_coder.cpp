@@ -1,9 +1,14 @@
 // Best Code Entries coder, eq. 7 with the linear kernel: the k atoms most similar to x get the
 // value Ker(x, μ) = μᵀx, every other entry is 0. No clipping and no normalisation (FACTS §2).
-//   exact        the k largest dot products, from one matrix product Dᵀ X and a top-k per column;
+//   exact        the k largest dot products: for SIFT-sized descriptors through a projected upper
+//                bound that scores only ~3% of the atoms in full (bounded_top_products.hpp),
+//                otherwise from one matrix product Dᵀ X and a top-k per column;
 //   approximate  the k nearest atoms in L2 from a randomised kd-forest built once on the atoms, at
 //                least c comparisons per query (paper §4: c = 500), whose cost does not grow with
 //                K (kd_forest.hpp says why it is ours and not VLFeat's).
+#include <optional>
+
+#include "bounded_top_products.hpp"
 #include "coders.hpp"
 #include "coding_kernels.hpp"
 #include "kd_forest.hpp"
@@ -11,26 +16,38 @@
 namespace icub::recognition::detail {
 namespace {
 
+// Descriptors of at least this dimension (SIFT: 128) use the projected bound; below it the
+// bound would save little and the plain product is used.
+constexpr int kBoundRank = 32;
+
 class ExactBceCoder final : public Coder {
  public:
   ExactBceCoder(int neighbours, std::shared_ptr<const Dictionary> dictionary)
-      : neighbours_(neighbours), dictionary_(std::move(dictionary)) {}
+      : neighbours_(neighbours), dictionary_(std::move(dictionary)) {
+    if (dictionary_->dimension() >= 2 * kBoundRank && dictionary_->size() > 4 * neighbours_)
+      bounded_.emplace(dictionary_->atoms, kBoundRank);
+  }
 
   Codes encode(const Eigen::MatrixXf& descriptors) const override {
     const int columns = static_cast<int>(descriptors.cols());
     CodeWriter writer(dictionary_->size(), columns, neighbours_);
     std::vector<std::pair<int, float>> entries;
+    const auto write = [&](int column, const TopK& best) {
+      entries.clear();
+      for (int i = 0; i < best.size(); ++i) entries.emplace_back(best.index(i), best.score(i));
+      writer.write_column(column, entries);
+    };
+    if (bounded_) {
+      bounded_->for_each_top_k(descriptors, neighbours_, write);
+      return writer.finish();
+    }
     TopK best(neighbours_);
     const auto code_block = [&](int first, const Eigen::MatrixXf& products) {
       for (int j = 0; j < products.cols(); ++j) {
-        const int column = first + j;
-        entries.clear();
-        if (!is_zero_descriptor(descriptors, column)) {
-          best.reset();
+        best.reset();
+        if (!is_zero_descriptor(descriptors, first + j))
           best.offer_all(products.col(j).data(), static_cast<int>(products.rows()));
-          for (int i = 0; i < best.size(); ++i) entries.emplace_back(best.index(i), best.score(i));
-        }
-        writer.write_column(column, entries);
+        write(first + j, best);
       }
     };
     for_each_product_block(dictionary_->atoms, descriptors, code_block);
@@ -42,6 +59,7 @@ class ExactBceCoder final : public Coder {
  private:
   int neighbours_;
   std::shared_ptr<const Dictionary> dictionary_;
+  std::optional<BoundedTopProducts> bounded_;  // exact top k without the full product
 };
 
 // Atoms per kd-forest leaf (one sgemv each). Measured on grocery-10 descriptors, K = 1024,

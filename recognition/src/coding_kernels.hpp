@@ -85,6 +85,9 @@ class TopK {
   int size() const {
     return size_;
   }
+  int capacity() const {
+    return k_;
+  }
   int index(int i) const {
     return indices_[i];
   }

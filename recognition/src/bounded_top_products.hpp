@@ -1,0 +1,66 @@
+// BoundedTopProducts — the exact k largest dot products μᵀx over all atoms, without computing all
+// of them in full (internal to the exact BCE coder; not a public header).
+//
+// Why: exact BCE needs only the top k of Dᵀx, not Dᵀx. Atoms and descriptors are rotated onto
+// the r leading principal directions of the atoms (B, d × r, from the eigenvectors of D Dᵀ);
+// then for every atom
+//   μᵀx = (Bᵀμ)ᵀ(Bᵀx) + μ⊥ᵀx⊥ ≤ (Bᵀμ)ᵀ(Bᵀx) + ||μ⊥|| ||x⊥||     (Cauchy–Schwarz on the rest).
+// One r-dimensional product (K × r × M instead of K × d × M) gives every atom's projected score;
+// the k best projected atoms are scored exactly, their k-th score τ is a lower bound on the true
+// k-th best, and only atoms whose upper bound reaches τ are scored exactly (a 128-D dot each).
+// The result is the exact top k (a small margin covers float rounding). On grocery-10 SIFT with
+// K = 1024 and r = 32, ~3% of the atoms reach τ (20% at r = 16, 1.2% at r = 48).
+//
+//   BoundedTopProducts top(dictionary.atoms, /*rank=*/32);
+//   top.for_each_top_k(descriptors, 5, [&](int column, const TopK& best) { ... });
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "coding_kernels.hpp"
+
+namespace icub::recognition::detail {
+
+class BoundedTopProducts {
+ public:
+  // atoms: d × K; rank < d.
+  BoundedTopProducts(const Eigen::MatrixXf& atoms, int rank);
+
+  // Calls visit(column, best) for every column of `descriptors` (d × M) in order, where best holds
+  // the k largest μᵀx, best first, with exact values (empty for a zero descriptor).
+  template <class Visit>
+  void for_each_top_k(const Eigen::MatrixXf& descriptors, int k, Visit&& visit) const {
+    constexpr int block_columns = 128;
+    Scratch scratch(k);
+    for (Eigen::Index first = 0; first < descriptors.cols(); first += block_columns) {
+      const int count =
+          static_cast<int>(std::min<Eigen::Index>(block_columns, descriptors.cols() - first));
+      const float* block = descriptors.data() + first * descriptors.rows();
+      project_block(block, count, scratch);
+      for (int j = 0; j < count; ++j) {
+        top_k_of_column(block + static_cast<Eigen::Index>(j) * descriptors.rows(), j, scratch);
+        visit(static_cast<int>(first) + j, scratch.best);
+      }
+    }
+  }
+
+ private:
+  struct Scratch {
+    explicit Scratch(int k) : seeds(k), best(k) {}
+    Eigen::MatrixXf projected;  // r × count: Bᵀ X
+    Eigen::MatrixXf scores;     // K × count: projected atom scores
+    TopK seeds, best;
+    std::vector<int> candidates;  // atoms whose bound reaches the threshold
+  };
+  void project_block(const float* block, int count, Scratch& s) const;
+  void top_k_of_column(const float* x, int j, Scratch& s) const;
+
+  const Eigen::MatrixXf& atoms_;     // d × K (the dictionary outlives the coder that owns this)
+  Eigen::MatrixXf basis_;            // d × r, orthonormal columns
+  Eigen::MatrixXf projected_atoms_;  // r × K: Bᵀ D
+  Eigen::VectorXf residual_norms_;   // ||μ⊥|| per atom, computed directly (no cancellation)
+  float largest_norm_ = 0.0f;
+};
+
+}  // namespace icub::recognition::detail

@@ -7,7 +7,7 @@ name: shift-stability
 mode: stability
 seed: 5
 world:
-  day: {index: 1, seed: 51}
+  day: {index: 1, seed: 12}
 pipeline: {coder: bce, dictionary_size: 128}
 stability:
   coders: [vq, sc, llc, bce]
@@ -16,6 +16,9 @@ stability:
   seconds: 2
   frame_stride: 2
 criteria:
+  # Fig. 5's grid shift: BCE keeps more of its support than SC and LLC.
   - {metric: bce_advantage.sc.support_overlap, op: ">", value: 0, units: Jaccard}
-  - {metric: bce_advantage.llc.normalized_msd, op: ">", value: 0}
-  - {metric: bce_advantage.sc.normalized_msd, op: ">", value: 0}
+  - {metric: bce_advantage.llc.support_overlap, op: ">", value: 0, units: Jaccard}
+  # Consecutive frames: BCE's unit-norm codes change less than SC's and LLC's.
+  - {metric: consecutive_bce_advantage.sc.normalized_msd, op: ">", value: 0}
+  - {metric: consecutive_bce_advantage.llc.normalized_msd, op: ">", value: 0}

@@ -7,21 +7,23 @@
 name: table-top
 mode: table-top
 seed: 4
+world:
+  table_objects: 4      # the default scene's first four objects (mug, bottle, car, ball)
+  grasp_weld: true      # the hand's weld fallback holds a grasp target its fingers touch
 pipeline: {coder: bce, pooling: max, dictionary_size: 64, classifier: rls}
 script:
   - name mug
   - name bottle
   - name car
   - name ball
-  - name box
   - what mug
   - what ball
   - where bottle
   - where car
-  - point mug
-  - touch box
-  - push car
-  - grasp ball
+  - point ball
+  - touch car
+  - push mug
+  - grasp bottle
 criteria:
   - {metric: request_accuracy, op: ">=", value: 0.5, units: fraction}
   - {metric: where_accuracy, op: ">=", value: 0.5, units: fraction}

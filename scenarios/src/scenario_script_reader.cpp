@@ -338,6 +338,8 @@ nlohmann::json to_json(const ScenarioSpec& spec) {
   nlohmann::json world = {{"scene", spec.world.scene},
                           {"day", {{"index", spec.world.day.index}, {"seed", spec.world.day.seed}}},
                           {"frame_rate", spec.world.frame_rate},
+                          {"table_objects", spec.world.table_objects},
+                          {"grasp_weld", spec.world.grasp_weld},
                           {"objects", spec.world.objects}};
   if (spec.world.test_day) {
     world["test_day"] = {{"index", spec.world.test_day->index},

@@ -98,6 +98,14 @@ void read_world(const YAML::Node& node, const YamlContext& context,
       context.fail(n, map.field("calibration_error_px"), "must lie in [0, 50] px");
     }
   }
+  if (auto n = map.take("table_objects"); n) {
+    world.table_objects = as_int(n, map.field("table_objects"), context);
+    if (world.table_objects < 0 || world.table_objects > 20) {
+      context.fail(n, map.field("table_objects"), "must lie in [0, 20]");
+    }
+  }
+  if (auto n = map.take("grasp_weld"); n)
+    world.grasp_weld = as_bool(n, map.field("grasp_weld"), context);
   if (auto n = map.take("objects"); n) {
     MapReader objects(n, map.field("objects"), context);
     for (const auto& entry : n) {

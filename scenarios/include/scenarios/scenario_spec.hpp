@@ -73,6 +73,8 @@ struct WorldOptions {
   double frame_rate = 20;                       // eye frames per simulated second
   std::map<std::string, std::string> objects;   // label → catalogue object (human, robot)
   double calibration_error_px = 0;              // robot mode: FK box offset std-dev
+  int table_objects = 0;    // table-top: > 0 keeps only the scene's first N objects
+  bool grasp_weld = false;  // table-top: the hand's weld fallback holds a touched grasp target
 };
 
 struct VotingOptions {

@@ -1,0 +1,37 @@
+// The shipped incremental scenario at a CI size: five objects taught one at a time; after each
+// addition every known object is asked about. Checks the criteria, that each addition was an
+// incremental update (add_class, no refit) and that accuracy is measured after each addition.
+#include <gtest/gtest.h>
+
+#include "scenario_test_support.hpp"
+
+namespace icub::scenarios {
+namespace {
+
+using testing::metric;
+
+TEST(IncrementalScenario, LearnsOneObjectAtATime) {
+  ScenarioSpec spec = testing::shipped_scenario("incremental.yaml");
+  testing::shorten(spec, 4.0, 1.2);
+  const ScenarioResult result = run_scenario(spec);
+  EXPECT_TRUE(result.success()) << testing::failed_criteria(result);
+  for (int n = 2; n <= 5; ++n) {
+    std::cout << "accuracy after class " << n << ": "
+              << result.metrics.at("accuracy_after_class_" + std::to_string(n)) << ", update "
+              << result.metrics.at("update_ms_class_" + std::to_string(n)) << " ms\n";
+    EXPECT_TRUE(result.metrics.contains("accuracy_after_class_" + std::to_string(n))) << n;
+    EXPECT_TRUE(result.metrics.contains("update_ms_class_" + std::to_string(n))) << n;
+  }
+  // One fit (two classes), then three incremental updates.
+  EXPECT_EQ(metric(result, "training_updates"), 4.0);
+  int fits = 0, additions = 0;
+  for (const auto& event : result.timeline) {
+    fits += event.kind == "learn" && event.text.starts_with("fit");
+    additions += event.kind == "learn" && event.text.find("add_class") != std::string::npos;
+  }
+  EXPECT_EQ(fits, 1);
+  EXPECT_EQ(additions, 3);
+}
+
+}  // namespace
+}  // namespace icub::scenarios

@@ -18,7 +18,7 @@ using icub::testing::read_text_file;
 using icub::testing::TemporaryDirectory;
 using ::testing::HasSubstr;
 
-TEST(Baseline, WrittenFromARunAndReadBackTheSameRunPasses) {
+TEST(ReportBaseline, WrittenFromARunAndReadBackTheSameRunPasses) {
   const ScenarioResult r = make_result();
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "baseline.json";
@@ -46,7 +46,7 @@ TEST(Baseline, WrittenFromARunAndReadBackTheSameRunPasses) {
   EXPECT_TRUE(find_regressions(r, baseline).empty());
 }
 
-TEST(Baseline, DirectionsComeFromTheCriteriaThenTheName) {
+TEST(ReportBaseline, DirectionsComeFromTheCriteriaThenTheName) {
   const ScenarioResult r = make_result();
   EXPECT_EQ(regression_direction(r, "voted_accuracy"), RegressionDirection::lower);    // >=
   EXPECT_EQ(regression_direction(r, "reaction_time_s"), RegressionDirection::higher);  // <=
@@ -55,7 +55,7 @@ TEST(Baseline, DirectionsComeFromTheCriteriaThenTheName) {
   EXPECT_EQ(regression_direction(r, "frames"), RegressionDirection::both);
 }
 
-TEST(Baseline, RegressionBeyondToleranceIsDetectedAndNamed) {
+TEST(ReportBaseline, RegressionBeyondToleranceIsDetectedAndNamed) {
   ScenarioResult run = make_result();
   const Baseline baseline = make_baseline(run);
   run.metrics["voted_accuracy"] = 0.875 - 0.05;    // tolerance 0.04375: a regression
@@ -74,7 +74,7 @@ TEST(Baseline, RegressionBeyondToleranceIsDetectedAndNamed) {
   EXPECT_THAT(regressions[2].message, HasSubstr("lower is a regression"));
 }
 
-TEST(Baseline, WithinToleranceOnEitherSidePasses) {
+TEST(ReportBaseline, WithinToleranceOnEitherSidePasses) {
   ScenarioResult run = make_result();
   const Baseline baseline = make_baseline(run);
   run.metrics["voted_accuracy"] = 0.875 - 0.04;
@@ -85,7 +85,7 @@ TEST(Baseline, WithinToleranceOnEitherSidePasses) {
   EXPECT_TRUE(find_regressions(run, baseline).empty());
 }
 
-TEST(Baseline, ComputeTimingsOnlyWhenAskedWithTheirOwnTolerance) {
+TEST(ReportBaseline, ComputeTimingsOnlyWhenAskedWithTheirOwnTolerance) {
   ScenarioResult run = make_result();
   BaselineOptions options;
   options.include_compute_timings = true;
@@ -101,7 +101,7 @@ TEST(Baseline, ComputeTimingsOnlyWhenAskedWithTheirOwnTolerance) {
   EXPECT_THROW(make_baseline(run, options), Error);
 }
 
-TEST(Baseline, AnotherScenariosBaselineIsAUsageError) {
+TEST(ReportBaseline, AnotherScenariosBaselineIsAUsageError) {
   ScenarioResult run = make_result();
   const Baseline baseline = make_baseline(run);
   run.name = "table-top";
@@ -114,7 +114,7 @@ TEST(Baseline, AnotherScenariosBaselineIsAUsageError) {
   }
 }
 
-TEST(Baseline, BadFilesNameTheFileAndField) {
+TEST(ReportBaseline, BadFilesNameTheFileAndField) {
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "bad.json";
   const auto expect_error = [&](const std::string& text, const std::string& field) {
@@ -143,7 +143,7 @@ TEST(Baseline, BadFilesNameTheFileAndField) {
   EXPECT_THROW(read_baseline(temporary.path() / "absent.json"), Error);
 }
 
-TEST(Baseline, HandWrittenFileWithDefaults) {
+TEST(ReportBaseline, HandWrittenFileWithDefaults) {
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "hand.json";
   {

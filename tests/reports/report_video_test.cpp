@@ -20,7 +20,7 @@ using icub::testing::run_command;
 using icub::testing::TemporaryDirectory;
 using ::testing::HasSubstr;
 
-TEST(Video, Mp4HasEveryFrameAtTheGivenSizeAndRate) {
+TEST(ReportVideo, Mp4HasEveryFrameAtTheGivenSizeAndRate) {
   ScenarioResult r = make_result();
   r.video_frames[3] = cv::Mat(60, 80, CV_8UC3, cv::Scalar(1, 2, 3));  // resized to 160×120
   cv::Mat grey(120, 160, CV_8UC1, cv::Scalar(128));
@@ -42,7 +42,7 @@ TEST(Video, Mp4HasEveryFrameAtTheGivenSizeAndRate) {
   EXPECT_EQ(files_under(temporary.path()), std::vector<std::string>{"eye.mp4"});
 }
 
-TEST(Video, OddSizesArePadded) {
+TEST(ReportVideo, OddSizesArePadded) {
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "odd.mp4";
   write_video(std::vector<cv::Mat>(3, cv::Mat(31, 45, CV_8UC3, cv::Scalar(0, 0, 255))), 5, file);
@@ -51,7 +51,7 @@ TEST(Video, OddSizesArePadded) {
   EXPECT_THAT(probe.out, HasSubstr("46,32"));
 }
 
-TEST(Video, ErrorsNameTheFileAndLeaveNothing) {
+TEST(ReportVideo, ErrorsNameTheFileAndLeaveNothing) {
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "eye.mp4";
   try {
@@ -74,7 +74,7 @@ TEST(Video, ErrorsNameTheFileAndLeaveNothing) {
   EXPECT_TRUE(files_under(temporary.path()).empty());
 }
 
-TEST(Video, StreamingEncoderCommitsOrLeavesNothing) {
+TEST(ReportVideo, StreamingEncoderCommitsOrLeavesNothing) {
   TemporaryDirectory temporary;
   const auto file = temporary.path() / "stream.mp4";
   {
@@ -95,7 +95,7 @@ TEST(Video, StreamingEncoderCommitsOrLeavesNothing) {
   EXPECT_THROW(video.add(make_result().video_frames[0]), Error);
 }
 
-TEST(Video, MissingFfmpegIsAClearError) {
+TEST(ReportVideo, MissingFfmpegIsAClearError) {
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", "/nonexistent-directory", 1);
   TemporaryDirectory temporary;

@@ -27,7 +27,7 @@ using icub::testing::TemporaryDirectory;
 using icub::testing::XmlElement;
 using ::testing::HasSubstr;
 
-TEST(Criteria, EveryOperatorComparesAsWritten) {
+TEST(ReportCriteria, EveryOperatorComparesAsWritten) {
   EXPECT_TRUE(compare(0.8, ">=", 0.8));
   EXPECT_FALSE(compare(0.79, ">=", 0.8));
   EXPECT_TRUE(compare(0.81, ">", 0.8));
@@ -44,7 +44,7 @@ TEST(Criteria, EveryOperatorComparesAsWritten) {
   EXPECT_FALSE(is_criterion_op("="));
 }
 
-TEST(Criteria, EvaluateLooksUpTheMetricAndJudgesIt) {
+TEST(ReportCriteria, EvaluateLooksUpTheMetricAndJudgesIt) {
   const std::map<std::string, double> metrics = {{"voted_accuracy", 0.9}, {"broken", NAN}};
   const CriterionResult pass = evaluate_criterion("voted_accuracy", ">=", 0.8, "fraction", metrics);
   EXPECT_TRUE(pass.success);
@@ -68,7 +68,7 @@ TEST(Criteria, EvaluateLooksUpTheMetricAndJudgesIt) {
   }
 }
 
-TEST(Criteria, SuccessNeedsAtLeastOneCriterionAndAllOfThem) {
+TEST(ReportCriteria, SuccessNeedsAtLeastOneCriterionAndAllOfThem) {
   ScenarioResult r = make_result();
   EXPECT_FALSE(r.success());  // reaction_time_s 1.25 > 1.0
   EXPECT_THAT(describe(r.criteria[1]),
@@ -80,7 +80,7 @@ TEST(Criteria, SuccessNeedsAtLeastOneCriterionAndAllOfThem) {
   EXPECT_FALSE(r.success());
 }
 
-TEST(Report, JsonRoundTripsMetricsCriteriaAndRunDetails) {
+TEST(ReportWriting, JsonRoundTripsMetricsCriteriaAndRunDetails) {
   const ScenarioResult r = make_result();
   TemporaryDirectory temporary;
   const ReportFiles files = write_report(r, temporary.path() / "run");
@@ -114,7 +114,7 @@ TEST(Report, JsonRoundTripsMetricsCriteriaAndRunDetails) {
   EXPECT_EQ(j["stability"].size(), r.stability.size());
 }
 
-TEST(Report, MissingAndNonFiniteValuesBecomeNull) {
+TEST(ReportWriting, MissingAndNonFiniteValuesBecomeNull) {
   ScenarioResult r = make_result();
   r.metrics["broken"] = NAN;
   r.criteria.push_back({"not_measured", ">=", 1, "", std::nullopt, false});
@@ -126,7 +126,7 @@ TEST(Report, MissingAndNonFiniteValuesBecomeNull) {
   EXPECT_NO_THROW(nlohmann::json::parse(j.dump()));
 }
 
-TEST(Report, MarkdownShowsEveryPictureAndThePicturesAreSane) {
+TEST(ReportWriting, MarkdownShowsEveryPictureAndThePicturesAreSane) {
   const ScenarioResult r = make_result();
   TemporaryDirectory temporary;
   const ReportFiles files = write_report(r, temporary.path());
@@ -158,7 +158,7 @@ TEST(Report, MarkdownShowsEveryPictureAndThePicturesAreSane) {
             cv::Size(320, 240));
 }
 
-TEST(Report, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
+TEST(ReportWriting, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
   TemporaryDirectory temporary;
   ScenarioResult r = make_result();
   write_report(r, temporary.path());
@@ -172,7 +172,7 @@ TEST(Report, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
                                       "pictures/timeline.png", "report.json", "report.md"}));
 }
 
-TEST(Report, UnwritableDirectoryIsAnErrorAndCreatesNothing) {
+TEST(ReportWriting, UnwritableDirectoryIsAnErrorAndCreatesNothing) {
   TemporaryDirectory temporary;
   { std::ofstream(temporary.path() / "a-file") << "x"; }
   const auto target = temporary.path() / "a-file" / "report";
@@ -196,7 +196,7 @@ TEST(Report, UnwritableDirectoryIsAnErrorAndCreatesNothing) {
   }
 }
 
-TEST(Report, AFailureHalfwayRemovesWhatThisCallWrote) {
+TEST(ReportWriting, AFailureHalfwayRemovesWhatThisCallWrote) {
   TemporaryDirectory temporary;
   // report.md cannot be renamed onto an existing non-empty directory: the last file fails.
   std::filesystem::create_directories(temporary.path() / "report.md" / "blocker");
@@ -211,7 +211,7 @@ TEST(Report, AFailureHalfwayRemovesWhatThisCallWrote) {
   EXPECT_FALSE(std::filesystem::exists(temporary.path() / "pictures"));
 }
 
-TEST(Report, BadResultIsAnErrorBeforeAnyFile) {
+TEST(ReportWriting, BadResultIsAnErrorBeforeAnyFile) {
   ScenarioResult r = make_result();
   r.confusion.pop_back();  // 2 rows for 3 labels
   TemporaryDirectory temporary;
@@ -224,7 +224,7 @@ TEST(Report, BadResultIsAnErrorBeforeAnyFile) {
   EXPECT_FALSE(std::filesystem::exists(temporary.path() / "run"));
 }
 
-TEST(Overlay, BoxIsGreenWhenRightAndRedWhenWrong) {
+TEST(ReportOverlay, BoxIsGreenWhenRightAndRedWhenWrong) {
   FrameRecord record;
   record.truth = "mug";
   record.voted = "mug";
@@ -245,7 +245,7 @@ TEST(Overlay, BoxIsGreenWhenRightAndRedWhenWrong) {
   EXPECT_THROW(draw_overlay(grey, record), Error);
 }
 
-TEST(Plots, MismatchedSeriesIsAnError) {
+TEST(ReportPlots, MismatchedSeriesIsAnError) {
   EXPECT_THROW(draw_line_plot({{"a", {1, 2}, {1}}}, {}), Error);
   const cv::Mat empty_plot = draw_line_plot({}, {.title = "nothing"});
   EXPECT_EQ(empty_plot.size(), cv::Size(720, 260));
@@ -253,7 +253,7 @@ TEST(Plots, MismatchedSeriesIsAnError) {
   EXPECT_EQ(histogram.type(), CV_8UC3);
 }
 
-TEST(XmlTestParser, RejectsWhatIsNotWellFormed) {  // the checker below must be able to fail
+TEST(ReportXmlChecker, RejectsWhatIsNotWellFormed) {  // the checker below must be able to fail
   using icub::testing::parse_xml;
   EXPECT_NO_THROW(parse_xml("<?xml version=\"1.0\"?>\n<a x=\"&lt;&amp;\"><b/>t&#233;</a>"));
   EXPECT_EQ(parse_xml("<a x=\"&lt;&amp;&quot;\"/>").attributes.at("x"), "<&\"");
@@ -262,7 +262,7 @@ TEST(XmlTestParser, RejectsWhatIsNotWellFormed) {  // the checker below must be 
     EXPECT_THROW(parse_xml(bad), std::runtime_error) << bad;
 }
 
-TEST(Junit, OneTestcasePerCriterionFailuresCarryActualAndThreshold) {
+TEST(ReportJunit, OneTestcasePerCriterionFailuresCarryActualAndThreshold) {
   ScenarioResult r = make_result();
   r.name = "odd <name> & \"quotes\" 'too'";
   r.criteria.push_back({"ctrl\x01metric<&>", ">=", 1, "s", std::nullopt, false});
@@ -296,7 +296,7 @@ TEST(Junit, OneTestcasePerCriterionFailuresCarryActualAndThreshold) {
   EXPECT_EQ(properties[0]->all("property").size(), 4u + r.versions.size());
 }
 
-TEST(Junit, NoCriteriaIsOneFailingTestcase) {
+TEST(ReportJunit, NoCriteriaIsOneFailingTestcase) {
   ScenarioResult r = make_result();
   r.criteria.clear();
   const XmlElement suites = parse_xml(junit_xml(r));

@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "recognition/evaluation.hpp"
 #include "report_format.hpp"
+#include "report_html.hpp"
 #include "scenarios/report_plots.hpp"
 #include "sim/atomic_file.hpp"
 
@@ -318,6 +319,9 @@ ReportFiles write_report(const ScenarioResult& result, const fs::path& directory
   const std::vector<PlannedPicture> pictures = plan_pictures(result, true);
   const std::string json_text = report_json(result, pictures).dump(2) + "\n";
   const std::string markdown = report_markdown(result, pictures);
+  std::vector<std::pair<std::string, std::string>> picture_names;
+  for (const PlannedPicture& p : pictures) picture_names.emplace_back(p.file, p.caption);
+  const std::string html = detail::report_html(result, picture_names);
 
   std::vector<fs::path> created_directories = create_directories_tracked(directory);
   std::vector<fs::path> written;
@@ -339,6 +343,9 @@ ReportFiles write_report(const ScenarioResult& result, const fs::path& directory
     files.markdown = directory / "report.md";
     sim::write_file_atomically(files.markdown, markdown);
     written.push_back(files.markdown);
+    files.html = directory / "report.html";
+    sim::write_file_atomically(files.html, html);
+    written.push_back(files.html);
   } catch (...) {
     std::error_code ignored;
     for (const fs::path& path : written) fs::remove(path, ignored);

@@ -134,7 +134,7 @@ TEST(ReportWriting, MarkdownShowsEveryPictureAndThePicturesAreSane) {
             (std::vector<std::string>{"pictures/confusion.png", "pictures/frame_01.png",
                                       "pictures/frame_02.png", "pictures/reaction_times.png",
                                       "pictures/stability.png", "pictures/timeline.png",
-                                      "report.json", "report.md"}));
+                                      "report.html", "report.json", "report.md"}));
   const std::string md = read_text_file(files.markdown.string());
   EXPECT_THAT(md, HasSubstr("# Scenario report: on-the-fly-human"));
   EXPECT_THAT(md, HasSubstr("**FAILURE**"));
@@ -158,6 +158,33 @@ TEST(ReportWriting, MarkdownShowsEveryPictureAndThePicturesAreSane) {
             cv::Size(320, 240));
 }
 
+TEST(ReportWriting, HtmlIsWellFormedAndShowsThePictures) {
+  ScenarioResult r = make_result();
+  r.timeline.push_back({2.0, "note", "a <tag> & \"quote\""});
+  TemporaryDirectory temporary;
+  const ReportFiles files = write_report(r, temporary.path());
+  std::string html = read_text_file(files.html.string());
+  const std::string doctype = "<!DOCTYPE html>\n";
+  ASSERT_EQ(html.compare(0, doctype.size(), doctype), 0);
+  const XmlElement root = parse_xml(html.substr(doctype.size()));  // XHTML-compatible
+  EXPECT_EQ(root.name, "html");
+  int images = 0;
+  std::vector<const XmlElement*> stack = {&root};
+  std::vector<std::string> texts;
+  while (!stack.empty()) {
+    const XmlElement* e = stack.back();
+    stack.pop_back();
+    if (e->name == "img") {
+      ++images;
+      EXPECT_TRUE(std::filesystem::exists(temporary.path() / e->attributes.at("src")));
+    }
+    texts.push_back(e->text);
+    for (const XmlElement& c : e->children) stack.push_back(&c);
+  }
+  EXPECT_EQ(images, static_cast<int>(files.pictures.size()));
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "a <tag> & \"quote\""), texts.end());
+}
+
 TEST(ReportWriting, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
   TemporaryDirectory temporary;
   ScenarioResult r = make_result();
@@ -169,7 +196,8 @@ TEST(ReportWriting, RewritingADirectoryDropsTheOlderRunsExtraPicturesOnly) {
   EXPECT_EQ(files_under(temporary.path()),
             (std::vector<std::string>{"pictures/confusion.png", "pictures/frame_01.png",
                                       "pictures/mine.png", "pictures/stability.png",
-                                      "pictures/timeline.png", "report.json", "report.md"}));
+                                      "pictures/timeline.png", "report.html", "report.json",
+                                      "report.md"}));
 }
 
 TEST(ReportWriting, UnwritableDirectoryIsAnErrorAndCreatesNothing) {

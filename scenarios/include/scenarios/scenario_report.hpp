@@ -2,9 +2,10 @@
 // it and write it out, for `icub-twin run` (issue 7 items 5 and 6):
 //  - criteria: evaluate_criterion() compares one metric with its threshold (a metric the run did
 //    not produce, or a NaN, is a failure that names the metric); ScenarioResult::success();
-//  - write_report(result, DIR): DIR/report.json (the contract below), DIR/report.md (Markdown)
-//    and the pictures it shows, under DIR/pictures/: annotated frames, confusion matrix,
-//    reaction-time histogram, stability plot, timeline of commands and answers;
+//  - write_report(result, DIR): DIR/report.json (the contract below), DIR/report.md (Markdown),
+//    DIR/report.html (the same for browsers) and the pictures they show, under DIR/pictures/:
+//    annotated frames, confusion matrix, reaction-time histogram, stability plot, timeline of
+//    commands and answers;
 //  - write_video(result, FILE.mp4): the eye stream with overlays (ScenarioResult::video_frames),
 //    H.264 through the ffmpeg binary (raw BGR frames piped to its stdin);
 //  - baselines for CI: write_baseline() stores a run's metrics with per-metric tolerances and the
@@ -104,10 +105,12 @@ nlohmann::json report_json(const ScenarioResult& result);
 struct ReportFiles {
   std::filesystem::path json;                   // DIR/report.json
   std::filesystem::path markdown;               // DIR/report.md
+  std::filesystem::path html;                   // DIR/report.html (the same sections, for browsers)
   std::vector<std::filesystem::path> pictures;  // DIR/pictures/*.png, in the order shown
 };
 
-// Creates DIR (and its parents) if needed and writes report.json, report.md and the pictures.
+// Creates DIR (and its parents) if needed and writes report.json, report.md, report.html and the
+// pictures.
 // Pictures without data are left out (no confusion matrix without labels, no histogram without
 // reaction times, ...). Throws icub::Error naming the path when anything cannot be written.
 // Written again into the same DIR, the pictures an older report had and this one does not

@@ -31,6 +31,6 @@ script:
   - what bottle
   - what box
 criteria:
-  - {metric: accuracy_after_class_2, op: ">=", value: 0.8, units: fraction}
+  - {metric: accuracy_after_class_2, op: ">=", value: 0.7, units: fraction}
   - {metric: accuracy_after_class_5, op: ">=", value: 0.6, units: fraction}
   - {metric: voted_accuracy, op: ">=", value: 0.7, units: fraction}

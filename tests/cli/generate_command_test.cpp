@@ -1,7 +1,8 @@
 // `icub-twin generate` end to end: bad flags are usage errors naming the flag, --dry-run writes
 // nothing, a tiny real run (the twin's sessions, 3 frames per sequence) writes the iCubWorld
-// layout that `icub-twin evaluate`'s image-folder loader reads, resume skips it, and a file-size
-// limit ("disk full") is a clear error that leaves no temporary or half-written file.
+// layout (byte-identical with 1 and 2 jobs) that `icub-twin evaluate`'s image-folder loader reads,
+// resume skips it, and a file-size limit ("disk full") is a clear error that leaves no temporary or
+// half-written file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -112,6 +113,18 @@ TEST_F(GenerateCommand, TinyRealRunWritesALayoutThatEvaluateReads) {
   const auto images = icub::recognition::load_images(folder, 1);
   ASSERT_EQ(images.size(), 3u);
   EXPECT_EQ(images[0].size(), cv::Size(160, 160));
+
+  // The same run again with two jobs (each its own twin and GL context): the same bytes.
+  const auto again = run_command(
+      cli + " generate --preset hello-icubworld --frames 3 --shard 0/7 --jobs 2 --out " +
+      out("again"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* file :
+       {"manifest.jsonl", "frames/human/test/bananas/00002.png",
+        "frames/robot/train/bananas/img_info.txt", "crops/robot/test/bananas/00001.png"})
+    EXPECT_EQ(icub::testing::read_text_file((root / file).string()),
+              icub::testing::read_text_file((dir_ / "again" / file).string()))
+        << file;
 
   // Resuming the finished run redoes nothing and keeps the same manifest.
   const std::string manifest_before = icub::testing::read_text_file((root / "manifest.jsonl"));

@@ -1,9 +1,12 @@
-// The unbalanced experiment of paper §5.6 on grocery-10: three classes, two trained with all 40
-// images and one (tomato) with only its first 5; tested on all 40 test images of each. The small
+// The unbalanced experiment of paper §5.6 on grocery-10, set up as the paper's (three classes, 30
+// training images each, one of them — tomato — with only 5, spread over its varieties); tested on
+// all 40 test images of each class. The small
 // class's test accuracy with the weighted SVM (eq. 17, C_p = N_neg / N_pos) must be higher than
-// without (the paper: 28% → 72% on Caltech-101). Pipeline: BCE, max pooling, K = 256.
+// without, by a wide margin (the paper: 28% → 72% on Caltech-101). Pipeline: BCE, max pooling,
+// K = 256.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -15,19 +18,22 @@ namespace {
 
 using namespace icub::recognition;
 
-// The folder restricted to `classes` (relabelled 0..n−1), at most `cap[c]` images per class.
+// The folder restricted to `classes` (relabelled 0..n−1), `take[c]` images of class c spread
+// evenly over the class's (sorted) images: grocery-10 files are named by variety, so the first
+// few would all be one variety (5 × Beef-Tomato); every ⌊n/take⌋-th image covers them all.
 ImageFolder subset(const ImageFolder& folder, const std::vector<std::string>& classes,
-                   const std::vector<int>& cap) {
+                   const std::vector<int>& take) {
   ImageFolder out;
   out.root = folder.root;
   out.class_names = classes;
   for (std::size_t c = 0; c < classes.size(); ++c) {
-    int taken = 0;
+    std::vector<std::string> paths;
     for (const auto& item : folder.items)
-      if (folder.class_names[item.label] == classes[c] && taken < cap[c]) {
-        out.items.push_back({item.path, static_cast<int>(c)});
-        ++taken;
-      }
+      if (folder.class_names[item.label] == classes[c]) paths.push_back(item.path);
+    std::sort(paths.begin(), paths.end());
+    const std::size_t n = paths.size(), wanted = std::min<std::size_t>(n, take[c]);
+    for (std::size_t i = 0; i < wanted; ++i)
+      out.items.push_back({paths[i * n / wanted], static_cast<int>(c)});
   }
   return out;
 }
@@ -54,15 +60,16 @@ TEST(UnbalancedScenario, WeightedSvmLiftsTheFiveExampleClass) {
   if (!std::filesystem::exists(root)) GTEST_SKIP() << "no dataset at " << root;
   const std::vector<std::string> classes{"tomato", "banana", "juice"};
   const ImageFolder train =
-      subset(scan_image_folder((root / "train").string()), classes, {5, 40, 40});
+      subset(scan_image_folder((root / "train").string()), classes, {5, 30, 30});
   const ImageFolder test =
       subset(scan_image_folder((root / "test").string()), classes, {40, 40, 40});
-  ASSERT_EQ(train.items.size(), 85u);
+  ASSERT_EQ(train.items.size(), 65u);
   const double plain = small_class_accuracy(false, train, test);
   const double weighted = small_class_accuracy(true, train, test);
   RecordProperty("small_class_unweighted", std::to_string(plain));
   RecordProperty("small_class_weighted", std::to_string(weighted));
-  EXPECT_GT(weighted, plain + 0.05);
+  // Measured (seed 1): 12.5% → 77.5%. The paper: 28% → 72%.
+  EXPECT_GT(weighted, plain + 0.3);
 }
 
 }  // namespace

@@ -5,7 +5,10 @@
 // repetitions. The images are synthetic and deterministic (seeded oriented gratings, blobs and
 // noise, one texture family per class) so the benchmark needs no dataset; the dictionaries are
 // k-means on their descriptors (few iterations: the timing, not the accuracy, is measured).
+// Each stage is timed in wall clock (the JSON's *_ms) and in thread CPU time (*_cpu_ms, the
+// better measure on a loaded machine); classify_ms is the linear classifier alone.
 #include <spdlog/spdlog.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +19,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
 
 #include "cli/command_registry.hpp"
@@ -76,15 +80,42 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// CPU time of the calling thread in ms: on a shared, loaded machine it is what one core spent,
+// while wall-clock time also counts the waits for a core.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// Wall-clock and thread-CPU time of one stage, appended to two series.
+class StageTimer {
+ public:
+  StageTimer(std::vector<double>& wall, std::vector<double>& cpu) : wall_(wall), cpu_(cpu) {}
+  ~StageTimer() {
+    cpu_.push_back(thread_cpu_ms() - cpu_start_);
+    wall_.push_back(ms_since(wall_start_));
+  }
+
+ private:
+  std::vector<double>& wall_;
+  std::vector<double>& cpu_;
+  Clock::time_point wall_start_ = Clock::now();
+  double cpu_start_ = thread_cpu_ms();
+};
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+struct Times {
+  double features_ms, coding_ms, pooling_ms, classify_ms, predict_ms;
+};
 struct Row {
   std::string name;
-  double features_ms, coding_ms, pooling_ms, predict_ms;
+  Times wall, cpu;
 };
 
 Row bench_row(const std::string& name, const CoderOptions& coder_options,
@@ -111,27 +142,31 @@ Row bench_row(const std::string& name, const CoderOptions& coder_options,
   LinearSvmClassifier classifier(ClassifierOptions{});
   classifier.fit(X, labels, kClasses);
 
-  std::vector<double> features, coding, pooling, predict;
+  enum Stage { features, coding, pooling, classify, predict, stages };
+  std::vector<double> wall[stages], cpu[stages];
   int checksum = 0;  // keeps the predictions observable
   for (int r = 0; r < repetitions; ++r)
     for (const auto& image : test) {
-      auto start = Clock::now();
+      std::optional<StageTimer> timer(std::in_place, wall[features], cpu[features]);
       const Descriptors d = sift.compute(image);
-      features.push_back(ms_since(start));
-      start = Clock::now();
+      timer.emplace(wall[coding], cpu[coding]);
       const EncodedImage encoded{coder->encode(d.values), d.keypoints, d.image_width,
                                  d.image_height};
-      coding.push_back(ms_since(start));
-      start = Clock::now();
+      timer.emplace(wall[pooling], cpu[pooling]);
       Representation z = pooler->pool(encoded, d);
       normalize(z, normalization);
-      pooling.push_back(ms_since(start));
-      start = Clock::now();
+      timer.emplace(wall[classify], cpu[classify]);
+      checksum += classifier.predict(z);
+      timer.emplace(wall[predict], cpu[predict]);
       checksum += classifier.predict(represent(sift.compute(image)));
-      predict.push_back(ms_since(start));
+      timer.reset();
     }
   spdlog::debug("{}: prediction checksum {}", name, checksum);
-  return {name, median(features), median(coding), median(pooling), median(predict)};
+  const auto medians = [&](std::vector<double>* series) {
+    return Times{median(series[features]), median(series[coding]), median(series[pooling]),
+                 median(series[classify]), median(series[predict])};
+  };
+  return {name, medians(wall), medians(cpu)};
 }
 
 void run_bench(const BenchArguments& a) {
@@ -192,20 +227,27 @@ void run_bench(const BenchArguments& a) {
 
   nlohmann::json report{{"image", std::to_string(kSide) + "x" + std::to_string(kSide)},
                         {"rows", nlohmann::json::object()}};
-  std::cout << "ms per 160x160 image (median of " << a.repetitions * kClasses << ", one thread)\n"
-            << std::left << std::setw(14) << "coder" << std::right << std::setw(10) << "features"
-            << std::setw(10) << "coding" << std::setw(10) << "pooling" << std::setw(10) << "predict"
-            << '\n'
-            << std::fixed << std::setprecision(2);
-  for (const auto& row : rows) {
-    std::cout << std::left << std::setw(14) << row.name << std::right << std::setw(10)
-              << row.features_ms << std::setw(10) << row.coding_ms << std::setw(10)
-              << row.pooling_ms << std::setw(10) << row.predict_ms << '\n';
-    report["rows"][row.name] = {{"features_ms", row.features_ms},
-                                {"coding_ms", row.coding_ms},
-                                {"pooling_ms", row.pooling_ms},
-                                {"predict_ms", row.predict_ms}};
+  for (const bool cpu : {false, true}) {
+    std::cout << "ms per 160x160 image, " << (cpu ? "thread CPU time" : "wall clock")
+              << " (median of " << a.repetitions * kClasses << ", one thread)\n"
+              << std::left << std::setw(14) << "coder" << std::right << std::setw(10) << "features"
+              << std::setw(10) << "coding" << std::setw(10) << "pooling" << std::setw(10)
+              << "classify" << std::setw(10) << "predict" << '\n'
+              << std::fixed << std::setprecision(2);
+    for (const auto& row : rows) {
+      const Times& t = cpu ? row.cpu : row.wall;
+      std::cout << std::left << std::setw(14) << row.name << std::right << std::setw(10)
+                << t.features_ms << std::setw(10) << t.coding_ms << std::setw(10) << t.pooling_ms
+                << std::setw(10) << t.classify_ms << std::setw(10) << t.predict_ms << '\n';
+    }
   }
+  for (const auto& row : rows)
+    report["rows"][row.name] = {
+        {"features_ms", row.wall.features_ms},    {"coding_ms", row.wall.coding_ms},
+        {"pooling_ms", row.wall.pooling_ms},      {"classify_ms", row.wall.classify_ms},
+        {"predict_ms", row.wall.predict_ms},      {"features_cpu_ms", row.cpu.features_ms},
+        {"coding_cpu_ms", row.cpu.coding_ms},     {"pooling_cpu_ms", row.cpu.pooling_ms},
+        {"classify_cpu_ms", row.cpu.classify_ms}, {"predict_cpu_ms", row.cpu.predict_ms}};
   if (!a.json.empty()) sim::write_file_atomically(a.json, report.dump(2) + "\n");
 }
 

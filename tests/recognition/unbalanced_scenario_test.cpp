@@ -1,9 +1,8 @@
 // The unbalanced experiment of paper §5.6 on grocery-10, set up as the paper's (three classes, 30
 // training images each, one of them — tomato — with only 5, spread over its varieties); tested on
-// all 40 test images of each class. The small
-// class's test accuracy with the weighted SVM (eq. 17, C_p = N_neg / N_pos) must be higher than
-// without, by a wide margin (the paper: 28% → 72% on Caltech-101). Pipeline: BCE, max pooling,
-// K = 256.
+// all 40 test images of each class. The small class's test accuracy with the weighted SVM
+// (eq. 17, C_p = N_neg / N_pos) must be higher than without, by a wide margin (the paper:
+// 28% → 72% on Caltech-101). Pipeline: BCE, max pooling, K = 256.
 #include <gtest/gtest.h>
 
 #include <algorithm>

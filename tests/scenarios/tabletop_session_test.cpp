@@ -15,6 +15,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "scenarios/tabletop_session.hpp"
 
 namespace icub::scenarios {
 namespace {

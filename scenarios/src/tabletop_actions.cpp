@@ -407,7 +407,7 @@ ActionResult TabletopActor::grasp(sim::Side side, const ActionTarget& target,
   // in mjModel; the World's model is not const-constructed, so the cast is well defined.
   const std::string weld = weld_name(side, world_.object(object).body_name);
   const bool welded = options_.grasp_weld && hand_touches(side, body);
-  if (welded) hands_[k]->attach_weld(const_cast<mjModel&>(world_.model()), world_.data(), weld);
+  if (welded) hands_[k]->attach_weld(world_.mutable_model(), world_.data(), weld);
   move_palm(side, palm + Eigen::Vector3d(0, 0, options_.lift_m), orientation, 1.5, 0.2);
   // The hold window: the lowest lift over hold_s seconds.
   double lowest = INFINITY;

@@ -88,11 +88,7 @@ struct RobotSession::State {
   double last_look = -std::numeric_limits<double>::infinity();
   int steps_per_frame = 1, gaze_steps = 1, frames_total = 0, crop_side = 160, index = 0;
 
-  mjModel& mutable_model() {
-    // The weld fallback switches an equality on at run time, which MuJoCo 2.2 keeps in mjModel
-    // (hand_controller.hpp). The World owns a non-const model and hands out a const view only.
-    return const_cast<mjModel&>(world->model());
-  }
+  mjModel& mutable_model() { return world->mutable_model(); }  // the weld fallback's switch
   const Robot& robot() const { return *world->robot(); }
   double session_time() const { return world->time() - t0; }
   Eigen::Isometry3d hand_pose() const { return isometry(robot().palm_pose(world->data(), kHand)); }

@@ -64,6 +64,9 @@ class World {
   World& operator=(const World&) = delete;
 
   const mjModel& model() const { return *model_; }
+  // For the few run-time switches MuJoCo 2.2 keeps in mjModel (the hand controller's weld
+  // fallback turns an equality on: eq_active, eq_data). Nothing else may change the model.
+  mjModel& mutable_model() { return *model_; }
   const mjData& data() const { return *data_; }
   mjData& data() { return *data_; }  // for controllers and renderers that call MuJoCo directly
   const BuiltScene& scene() const { return scene_; }

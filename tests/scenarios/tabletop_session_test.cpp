@@ -9,13 +9,14 @@
 // The issue's >= 80 % over all actions is NOT met yet; this test asserts what is met (pointing
 // and touching >= 75 %, every action at least once) so that a regression fails, and prints every
 // result.
+#include "scenarios/tabletop_session.hpp"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
 #include <map>
 
 #include "common/error.hpp"
-#include "scenarios/tabletop_session.hpp"
 
 namespace icub::scenarios {
 namespace {

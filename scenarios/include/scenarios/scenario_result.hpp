@@ -1,6 +1,6 @@
 // ScenarioResult — everything one run of a scenario produced, as a value: the scenario runner
-// (scenarios/scenario_runner.hpp) fills it; the reports (scenarios/scenario_report.hpp: report.json,
-// report.md with pictures, JUnit XML, baseline comparison, video) only read it.
+// (scenarios/scenario_runner.hpp) fills it; the reports (scenarios/scenario_report.hpp:
+// report.json, report.md with pictures, JUnit XML, baseline comparison, video) only read it.
 #pragma once
 
 #include <cstdint>
@@ -17,10 +17,10 @@ namespace icub::scenarios {
 
 // A pass/fail criterion of a scenario file, and how it turned out.
 struct CriterionResult {
-  std::string metric;    // a key of ScenarioResult::metrics, e.g. "voted_accuracy"
-  std::string op;        // ">=", ">", "<=", "<", "==", "!="
-  double value = 0;      // the threshold from the scenario file
-  std::string units;     // e.g. "s", "fraction" (free text, for reports)
+  std::string metric;            // a key of ScenarioResult::metrics, e.g. "voted_accuracy"
+  std::string op;                // ">=", ">", "<=", "<", "==", "!="
+  double value = 0;              // the threshold from the scenario file
+  std::string units;             // e.g. "s", "fraction" (free text, for reports)
   std::optional<double> actual;  // none: the metric was not produced (→ failure)
   bool success = false;
 };
@@ -35,11 +35,11 @@ struct TimelineEvent {
 // One processed eye frame, kept for pictures and per-frame metrics.
 struct FrameRecord {
   double t = 0;
-  std::string truth;       // the object shown ("" if none)
-  std::string predicted;   // frame-level answer ("" if no box / not asked)
-  std::string voted;       // answer voted over the buffer, "" while not stable
+  std::string truth;                 // the object shown ("" if none)
+  std::string predicted;             // frame-level answer ("" if no box / not asked)
+  std::string voted;                 // answer voted over the buffer, "" while not stable
   std::optional<sim::ImageBox> box;  // the box the crop came from
-  double iou = 0;          // with the true box (0 without one)
+  double iou = 0;                    // with the true box (0 without one)
 };
 
 // An annotated picture for the report (frame with box and label drawn on it).
@@ -49,20 +49,20 @@ struct ReportPicture {
 };
 
 struct ScenarioResult {
-  std::string name;          // scenario name from the file
+  std::string name;  // scenario name from the file
   std::string scenario_file;
-  std::string mode;          // "human" | "robot" | "table-top" | "stability"
+  std::string mode;  // "human" | "robot" | "table-top" | "stability"
   std::uint64_t seed = 0;
   bool realtime = false;
-  nlohmann::json scenario;   // the parsed scenario, echoed into report.json
+  nlohmann::json scenario;                      // the parsed scenario, echoed into report.json
   std::map<std::string, std::string> versions;  // "icub_twin", "mujoco", "opencv", ...
   std::map<std::string, double> metrics;        // flat metric name → value
   std::vector<CriterionResult> criteria;
   std::vector<TimelineEvent> timeline;
   std::vector<FrameRecord> frames;
-  std::vector<std::string> labels;              // class labels, confusion order
-  std::vector<std::vector<int>> confusion;      // [truth][predicted], voted answers
-  std::vector<double> reaction_times_s;         // one per answered request
+  std::vector<std::string> labels;          // class labels, confusion order
+  std::vector<std::vector<int>> confusion;  // [truth][predicted], voted answers
+  std::vector<double> reaction_times_s;     // one per answered request
   // Shift-stability over consecutive frames: time, code MSD, support overlap, cosine.
   struct StabilitySample {
     double t = 0, msd = 0, support_overlap = 0, cosine = 0;

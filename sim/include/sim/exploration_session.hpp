@@ -37,14 +37,14 @@ namespace icub::sim {
 
 // One acquisition day: the variation setting shared by every sequence of that day.
 struct AcquisitionDay {
-  int index = 1;           // day number (1-based), stored in the manifest
-  std::uint64_t seed = 1;  // seeds every choice below that is not given explicitly
+  int index = 1;                         // day number (1-based), stored in the manifest
+  std::uint64_t seed = 1;                // seeds every choice below that is not given explicitly
   double light_intensity_jitter = 0.25;  // relative, ±
   double light_colour_jitter = 0.08;     // per channel, ±
   double light_direction_jitter = 0.4;   // rad, ±
   double background_colour_jitter = 0.15;
-  int clutter_objects = 2;       // structured clutter on the table behind the scene
-  bool object_day_look = true;   // objects get the day's texture variation (object_fragment.hpp)
+  int clutter_objects = 2;          // structured clutter on the table behind the scene
+  bool object_day_look = true;      // objects get the day's texture variation (object_fragment.hpp)
   double camera_noise_sigma = 2.0;  // grey levels, Gaussian sensor noise (0: none)
   double camera_blur_sigma = 0.0;   // px (0: none)
   double exposure_gain_jitter = 0.1;  // relative, ±
@@ -58,19 +58,19 @@ void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t
 
 // One captured eye frame with its ground truth.
 struct Frame {
-  int index = 0;                      // frame number in the session, from 0
-  double t = 0.0;                     // simulated seconds since the session started
-  std::string mode;                   // "human" | "robot"
-  std::string object;                 // catalogue name of the object shown
-  std::string category, instance;     // from the catalogue
-  cv::Mat rgb;                        // CV_8UC3 BGR, left eye, after camera effects
-  cv::Mat right_rgb;                  // right eye, only with SessionOutputs::right_eye
-  cv::Mat depth;                      // CV_32F metres, empty unless requested
-  cv::Mat segmentation;               // CV_32S catalogue ids, empty unless requested
+  int index = 0;                         // frame number in the session, from 0
+  double t = 0.0;                        // simulated seconds since the session started
+  std::string mode;                      // "human" | "robot"
+  std::string object;                    // catalogue name of the object shown
+  std::string category, instance;        // from the catalogue
+  cv::Mat rgb;                           // CV_8UC3 BGR, left eye, after camera effects
+  cv::Mat right_rgb;                     // right eye, only with SessionOutputs::right_eye
+  cv::Mat depth;                         // CV_32F metres, empty unless requested
+  cv::Mat segmentation;                  // CV_32S catalogue ids, empty unless requested
   std::optional<ImageBox> box_detected;  // human: motion detector; robot: FK projection
   std::optional<ImageBox> box_true;      // from the segmentation of the object; none if unseen
   double iou = 0.0;                      // of the two boxes (0 if either is missing)
-  double visible_fraction = 0.0;  // visible object pixels / object pixels without occluders
+  double visible_fraction = 0.0;         // visible object pixels / object pixels without occluders
   cv::Point2d object_centre_px{-1, -1};  // projection of the object's centre (robot-mode check)
   cv::Mat crop;                          // square crop around box_detected; empty if none
   std::map<std::string, double> joints;  // robot joint positions by official name (rad)
@@ -87,16 +87,16 @@ struct SessionOutputs {
 };
 
 struct HumanSessionOptions {
-  std::string scene_path;    // empty: the default table-top scene
-  std::string object;        // catalogue name of the object the demonstrator holds
-  std::uint64_t seed = 1;    // trajectory and every other per-session choice
+  std::string scene_path;  // empty: the default table-top scene
+  std::string object;      // catalogue name of the object the demonstrator holds
+  std::uint64_t seed = 1;  // trajectory and every other per-session choice
   AcquisitionDay day;
   double duration_s = 20.0;  // simulated length of the session
   // Transformations preset: the object follows this iCubWorld Transformations sequence in front
   // of the eyes (make_transformation_trajectory) instead of a random human trajectory.
   std::optional<Transformation> transformation;
   SessionOutputs outputs;
-  void check() const;        // throws icub::Error (bad_usage) naming the bad field
+  void check() const;  // throws icub::Error (bad_usage) naming the bad field
 };
 
 // How the robot's right hand keeps the object it is handed (sim/hand_controller.hpp).

@@ -6,9 +6,11 @@
 #include <string>
 
 #include "scenarios/scenario_spec.hpp"
-#include "strict_yaml.hpp"
+#include "sim/strict_yaml.hpp"
 
 namespace icub::scenarios {
+
+namespace yaml = sim::yaml;  // the strict reader shared with the scene files
 
 void read_pipeline(const YAML::Node& node, const yaml::YamlContext& context, ScenarioSpec& spec);
 void read_stability(const YAML::Node& node, const yaml::YamlContext& context, ScenarioSpec& spec);

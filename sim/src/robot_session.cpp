@@ -330,21 +330,7 @@ void RobotSessionOptions::check() const {
     throw bad("unknown hold mode", "hold");
   if (!(slip_tolerance_m > 0.0 && slip_tolerance_m <= 0.2))
     throw bad("must lie in (0, 0.2] m", "slip_tolerance_m");
-  if (outputs.width < 16 || outputs.width > 4096)
-    throw bad("must lie in [16, 4096]", "outputs.width");
-  if (outputs.height < 16 || outputs.height > 4096)
-    throw bad("must lie in [16, 4096]", "outputs.height");
-  if (!(outputs.frame_rate >= 1.0 && outputs.frame_rate <= 500.0))
-    throw bad("must lie in [1, 500] frames per second", "outputs.frame_rate");
-  if (outputs.crop_side < 0 || outputs.crop_side > std::min(outputs.width, outputs.height))
-    throw bad("must lie in [0, min(width, height)] (0: the default)", "outputs.crop_side");
-  try {
-    day.check();
-  } catch (const Error& e) {
-    const std::string field = e.field().value_or("AcquisitionDay");  // "AcquisitionDay.<name>"
-    const size_t dot = field.find('.');
-    throw bad(e.message(), "day" + (dot == std::string::npos ? "" : field.substr(dot)));
-  }
+  check_session_outputs_and_day(outputs, day, "RobotSessionOptions");
 }
 
 std::unique_ptr<ExplorationSession> make_robot_session(const RobotSessionOptions& options) {

@@ -9,106 +9,14 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "sim/strict_yaml.hpp"
 
 namespace icub::sim {
 namespace {
 
-// Error context for one file: "<file>:<line>: <field>: <message>".
-struct Context {
-  std::string file;
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& message) const {
-    Error error(message);
-    error.file(file).field(field);
-    if (node.IsDefined() && !node.Mark().is_null()) error.line(node.Mark().line + 1);
-    throw error;
-  }
-};
-
-// A YAML mapping read strictly: every key must be consumed by `take`, else `finish` reports it.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string field, const Context& context)
-      : node_(node), field_(std::move(field)), context_(context) {
-    if (!node.IsMap()) context.fail(node, field_, "expected a mapping (key: value ...)");
-  }
-
-  // The value of `key`, or an undefined node if absent.
-  YAML::Node take(const std::string& key) {
-    used_.insert(key);
-    return node_[key];
-  }
-  std::string field(const std::string& key) const {
-    return field_.empty() ? key : field_ + "." + key;
-  }
-
-  void finish() const {
-    for (const auto& entry : node_) {
-      const auto key = entry.first.as<std::string>();
-      if (!used_.contains(key)) {
-        context_.fail(entry.first, field(key), "unknown key (typo?)");
-      }
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string field_;
-  const Context& context_;
-  std::set<std::string> used_;
-};
-
-double as_number(const YAML::Node& node, const std::string& field, const Context& context) {
-  if (!node.IsScalar()) context.fail(node, field, "expected a number");
-  try {
-    return node.as<double>();
-  } catch (const YAML::Exception&) {
-    context.fail(node, field, "expected a number, got '" + node.Scalar() + "'");
-  }
-}
-
-int as_int(const YAML::Node& node, const std::string& field, const Context& context) {
-  const double value = as_number(node, field, context);
-  if (value != std::floor(value) || std::abs(value) > 1e9) {
-    context.fail(node, field, "expected an integer");
-  }
-  return static_cast<int>(value);
-}
-
-bool as_bool(const YAML::Node& node, const std::string& field, const Context& context) {
-  if (!node.IsScalar()) context.fail(node, field, "expected true or false");
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
-    context.fail(node, field, "expected true or false, got '" + node.Scalar() + "'");
-  }
-}
-
-std::string as_string(const YAML::Node& node, const std::string& field, const Context& context) {
-  if (!node.IsScalar()) context.fail(node, field, "expected a string");
-  return node.Scalar();
-}
-
-std::vector<double> as_numbers(const YAML::Node& node, const std::string& field,
-                               const Context& context, std::initializer_list<size_t> sizes) {
-  std::ostringstream expected;
-  size_t index = 0;
-  for (size_t size : sizes) {
-    expected << (index == 0 ? "" : (index + 1 == sizes.size() ? " or " : ", ")) << size;
-    ++index;
-  }
-  const std::string message = "expected " + expected.str() + " numbers";
-  if (!node.IsSequence()) context.fail(node, field, message + " in [ ]");
-  bool size_ok = false;
-  for (size_t size : sizes) size_ok = size_ok || node.size() == size;
-  if (!size_ok) context.fail(node, field, message);
-  std::vector<double> values;
-  for (size_t i = 0; i < node.size(); ++i) {
-    values.push_back(as_number(node[i], field + "[" + std::to_string(i) + "]", context));
-  }
-  return values;
-}
+// The strict reader (sim/strict_yaml.hpp); Context names the file in every error.
+using namespace yaml;
+using Context = YamlContext;
 
 Eigen::Vector3d as_vector3(const YAML::Node& node, const std::string& field,
                            const Context& context) {

@@ -86,6 +86,11 @@ struct SessionOutputs {
   bool right_eye = false;  // also render the right eye into Frame::right_rgb (transformations)
 };
 
+// The checks both sessions share: the outputs (image size, frame rate, crop side) and the day.
+// Errors are bad_usage and name "<owner>.outputs.<field>" or "<owner>.day.<field>".
+void check_session_outputs_and_day(const SessionOutputs& outputs, const AcquisitionDay& day,
+                                   const std::string& owner);
+
 struct HumanSessionOptions {
   std::string scene_path;  // empty: the default table-top scene
   std::string object;      // catalogue name of the object the demonstrator holds

@@ -1,5 +1,5 @@
-// Strict YAML reading for the scenario files (private to libscenarios), the approach of the scene
-// reader (sim/src/scene_spec.cpp): every mapping key must be consumed, every value has the
+// Strict YAML reading, shared by the scene files (sim/src/scene_spec.cpp) and the scenario files
+// (scenarios/src/scenario_spec.cpp): every mapping key must be consumed, every value has the
 // expected type, and every error names "<file>:<line>: <field>: <message>".
 //
 //   const YamlContext context{"scenario.yaml"};
@@ -11,13 +11,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/error.hpp"
 
-namespace icub::scenarios::yaml {
+namespace icub::sim::yaml {
 
 struct YamlContext {
   std::string file;
@@ -113,4 +115,26 @@ inline std::vector<int> as_ints(const YAML::Node& node, const std::string& field
   return values;
 }
 
-}  // namespace icub::scenarios::yaml
+// A list of numbers whose length is one of `sizes`, e.g. a pose of 3 or 7 numbers.
+inline std::vector<double> as_numbers(const YAML::Node& node, const std::string& field,
+                                      const YamlContext& context,
+                                      std::initializer_list<size_t> sizes) {
+  std::ostringstream expected;
+  size_t index = 0;
+  for (size_t size : sizes) {
+    expected << (index == 0 ? "" : (index + 1 == sizes.size() ? " or " : ", ")) << size;
+    ++index;
+  }
+  const std::string message = "expected " + expected.str() + " numbers";
+  if (!node.IsSequence()) context.fail(node, field, message + " in [ ]");
+  bool size_ok = false;
+  for (size_t size : sizes) size_ok = size_ok || node.size() == size;
+  if (!size_ok) context.fail(node, field, message);
+  std::vector<double> values;
+  for (size_t i = 0; i < node.size(); ++i) {
+    values.push_back(as_number(node[i], field + "[" + std::to_string(i) + "]", context));
+  }
+  return values;
+}
+
+}  // namespace icub::sim::yaml

@@ -74,4 +74,35 @@ inline std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
+// Escapes the five XML specials (for JUnit XML and report.html); drops the control characters
+// XML 1.0 forbids (all below 0x20 except tab, newline and carriage return). UTF-8 bytes ≥ 0x80 pass
+// through unchanged.
+inline std::string xml_escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
+        out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace icub::scenarios::detail

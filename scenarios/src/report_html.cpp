@@ -8,48 +8,20 @@
 #include "report_format.hpp"
 
 namespace icub::scenarios::detail {
-namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string report_html(const ScenarioResult& result,
                         const std::vector<std::pair<std::string, std::string>>& pictures) {
   std::ostringstream h;
   const bool success = result.success();
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
-    << "<title>Scenario report: " << escape(result.name) << "</title>\n"
+    << "<title>Scenario report: " << xml_escape(result.name) << "</title>\n"
     << "<style>body{font-family:sans-serif;max-width:1040px;margin:1em auto;padding:0 1em}"
        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;"
        "padding:2px 8px;text-align:left}.success{color:#070}.failure{color:#b00}"
        "img{max-width:100%;border:1px solid #ddd}figure{margin:1em 0}</style>\n"
     << "</head>\n<body>\n";
-  h << "<h1>Scenario report: " << escape(result.name) << "</h1>\n";
+  h << "<h1>Scenario report: " << xml_escape(result.name) << "</h1>\n";
   const auto met = std::count_if(result.criteria.begin(), result.criteria.end(),
                                  [](const auto& c) { return c.success; });
   h << "<p class=\"" << (success ? "success" : "failure") << "\"><b>"
@@ -57,7 +29,7 @@ std::string report_html(const ScenarioResult& result,
     << " criteria met</p>\n";
   h << "<table>\n";
   const auto row = [&](const std::string& key, const std::string& value) {
-    h << "<tr><th>" << escape(key) << "</th><td>" << escape(value) << "</td></tr>\n";
+    h << "<tr><th>" << xml_escape(key) << "</th><td>" << xml_escape(value) << "</td></tr>\n";
   };
   row("scenario file", result.scenario_file);
   row("mode", result.mode);
@@ -71,9 +43,9 @@ std::string report_html(const ScenarioResult& result,
     h << "<table>\n<tr><th>metric</th><th>needs</th><th>actual</th><th>status</th></tr>\n";
     for (const CriterionResult& c : result.criteria) {
       const std::string units = c.units.empty() ? "" : " " + c.units;
-      h << "<tr><td>" << escape(c.metric) << "</td><td>"
-        << escape(c.op + " " + format_number(c.value) + units) << "</td><td>"
-        << escape(c.actual ? format_number(*c.actual) + units : "not produced")
+      h << "<tr><td>" << xml_escape(c.metric) << "</td><td>"
+        << xml_escape(c.op + " " + format_number(c.value) + units) << "</td><td>"
+        << xml_escape(c.actual ? format_number(*c.actual) + units : "not produced")
         << "</td><td class=\"" << (c.success ? "success\">success" : "failure\">failure")
         << "</td></tr>\n";
     }
@@ -90,15 +62,15 @@ std::string report_html(const ScenarioResult& result,
   if (!pictures.empty()) {
     h << "<h2>Pictures</h2>\n";
     for (const auto& [file, caption] : pictures)
-      h << "<figure><img src=\"" << escape(file) << "\" alt=\"" << escape(caption)
-        << "\"/><figcaption>" << escape(caption) << "</figcaption></figure>\n";
+      h << "<figure><img src=\"" << xml_escape(file) << "\" alt=\"" << xml_escape(caption)
+        << "\"/><figcaption>" << xml_escape(caption) << "</figcaption></figure>\n";
   }
   if (!result.timeline.empty()) {
     h << "<h2>Timeline</h2>\n<table>\n<tr><th>t (s)</th><th>kind</th><th>event</th></tr>\n";
     for (const TimelineEvent& e : result.timeline) {
       char t[32];
       std::snprintf(t, sizeof(t), "%.2f", e.t);
-      h << "<tr><td>" << t << "</td><td>" << escape(e.kind) << "</td><td>" << escape(e.text)
+      h << "<tr><td>" << t << "</td><td>" << xml_escape(e.kind) << "</td><td>" << xml_escape(e.text)
         << "</td></tr>\n";
     }
     h << "</table>\n";

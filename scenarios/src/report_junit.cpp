@@ -9,39 +9,6 @@
 #include "sim/atomic_file.hpp"
 
 namespace icub::scenarios {
-namespace {
-
-// Escapes the five XML specials; drops the control characters XML 1.0 forbids (all below 0x20
-// except tab, newline and carriage return). UTF-8 bytes ≥ 0x80 pass through unchanged.
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string junit_xml(const ScenarioResult& result) {
   const std::string suite = result.name.empty() ? "scenario" : result.name;
@@ -56,12 +23,12 @@ std::string junit_xml(const ScenarioResult& result) {
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml << "<testsuites name=\"icub-twin run\" tests=\"" << tests << "\" failures=\"" << failures
       << "\" errors=\"0\">\n";
-  xml << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << tests << "\" failures=\""
-      << failures << "\" errors=\"0\" skipped=\"0\">\n";
+  xml << "  <testsuite name=\"" << detail::xml_escape(suite) << "\" tests=\"" << tests
+      << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"0\">\n";
   xml << "    <properties>\n";
   const auto property = [&](const std::string& name, const std::string& value) {
-    xml << "      <property name=\"" << xml_escape(name) << "\" value=\"" << xml_escape(value)
-        << "\"/>\n";
+    xml << "      <property name=\"" << detail::xml_escape(name) << "\" value=\""
+        << detail::xml_escape(value) << "\"/>\n";
   };
   property("scenario_file", result.scenario_file);
   property("mode", result.mode);
@@ -70,22 +37,23 @@ std::string junit_xml(const ScenarioResult& result) {
   for (const auto& [name, version] : result.versions) property("version." + name, version);
   xml << "    </properties>\n";
   if (result.criteria.empty()) {
-    xml << "    <testcase name=\"criteria\" classname=\"" << xml_escape(classname) << "\">\n"
+    xml << "    <testcase name=\"criteria\" classname=\"" << detail::xml_escape(classname)
+        << "\">\n"
         << "      <failure message=\"the scenario defines no criteria\" type=\"no_criteria\"/>\n"
         << "    </testcase>\n";
   }
   for (const CriterionResult& c : result.criteria) {
     const std::string name = c.metric + " " + c.op + " " + detail::format_number(c.value) +
                              (c.units.empty() ? "" : " " + c.units);
-    xml << "    <testcase name=\"" << xml_escape(name) << "\" classname=\"" << xml_escape(classname)
-        << "\"";
+    xml << "    <testcase name=\"" << detail::xml_escape(name) << "\" classname=\""
+        << detail::xml_escape(classname) << "\"";
     if (c.success) {
       xml << "/>\n";
       continue;
     }
     const std::string message = describe(c);
-    xml << ">\n      <failure message=\"" << xml_escape(message) << "\" type=\""
-        << (c.actual ? "threshold" : "missing_metric") << "\">" << xml_escape(message)
+    xml << ">\n      <failure message=\"" << detail::xml_escape(message) << "\" type=\""
+        << (c.actual ? "threshold" : "missing_metric") << "\">" << detail::xml_escape(message)
         << "</failure>\n    </testcase>\n";
   }
   xml << "  </testsuite>\n</testsuites>\n";

@@ -8,7 +8,6 @@
 #include "report_format.hpp"
 
 namespace icub::scenarios::detail {
-namespace {}  // namespace
 
 std::string report_html(const ScenarioResult& result,
                         const std::vector<std::pair<std::string, std::string>>& pictures) {

@@ -246,19 +246,7 @@ class HumanSession final : public ExplorationSession {
 }  // namespace
 
 void HumanSessionOptions::check() const {
-  auto bad = [](const std::string& message, const std::string& field) {
-    return usage_error(message, "HumanSessionOptions." + field);
-  };
-  if (object.empty()) throw bad("must name a catalogue object", "object");
-  if (!ObjectCatalogue::builtin().contains(object)) {
-    try {
-      ObjectCatalogue::builtin().get(object);  // the message lists the closest names
-    } catch (const Error& e) {
-      throw bad(e.message(), "object");
-    }
-  }
-  if (!(duration_s > 0.0 && duration_s <= 3600.0))
-    throw bad("must lie in (0, 3600] s", "duration_s");
+  check_session_object_and_duration(object, duration_s, "HumanSessionOptions");
   check_session_outputs_and_day(outputs, day, "HumanSessionOptions");
 }
 

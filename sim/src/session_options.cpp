@@ -4,8 +4,26 @@
 
 #include "common/error.hpp"
 #include "sim/exploration_session.hpp"
+#include "sim/object_catalogue.hpp"
 
 namespace icub::sim {
+
+void check_session_object_and_duration(const std::string& object, double duration_s,
+                                       const std::string& owner) {
+  auto bad = [&](const std::string& message, const std::string& field) {
+    return usage_error(message, owner + "." + field);
+  };
+  if (object.empty()) throw bad("must name a catalogue object", "object");
+  if (!ObjectCatalogue::builtin().contains(object)) {
+    try {
+      ObjectCatalogue::builtin().get(object);  // the message lists the closest names
+    } catch (const Error& e) {
+      throw bad(e.message(), "object");
+    }
+  }
+  if (!(duration_s > 0.0 && duration_s <= 3600.0))
+    throw bad("must lie in (0, 3600] s", "duration_s");
+}
 
 void check_session_outputs_and_day(const SessionOutputs& outputs, const AcquisitionDay& day,
                                    const std::string& owner) {

@@ -86,8 +86,11 @@ struct SessionOutputs {
   bool right_eye = false;  // also render the right eye into Frame::right_rgb (transformations)
 };
 
-// The checks both sessions share: the outputs (image size, frame rate, crop side) and the day.
-// Errors are bad_usage and name "<owner>.outputs.<field>" or "<owner>.day.<field>".
+// The checks both sessions share: a catalogue object, a duration in (0, 3600] s, the outputs
+// (image size, frame rate, crop side) and the day. Errors are bad_usage and name
+// "<owner>.object", "<owner>.duration_s", "<owner>.outputs.<field>" or "<owner>.day.<field>".
+void check_session_object_and_duration(const std::string& object, double duration_s,
+                                       const std::string& owner);
 void check_session_outputs_and_day(const SessionOutputs& outputs, const AcquisitionDay& day,
                                    const std::string& owner);
 

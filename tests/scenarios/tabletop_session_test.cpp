@@ -4,7 +4,7 @@
 // touch, push, grasp on every candidate, judged physically — succeed at the rates below.
 //
 // Measured with the physical grasp (no weld), every action on every object, seeds 1-3
-// (notes/tabletop.md): point 12/12, touch 11/12, push 6/12, grasp 3/12 (67 % overall); this
+// (docs/scenarios.md): point 12/12, touch 11/12, push 6/12, grasp 3/12 (67 % overall); this
 // test's order (all points first, ...) gives point 4/4, touch 3/4, push 1/4, grasp 1/4 on seed 1.
 // The issue's >= 80 % over all actions is NOT met yet; this test asserts what is met (pointing
 // and touching >= 75 %, every action at least once) so that a regression fails, and prints every

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "scene_surfaces.hpp"
 #include "sim/object_fragment.hpp"
 #include "sim/world.hpp"
 
@@ -13,17 +14,6 @@ namespace {
 
 // Where the hand is parked while hidden: behind the robot, below the floor.
 const Eigen::Vector3d kParkedHand(-10.0, 0.0, -5.0);
-
-std::string numbers(std::initializer_list<double> values) {
-  std::ostringstream out;
-  out.precision(9);
-  bool first = true;
-  for (double v : values) {
-    out << (first ? "" : " ") << v;
-    first = false;
-  }
-  return out.str();
-}
 
 // The hand frame in the world for an object at `object` shown to `viewer`: z the palm normal,
 // pointing from behind the object towards the viewer; x "up" (the fingers' direction), the
@@ -78,7 +68,7 @@ std::string hand_geoms(const std::string& prefix, const Eigen::Vector3d& object_
 }
 
 std::string rgba(const Eigen::Vector3d& c) {
-  return numbers({c.x(), c.y(), c.z(), 1.0});
+  return detail::mjcf_numbers({c.x(), c.y(), c.z(), 1.0});
 }
 
 // Every geom of a fragment's bodies made contact-free (the object is carried kinematically).
@@ -169,10 +159,10 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
   f.files = held.files;
   std::ostringstream body;
   body << "  <body name=\"" << demo.object_mocap_body << "\" mocap=\"true\" pos=\""
-       << numbers({0.4, 0.0, 1.0}) << "\">\n"
+       << detail::mjcf_numbers({0.4, 0.0, 1.0}) << "\">\n"
        << without_contacts(held.worldbody) << "  </body>\n";
   body << "  <body name=\"" << demo.hand_mocap_body << "\" mocap=\"true\" pos=\""
-       << numbers({kParkedHand.x(), kParkedHand.y(), kParkedHand.z()}) << "\">\n"
+       << detail::mjcf_numbers({kParkedHand.x(), kParkedHand.y(), kParkedHand.z()}) << "\">\n"
        << hand_geoms(options.name, object.size) << "  </body>\n";
   f.worldbody = body.str();
   scene.fragment.append(f);

@@ -22,8 +22,10 @@ include(ProjectOptions)
 include(Dependencies)
 
 add_subdirectory(common)
+add_subdirectory(perception)
 add_subdirectory(recognition)
 add_subdirectory(sim)
+add_subdirectory(datasets)
 add_subdirectory(scenarios)
 add_subdirectory(tools)
 

@@ -1,10 +1,11 @@
-# find_package(icub_twin) support: installs the three libraries, their headers and a config file.
+# find_package(icub_twin) support: installs the libraries, their headers and a config file.
 include(CMakePackageConfigHelpers)
 include(GNUInstallDirs)
 
-install(TARGETS icub_common recognition sim scenarios EXPORT icub_twinTargets
+install(TARGETS icub_common perception recognition sim datasets scenarios EXPORT icub_twinTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY common/include/ recognition/include/ sim/include/ scenarios/include/
+install(DIRECTORY common/include/ perception/include/ recognition/include/ sim/include/
+                  datasets/include/ scenarios/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT icub_twinTargets NAMESPACE icub_twin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/icub_twin)
 configure_package_config_file(cmake/icub_twinConfig.cmake.in

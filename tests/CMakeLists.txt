@@ -25,10 +25,13 @@ foreach(source ${test_sources})
     set(label unit)
   endif()
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE scenarios recognition sim vlfeat::vlfeat liblinear::liblinear
+  target_link_libraries(${name} PRIVATE scenarios datasets recognition sim perception vlfeat::vlfeat liblinear::liblinear
                         urdfdom::urdfdom yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs
                         icub_twin::gl GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(relative MATCHES "^recognition/")  # kernel tests reach the library's private headers
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/recognition/src)
+  endif()
   target_compile_definitions(${name} PRIVATE
     ICUB_TWIN_SHARED_DIR="${ICUB_TWIN_SHARED_DIR}"
     ICUB_TWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "datasets/dataset_layout.hpp"
+#include "datasets/dataset_writer.hpp"
 #include "recognition/dataset.hpp"
-#include "sim/dataset_layout.hpp"
-#include "sim/dataset_writer.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -87,7 +87,7 @@ TEST_F(GenerateCommand, TinyRealRunWritesALayoutThatEvaluateReads) {
   EXPECT_TRUE(summary.contains("frames_per_s"));
   EXPECT_TRUE(summary.contains("human_iou_ge_0_5_fraction"));
   EXPECT_TRUE(summary.at("robot_box_contains_centre_fraction").is_number());
-  const auto records = icub::sim::read_manifest(root / "manifest.jsonl");
+  const auto records = icub::datasets::read_manifest(root / "manifest.jsonl");
   ASSERT_EQ(records.size(), 12u);
   for (const auto& record : records) {
     EXPECT_TRUE(fs::exists(root / record.image)) << record.image;
@@ -99,7 +99,7 @@ TEST_F(GenerateCommand, TinyRealRunWritesALayoutThatEvaluateReads) {
   std::string line;
   int lines = 0;
   while (std::getline(info, line)) {
-    const icub::sim::ImgInfoLine parsed = icub::sim::parse_img_info_line(line);
+    const icub::datasets::ImgInfoLine parsed = icub::datasets::parse_img_info_line(line);
     char name[16];
     std::snprintf(name, sizeof name, "%05d.png", lines);
     EXPECT_EQ(parsed.name, name);

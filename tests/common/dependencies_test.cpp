@@ -16,8 +16,8 @@ extern "C" {
 #include <vector>
 
 #include "common/error.hpp"
-#include "sim/gl_context.hpp"
-#include "sim/mujoco_model.hpp"
+#include "sim/runtime/gl_context.hpp"
+#include "sim/runtime/mujoco_model.hpp"
 
 namespace {
 

@@ -47,7 +47,7 @@ inline scenarios::ScenarioResult make_result() {
     f.truth = r.labels[static_cast<std::size_t>(i / 14)];
     f.predicted = i % 5 == 0 ? "ball" : f.truth;
     f.voted = i < 6 ? "" : f.truth;
-    f.box = sim::ImageBox{100 + jitter(random), 80 + jitter(random), 80, 80};
+    f.box = perception::ImageBox{100 + jitter(random), 80 + jitter(random), 80, 80};
     f.iou = 0.6;
     r.frames.push_back(f);
     r.stability.push_back({f.t, 0.01 + 0.001 * (i % 7), 0.7 + 0.005 * (i % 5), 0.9});

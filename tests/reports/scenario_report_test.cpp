@@ -257,7 +257,7 @@ TEST(ReportOverlay, BoxIsGreenWhenRightAndRedWhenWrong) {
   record.truth = "mug";
   record.voted = "mug";
   record.predicted = "mug";
-  record.box = sim::ImageBox{60, 60, 80, 80};
+  record.box = perception::ImageBox{60, 60, 80, 80};
   cv::Mat right(200, 200, CV_8UC3, cv::Scalar(0, 0, 0));
   draw_overlay(right, record);
   const cv::Vec3b edge_right = right.at<cv::Vec3b>(100, 60);  // left edge of the box

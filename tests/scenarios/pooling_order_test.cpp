@@ -27,7 +27,7 @@
 #include <gtest/gtest.h>
 
 #include "recognition/pipeline.hpp"
-#include "sim/exploration_session.hpp"
+#include "sim/exploration/exploration_session.hpp"
 
 namespace icub::scenarios {
 namespace {

@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE scenarios recognition sim benchmark::benchmark
+  target_link_libraries(${name} PRIVATE scenarios datasets recognition sim perception benchmark::benchmark
                         opencv_imgcodecs opencv_imgproc)
   icub_twin_target_defaults(${name})
 endforeach()

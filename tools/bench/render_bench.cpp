@@ -6,10 +6,10 @@
 #include <chrono>
 #include <memory>
 
-#include "sim/camera_renderer.hpp"
-#include "sim/robot_mjcf.hpp"
-#include "sim/scene_spec.hpp"
-#include "sim/world.hpp"
+#include "sim/model/robot_fragment.hpp"
+#include "sim/model/scene_spec.hpp"
+#include "sim/runtime/camera_renderer.hpp"
+#include "sim/runtime/world.hpp"
 
 namespace {
 

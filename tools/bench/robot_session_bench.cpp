@@ -1,5 +1,5 @@
-// Google Benchmark of robot-mode frames (sim/robot_session.hpp) at 320×240, 20 frames per
-// simulated second: each iteration is one next_frame — 25 physics steps with the arm, hand and
+// Google Benchmark of robot-mode frames (sim/exploration/robot_session.hpp) at 320×240, 20 frames
+// per simulated second: each iteration is one next_frame — 25 physics steps with the arm, hand and
 // gaze controllers, the RGB and segmentation passes, the robot-hidden segmentation pass for the
 // visible fraction, the day's camera effects, the kinematic box and the 160×160 crop. The
 // session (scene build, compile, hand-over) is set up once, outside the timing; when it ends a
@@ -11,7 +11,7 @@
 #include <ctime>
 #include <memory>
 
-#include "sim/robot_session.hpp"
+#include "sim/exploration/robot_session.hpp"
 
 namespace {
 

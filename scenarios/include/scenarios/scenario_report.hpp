@@ -12,7 +12,7 @@
 //    direction that counts as a regression; find_regressions() compares a run with one;
 //  - write_junit(result, FILE.xml): one JUnit <testcase> per criterion, as CARLA's scenario runner.
 //
-// Every file is written atomically (sim/atomic_file.hpp): a temporary beside it, renamed into
+// Every file is written atomically (common/atomic_file.hpp): a temporary beside it, renamed into
 // place. Everything is rendered in memory before the first file is written; a directory that
 // cannot be created or written is an icub::Error naming the path, and the files this call already
 // wrote are removed again, so a failed call leaves no half-written report.

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/image_box.hpp"
+#include "perception/image_box.hpp"
 
 namespace icub::scenarios {
 
@@ -35,11 +35,11 @@ struct TimelineEvent {
 // One processed eye frame, kept for pictures and per-frame metrics.
 struct FrameRecord {
   double t = 0;
-  std::string truth;                 // the object shown ("" if none)
-  std::string predicted;             // frame-level answer ("" if no box / not asked)
-  std::string voted;                 // answer voted over the buffer, "" while not stable
-  std::optional<sim::ImageBox> box;  // the box the crop came from
-  double iou = 0;                    // with the true box (0 without one)
+  std::string truth;                        // the object shown ("" if none)
+  std::string predicted;                    // frame-level answer ("" if no box / not asked)
+  std::string voted;                        // answer voted over the buffer, "" while not stable
+  std::optional<perception::ImageBox> box;  // the box the crop came from
+  double iou = 0;                           // with the true box (0 without one)
 };
 
 // An annotated picture for the report (frame with box and label drawn on it).

@@ -2,7 +2,8 @@
 // a ScenarioResult (scenarios/scenario_result.hpp) for the reports (scenarios/scenario_report.hpp).
 //
 // Modes:
-//  - human / robot: every `train <label>` is an exploration session (sim/exploration_session.hpp)
+//  - human / robot: every `train <label>` is an exploration session
+//  (sim/exploration/exploration_session.hpp)
 //    of the label's object for the given seconds; its crops are taught to the OnTheFlyLearner
 //    (scenarios/on_the_fly_learner.hpp: learning on the fly, no old representation recomputed).
 //    Every `what` is another session of the object shown: each frame's crop is classified, the

@@ -2,7 +2,7 @@
 // recognition pipeline, the teacher's script and the criteria to meet. The scenario runner
 // (scenarios/scenario_runner.hpp) acts it out; the reports echo it.
 //
-// The YAML reader is strict, like the scene reader (sim/scene_spec.hpp): unknown keys, wrong
+// The YAML reader is strict, like the scene reader (sim/model/scene_spec.hpp): unknown keys, wrong
 // types and bad values are errors naming the file, the line and the field, e.g.
 // `on-the-fly-human.yaml:21: script[3].train.seconds: must be > 0`.
 //
@@ -14,7 +14,7 @@
 //   realtime: false               # true: drop the frames the pipeline is too slow for
 //   world:
 //     scene: ""                   # scene YAML, relative to the scenario file; "" = default
-//     day: {index: 1, seed: 1}    # acquisition day (sim/exploration_session.hpp)
+//     day: {index: 1, seed: 1}    # acquisition day (sim/exploration/exploration_session.hpp)
 //     test_day: {index: 2, seed: 5}  # optional other day for `what` (default: the same day)
 //     frame_rate: 20
 //     objects: {mug: mug_2}       # label → catalogue object, so `train mug` knows what to show
@@ -45,7 +45,7 @@
 #include <vector>
 
 #include "recognition/pipeline.hpp"
-#include "sim/exploration_session.hpp"
+#include "sim/exploration/exploration_session.hpp"
 
 namespace icub::scenarios {
 

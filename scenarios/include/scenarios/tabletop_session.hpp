@@ -1,6 +1,6 @@
 // Table-top session — the paper's second use case (§2.2) in the twin: 3–6 objects stand on the
 // table; the robot finds object candidates *in its images* (table-plane segmentation of the
-// left eye's depth image, scenarios/tabletop_candidates.hpp — never the ground-truth
+// left eye's depth image, perception/tabletop_candidates.hpp — never the ground-truth
 // segmentation, which only fills Candidate::true_object for scoring), looks at
 // each, crops it, and acts on a requested one: point, touch, push, grasp. Action success is
 // judged physically in the simulation:
@@ -29,7 +29,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/image_box.hpp"
+#include "perception/image_box.hpp"
 
 namespace icub::scenarios {
 
@@ -55,7 +55,7 @@ struct TabletopSessionOptions {
 // An object candidate found in the images.
 struct Candidate {
   int id = 0;                                          // index in the last find_candidates()
-  sim::ImageBox box;                                   // in the overview frame
+  perception::ImageBox box;                            // in the overview frame
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate from depth (m)
   double pixels = 0;                                   // blob area in the overview frame
   // Added: the world box of the blob's depth points (m); `position` is its estimated centre.
@@ -68,7 +68,7 @@ struct Candidate {
 struct View {
   cv::Mat frame;  // the eye frame after fixating the candidate (BGR)
   cv::Mat crop;   // square crop around the candidate's box in that frame
-  sim::ImageBox box;
+  perception::ImageBox box;
   double time = 0;  // simulated time when the frame was taken (s)
 };
 

@@ -1,0 +1,168 @@
+// The synthetic iCubWorld generator behind `icub-twin generate` (issue 6 item 5): the sequence
+// plan of each preset, and the run that turns the plan into a dataset on disk with sharding,
+// worker threads, resume, a progress report, the assembled manifest and DIR/summary.json.
+//
+// The plan (plan_dataset) is a canonical list of sequences; each one is one exploration session
+// (sim/exploration/exploration_session.hpp) of one object, one mode, one set and one acquisition
+// day, with a seed derived from the dataset seed and the sequence id (so a sequence's frames do not
+// depend on the shard, the job count or which other sequences exist):
+//  - hello-icubworld (iCubWorld 1.0): the 7 "icubworld1" catalogue objects × {human, robot} ×
+//    {train (day 1), test (day 2: another day's look, new trajectories)} × 500 frames, 320×240;
+//  - categorization: the 10 "categorization" categories; train = instances 1–3, human mode,
+//    day 1; test sets demonstrator (instances 1–3, new sessions, day 2), categorization (the
+//    new instance 4, day 2), robot (instances 1–3, robot mode, day 2), background (instances
+//    1–3, day 3 with stronger background and clutter changes); 200 frames each, 640×480, crops
+//    160×160 (scaled with the width);
+//  - transformations: every "categorization" object × {ROT2D, ROT3D, SCALE, TRANSL, MIX} ×
+//    days {1, 2}, human mode following make_transformation_trajectory, left and right eye,
+//    150 frames at 10 frames/s, 640×480.
+// The days of a preset share one AcquisitionDay per index (seed from the dataset seed and the
+// day), so all sequences of a day have the same look, as in iCubWorld.
+//
+// The run (generate_dataset) takes the sequences of one shard, skips the complete ones on
+// --resume (a partial one is redone from scratch by SequenceWriter), hands the rest to `jobs`
+// worker threads (each creates its own sessions, hence its own GL context, through the factory),
+// then assembles DIR/manifest.jsonl over the *whole* plan (complete sequences only, canonical
+// order) and writes DIR/summary.json from it. Shards may run one after the other or at the same
+// time into the same DIR; the last one to finish writes the full manifest (or run
+// `--resume` without a shard afterwards: it skips everything and assembles).
+//
+//   GeneratorOptions options;  options.preset = DatasetPreset::hello_icubworld;
+//   options.out = "out";  options.frames = 10;  options.jobs = 2;
+//   const DatasetPlan plan = plan_dataset(options);                 // what --dry-run prints
+//   GeneratorResult result = generate_dataset(options, exploration_session_factory());
+//   std::printf("%.1f frames/s\n", result.summary.frames_per_s);
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/frame_stage_timer.hpp"
+#include "common/progress_reporter.hpp"
+#include "datasets/dataset_layout.hpp"
+#include "datasets/dataset_writer.hpp"
+#include "sim/control/trajectory.hpp"
+#include "sim/exploration/exploration_session.hpp"
+
+namespace icub::datasets {
+
+struct PlannedSequence;
+
+struct GeneratorOptions {
+  DatasetPreset preset = DatasetPreset::hello_icubworld;
+  std::filesystem::path out;  // dataset root (created unless dry_run)
+  std::uint64_t seed = 1;     // dataset seed: every sequence and day seed derives from it
+  int frames = 0;             // frames per sequence; 0 → the preset's (500 / 200 / 150)
+  int width = 0, height = 0;  // eye image size; 0 → the preset's (320×240 / 640×480)
+  ShardSpec shard;            // this run's part of the plan
+  int jobs = 1;               // worker threads, each with its own sessions and GL context
+  bool resume = false;        // skip complete sequences (partial ones are redone)
+  // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest: about 6 ms
+  // instead of 13 for a 320×240 frame at level 1, files ~5% smaller).
+  ImageWriteOptions images{.png_compression = kPngFastest};
+  // Benchmarks (`icub-twin bench generate`): generate only the shard's sequences for which this
+  // returns true (empty: all); the others count as missing in the assembled manifest.
+  std::function<bool(const PlannedSequence&)> select;
+  bool record_stage_times = false;  // fill GeneratorSummary::stage_times (frame_stage_timer.hpp)
+  // Throws icub::usage_error naming the flag ("--frames", "--resolution", "--jobs", "--out").
+  void check() const;
+};
+
+// One sequence of the plan: what to produce and where (sequence_paths(out, key)).
+struct PlannedSequence {
+  std::size_t position = 0;  // index in the canonical plan (what --shard splits)
+  SequenceKey key;
+  std::string object;  // catalogue name of the object shown
+  int frames = 0;
+  std::uint64_t seed = 0;   // the session's seed, also the manifest's "seed"
+  sim::AcquisitionDay day;  // day.index == key.day
+  std::optional<sim::Transformation> transformation;  // transformations preset only
+  sim::SessionOutputs outputs;                        // size, crop side, frame rate, right eye
+};
+
+struct DatasetPlan {
+  DatasetPreset preset = DatasetPreset::hello_icubworld;
+  std::vector<PlannedSequence> sequences;  // the whole plan, canonical order
+  std::vector<std::size_t> shard;          // positions this shard owns
+  std::uint64_t shard_frames() const;
+  std::uint64_t total_frames() const;
+  std::vector<SequenceKey> keys() const;  // of the whole plan
+};
+
+// The plan of options.preset (options.check() first). Deterministic: same options, same plan.
+DatasetPlan plan_dataset(const GeneratorOptions& options);
+
+// Rough bytes on disk for the shard's sequences (frames, crops, manifest lines), from measured
+// average encoded sizes of the twin's frames (see dataset_generator_plan.cpp).
+std::uint64_t estimate_disk_bytes(const DatasetPlan& plan);
+
+// The seed of a named thing (a sequence id, "day2") under a dataset seed: a 64-bit hash that is
+// the same on every machine.
+std::uint64_t derived_seed(std::uint64_t dataset_seed, std::string_view name);
+
+// Creates the session that produces one sequence's frames (called on the worker thread).
+using SessionFactory =
+    std::function<std::unique_ptr<sim::ExplorationSession>(const PlannedSequence& sequence)>;
+// The real twin: make_human_session / make_robot_session with the sequence's options
+// (dataset_generator_sessions.cpp).
+SessionFactory exploration_session_factory(const std::string& scene_path = "");
+
+// Quality figures of a dataset (issue 6 "Quality"), computed from its manifest.
+struct DatasetQuality {
+  std::uint64_t frames = 0;
+  std::uint64_t human_frames_visible = 0;  // human-mode frames with a true box
+  std::uint64_t human_iou_ge_0_5 = 0;
+  std::uint64_t robot_frames_centre_in_image = 0;  // robot-mode frames whose object centre
+  std::uint64_t robot_box_contains_centre = 0;     // projects inside the image
+  std::vector<std::uint64_t> human_iou_histogram = std::vector<std::uint64_t>(10, 0);  // [0,.1)…
+  std::optional<double> human_iou_ge_0_5_fraction() const;           // none without such frames
+  std::optional<double> robot_box_contains_centre_fraction() const;  // idem
+  void add(const ManifestRecord& record, int image_width, int image_height);
+};
+// Streams a manifest file (memory does not grow with it).
+DatasetQuality dataset_quality(const std::filesystem::path& manifest, int image_width,
+                               int image_height);
+// The IoU distribution as a few lines of text ("[0.0, 0.1)  12  ####").
+std::string format_iou_histogram(const DatasetQuality& quality);
+
+struct GeneratorSummary {
+  std::uint64_t frames = 0;            // in the assembled manifest (complete sequences)
+  std::uint64_t frames_generated = 0;  // by this run
+  double frames_per_s = 0.0;           // frames_generated / wall time of the generation
+  // CPU seconds of the whole process (every thread, llvmpipe's included) while generating: on a
+  // shared machine frames_generated / cpu_s is the less load-dependent speed figure.
+  double cpu_s = 0.0;
+  std::size_t sequences_complete = 0, sequences_skipped = 0, sequences_generated = 0;
+  std::vector<std::string> sequences_missing;  // of the whole plan (other shards, failures)
+  // With GeneratorOptions::record_stage_times: the workers' time per stage, summed over them.
+  FrameStageTimes stage_times;
+  DatasetQuality quality;
+};
+
+struct GeneratorResult {
+  GeneratorSummary summary;
+  std::filesystem::path manifest, summary_json;
+};
+
+// Progress in frames of this shard (resumed sequences count as skipped).
+using GeneratorProgress = ProgressReporter::Callback;
+
+// Generates the shard's sequences and writes DIR/manifest.jsonl and DIR/summary.json:
+//   {"frames", "frames_per_s", "human_iou_ge_0_5_fraction", "robot_box_contains_centre_fraction",
+//    ...details: frames_generated, cpu_s, frames_per_cpu_s, sequences, human_iou_histogram}
+// (a fraction is null when the dataset has no frame it applies to). The first error of any job
+// stops the others at their next frame and is rethrown (icub::Error naming the file and reason);
+// sequences cut short stay partial, to be redone by --resume. With options.resume, a DIR
+// generated with another preset, seed, frame count or resolution is a usage error.
+GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionFactory& factory,
+                                 const GeneratorProgress& progress = {});
+
+// The summary.json text of a summary (what generate_dataset writes).
+std::string summary_json(const GeneratorSummary& summary);
+
+}  // namespace icub::datasets

@@ -1,0 +1,144 @@
+// Writing a synthetic iCubWorld dataset sequence by sequence (issue 6): the JSON-lines manifest,
+// the per-sequence writer with its completion marker, and resume.
+//
+// Manifest lines (the contract of issue 6), one JSON object per frame:
+//   {"image": path, "crop": path|null, "t": s, "mode": "human|robot", "split": ..., "set": ...,
+//    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
+//    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
+//    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null}
+// ("object_centre_px", the projection of the object's centre, is an addition to the contract for
+// the robot-mode quality check; lines without it parse as null.) Paths are relative to the dataset
+// root; "iou" is 0 when either box is missing; camera_pose is the world-from-camera pose (position
+// in m, unit quaternion), camera axes as OpenCV's.
+//
+// Completion and resume. A sequence appends its manifest lines to
+// DIR/sequences/<id>.jsonl.partial (one write per line, so a killed run loses at most the line
+// being written) while its images are written atomically (rename, no per-file fsync) into the
+// directories it owns (dataset_layout.hpp). commit() writes img_info.txt, syncs the file system
+// (syncfs: every image of the sequence is on disk) and renames the manifest to
+// DIR/sequences/<id>.jsonl: that rename is the completion marker. So on `--resume`:
+//   complete (the .jsonl exists)  → skip;
+//   partial or absent             → SequenceWriter clears whatever the sequence owns and redoes it.
+// A sequence is never half-visible in the final manifest: assemble_manifest() concatenates the
+// complete sequence manifests in the canonical order (atomically), whatever the shards or the
+// order in which jobs finished.
+//
+//   SequenceWriter writer(root, key);            // clears leftovers of a killed run
+//   for (frame...) writer.write_frame(frame);    // images + manifest line + img_info entry
+//   writer.commit();
+//   assemble_manifest(root, keys, root / "manifest.jsonl");
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/atomic_file.hpp"
+#include "datasets/dataset_layout.hpp"
+#include "perception/image_box.hpp"
+
+namespace icub::datasets {
+
+struct ManifestRecord {
+  std::string image;  // relative to the dataset root
+  std::string crop;   // relative; "" → null (no crop written)
+  double t = 0.0;     // s since the start of the sequence
+  std::string mode, split, set, category, instance;
+  int day = 1;
+  std::optional<perception::ImageBox> box_detected;
+  std::optional<perception::ImageBox> box_true;
+  double iou = 0.0;
+  double visible_fraction = 0.0;
+  std::map<std::string, double> joints;  // name → rad (sorted, so lines are deterministic)
+  std::array<double, 7> camera_pose{0, 0, 0, 1, 0, 0, 0};  // x y z qw qx qy qz
+  std::uint64_t seed = 0;
+  std::optional<cv::Point2d> object_centre_px;  // projection of the object's centre, if known
+
+  bool operator==(const ManifestRecord&) const = default;
+};
+
+std::string manifest_line(const ManifestRecord& record);  // one JSON object, no newline
+// Parses one line; icub::Error naming the missing/bad field on malformed input.
+ManifestRecord parse_manifest_line(std::string_view line);
+
+// Appends lines to a file, each written (to the OS) as soon as it is given.
+class ManifestWriter {
+ public:
+  explicit ManifestWriter(const std::filesystem::path& path);  // truncates
+  ~ManifestWriter();
+  ManifestWriter(const ManifestWriter&) = delete;
+  ManifestWriter& operator=(const ManifestWriter&) = delete;
+
+  void append(const ManifestRecord& record);
+  void close();  // fsync + close; errors name the path
+  std::size_t lines() const { return lines_; }
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::size_t lines_ = 0;
+};
+
+// Reads a manifest file (for tests, summaries, resume checks).
+std::vector<ManifestRecord> read_manifest(const std::filesystem::path& path);
+
+enum class SequenceState { absent, partial, complete };
+SequenceState sequence_state(const std::filesystem::path& root, const SequenceKey& key);
+
+struct FrameOutput {
+  int index = 0;
+  cv::Mat frame;           // left (or only) eye, 8-bit BGR
+  cv::Mat right_frame;     // transformations: the right eye; else empty
+  cv::Mat crop;            // empty → no crop written, "crop": null
+  ManifestRecord record;   // the writer fills in image, crop, iou and the key's fields
+  int blob_pixels = 0;     // for img_info.txt
+  double box_time = -1.0;  // for img_info.txt; < 0 → record.t
+};
+
+class SequenceWriter {
+ public:
+  // Removes everything the sequence owns (a partial run's files, a stale completed manifest),
+  // creates its directories and opens DIR/sequences/<id>.jsonl.partial. `images.sync` is
+  // ignored: images are renamed into place without fsync, commit() syncs them all at once.
+  SequenceWriter(std::filesystem::path root, SequenceKey key, ImageWriteOptions images = {});
+
+  void write_frame(FrameOutput frame);
+  // Writes img_info.txt (left/right), removes an owned crop directory left empty, closes the
+  // manifest and renames it into place.
+  void commit();
+
+  const SequencePaths& paths() const { return paths_; }
+  std::size_t frames() const { return manifest_.lines(); }
+
+ private:
+  std::filesystem::path root_;
+  SequenceKey key_;
+  ImageWriteOptions images_;
+  SequencePaths paths_;
+  ManifestWriter manifest_;
+  std::vector<std::string> img_info_;
+  bool committed_ = false;
+};
+
+// Removes the files a sequence owns (its frame directories, its crops, its manifests).
+void clear_sequence(const std::filesystem::path& root, const SequenceKey& key);
+
+struct AssembledManifest {
+  std::size_t sequences = 0;         // complete sequences included
+  std::vector<std::string> missing;  // ids of sequences not complete
+  std::size_t lines = 0;
+};
+
+// Concatenates the manifests of the complete sequences among `keys`, in that order, into
+// `output` (atomically). Streams: memory does not grow with the dataset.
+AssembledManifest assemble_manifest(const std::filesystem::path& root,
+                                    const std::vector<SequenceKey>& keys,
+                                    const std::filesystem::path& output);
+
+}  // namespace icub::datasets

@@ -1,0 +1,270 @@
+// The generator's run (dataset_generator.hpp): resume checks, worker threads that each turn
+// sessions into sequences through SequenceWriter, then the assembled manifest and summary.json.
+#include "datasets/dataset_generator.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "common/error.hpp"
+#include "sim/objects/object_catalogue.hpp"
+
+namespace icub::datasets {
+namespace fs = std::filesystem;
+namespace {
+
+// What a dataset directory was generated with; --resume refuses to mix datasets.
+nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
+  const PlannedSequence& first = plan.sequences.front();
+  return {{"preset", std::string(preset_name(options.preset))},
+          {"seed", options.seed},
+          {"frames", first.frames},
+          {"resolution", {first.outputs.width, first.outputs.height}},
+          {"sequences", plan.sequences.size()}};
+}
+
+void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
+  const fs::path path = options.out / "generator.json";
+  const nlohmann::json wanted = dataset_identity(options, plan);
+  if (fs::exists(path)) {
+    std::ifstream in(path);
+    nlohmann::json existing;
+    try {
+      existing = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(std::string("not JSON: ") + e.what()).file(path.string());
+    }
+    if (existing != wanted)
+      throw usage_error(options.out.string() + " holds a dataset generated with " +
+                            existing.dump() + ", not " + wanted.dump() +
+                            "; use another --out or delete it",
+                        "--out");
+    return;
+  }
+  write_file_atomically(path, wanted.dump(2) + "\n");
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+int count_pixels_equal(const cv::Mat& segmentation, int id) {
+  if (segmentation.empty() || segmentation.type() != CV_32S) return 0;
+  return cv::countNonZero(segmentation == id);
+}
+
+FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& sequence,
+                         int object_id) {
+  if (frame.rgb.empty())
+    throw Error("the session returned frame " + std::to_string(index) + " without an image")
+        .field("Frame.rgb");
+  if (sequence.outputs.right_eye && frame.right_rgb.empty())
+    throw Error("the session returned frame " + std::to_string(index) + " without a right eye")
+        .field("Frame.right_rgb");
+  FrameOutput out;
+  out.index = index;
+  out.frame = std::move(frame.rgb);
+  out.right_frame = std::move(frame.right_rgb);
+  out.crop = std::move(frame.crop);
+  out.blob_pixels = frame.box_detected ? count_pixels_equal(frame.segmentation, object_id) : 0;
+  ManifestRecord& r = out.record;
+  r.t = frame.t;
+  r.box_detected = frame.box_detected;
+  r.box_true = frame.box_true;
+  r.visible_fraction = frame.visible_fraction;
+  r.joints = std::move(frame.joints);
+  const Eigen::Vector3d p = frame.world_from_camera.translation();
+  const Eigen::Quaterniond q(frame.world_from_camera.rotation());
+  r.camera_pose = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+  r.seed = sequence.seed;
+  if (frame.object_centre_px.x >= 0.0 && frame.object_centre_px.y >= 0.0)
+    r.object_centre_px = frame.object_centre_px;
+  return out;
+}
+
+// Shared state of the workers: the queue of sequences, the first error, the stop flag.
+class WorkQueue {
+ public:
+  explicit WorkQueue(std::vector<const PlannedSequence*> todo) : todo_(std::move(todo)) {}
+
+  const PlannedSequence* next() {
+    if (stopped()) return nullptr;
+    const std::size_t i = next_.fetch_add(1);
+    return i < todo_.size() ? todo_[i] : nullptr;
+  }
+  bool stopped() const { return stop_.load(std::memory_order_relaxed); }
+  void fail(std::exception_ptr error) {
+    std::lock_guard lock(mutex_);
+    if (!error_) error_ = std::move(error);
+    stop_ = true;
+  }
+  void rethrow_if_failed() {
+    if (error_) std::rethrow_exception(error_);
+  }
+  std::size_t size() const { return todo_.size(); }
+  void count_generated() { ++generated_; }
+  std::size_t generated() const { return generated_; }
+  void count_frame() { ++frames_; }
+  std::uint64_t frames() const { return frames_; }
+  void add_stage_times(const FrameStageTimes& times) {
+    std::lock_guard lock(mutex_);
+    stage_times_ += times;
+  }
+  FrameStageTimes stage_times() {
+    std::lock_guard lock(mutex_);
+    return stage_times_;
+  }
+
+ private:
+  std::vector<const PlannedSequence*> todo_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::size_t> generated_{0};
+  std::atomic<std::uint64_t> frames_{0};
+  std::mutex mutex_;
+  std::exception_ptr error_;
+  FrameStageTimes stage_times_;
+};
+
+// Produces one sequence; returns false if the queue was stopped meanwhile (left partial).
+bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& sequence,
+                       const SessionFactory& factory, WorkQueue& queue,
+                       ProgressReporter& progress) {
+  const int object_id = sim::ObjectCatalogue::builtin().get(sequence.object).id;
+  std::optional<FrameStageScope> setup_stage(std::in_place, FrameStage::setup);
+  std::unique_ptr<sim::ExplorationSession> session = factory(sequence);
+  if (!session) throw Error("the session factory returned no session for " + sequence.key.id());
+  SequenceWriter writer(options.out, sequence.key, options.images);
+  setup_stage.reset();
+  for (int i = 0; i < sequence.frames; ++i) {
+    if (queue.stopped()) return false;
+    if (session->done())
+      throw Error("the session of " + sequence.key.id() + " ended after " + std::to_string(i) +
+                  " of " + std::to_string(sequence.frames) + " frames");
+    std::optional<FrameStageScope> simulate_stage(std::in_place, FrameStage::simulate);
+    sim::Frame frame = session->next_frame();  // simulate, render, capture, detect, crop
+    simulate_stage.reset();
+    FrameOutput output = frame_output(std::move(frame), i, sequence, object_id);
+    {
+      const FrameStageScope write_stage(FrameStage::encode_write);
+      writer.write_frame(std::move(output));
+    }
+    queue.count_frame();
+    progress.advance();
+  }
+  const FrameStageScope commit_stage(FrameStage::commit);
+  writer.commit();
+  return true;
+}
+
+void worker(const GeneratorOptions& options, const SessionFactory& factory, WorkQueue& queue,
+            ProgressReporter& progress) {
+  std::optional<FrameStageRecording> recording;
+  if (options.record_stage_times) recording.emplace();
+  // Adds this worker's stage times to the run's, however the worker ends.
+  struct AddStageTimes {
+    std::optional<FrameStageRecording>& recording;
+    WorkQueue& queue;
+    ~AddStageTimes() {
+      if (recording) queue.add_stage_times(recording->finish());
+    }
+  } add_stage_times{recording, queue};
+  const PlannedSequence* sequence = nullptr;
+  try {
+    while ((sequence = queue.next()) != nullptr)
+      if (generate_sequence(options, *sequence, factory, queue, progress)) queue.count_generated();
+  } catch (const Error& e) {
+    // The same error, told which sequence it happened in.
+    Error error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.message(),
+                e.kind());
+    if (e.file()) error.file(*e.file());
+    if (e.line()) error.line(*e.line());
+    if (e.field()) error.field(*e.field());
+    queue.fail(std::make_exception_ptr(error));
+  } catch (const std::exception& e) {
+    queue.fail(std::make_exception_ptr(
+        Error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.what())));
+  }
+}
+
+}  // namespace
+
+GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionFactory& factory,
+                                 const GeneratorProgress& progress_callback) {
+  const DatasetPlan plan = plan_dataset(options);  // checks the options
+  std::error_code error;
+  fs::create_directories(options.out, error);
+  if (error || !fs::is_directory(options.out))
+    throw Error("cannot create the output directory: " +
+                (error ? error.message() : std::string("not a directory")))
+        .file(options.out.string())
+        .field("--out");
+  // Every run (fresh or resumed) may reuse the directory of the same dataset (its other
+  // shards, a killed run), never one generated with other options.
+  check_or_write_identity(options, plan);
+
+  GeneratorSummary summary;
+  std::vector<const PlannedSequence*> todo;
+  std::uint64_t skipped_frames = 0;
+  for (std::size_t p : plan.shard) {
+    const PlannedSequence& s = plan.sequences[p];
+    if (options.select && !options.select(s)) continue;
+    if (options.resume && sequence_state(options.out, s.key) == SequenceState::complete) {
+      ++summary.sequences_skipped;
+      skipped_frames += std::uint64_t(s.frames);
+    } else {
+      todo.push_back(&s);
+    }
+  }
+
+  std::uint64_t shard_frames = skipped_frames;
+  for (const PlannedSequence* s : todo) shard_frames += std::uint64_t(s->frames);
+  ProgressReporter progress(shard_frames, progress_callback);
+  if (skipped_frames > 0) progress.skip(skipped_frames);
+  WorkQueue queue(std::move(todo));
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  const int jobs = int(std::min<std::size_t>(std::size_t(options.jobs), queue.size()));
+  if (jobs <= 1) {
+    worker(options, factory, queue, progress);
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j)
+      threads.emplace_back([&] { worker(options, factory, queue, progress); });
+    for (std::thread& t : threads) t.join();
+  }
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = process_cpu_seconds() - cpu_start;
+  queue.rethrow_if_failed();
+  progress.finish();
+
+  summary.sequences_generated = queue.generated();
+  summary.frames_generated = queue.frames();
+  summary.frames_per_s = elapsed > 0.0 ? double(summary.frames_generated) / elapsed : 0.0;
+  summary.cpu_s = cpu;
+  summary.stage_times = queue.stage_times();
+
+  GeneratorResult result;
+  result.manifest = options.out / "manifest.jsonl";
+  result.summary_json = options.out / "summary.json";
+  const AssembledManifest assembled = assemble_manifest(options.out, plan.keys(), result.manifest);
+  summary.frames = assembled.lines;
+  summary.sequences_complete = assembled.sequences;
+  summary.sequences_missing = assembled.missing;
+  const sim::SessionOutputs& outputs = plan.sequences.front().outputs;
+  summary.quality = dataset_quality(result.manifest, outputs.width, outputs.height);
+  write_file_atomically(result.summary_json, summary_json(summary));
+  result.summary = std::move(summary);
+  return result;
+}
+
+}  // namespace icub::datasets

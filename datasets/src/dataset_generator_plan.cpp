@@ -1,0 +1,255 @@
+// The sequence plan of each generator preset (issue 6 item 5; see dataset_generator.hpp), the
+// derived seeds and the disk estimate of --dry-run.
+#include <algorithm>
+
+#include "common/error.hpp"
+#include "datasets/dataset_generator.hpp"
+#include "perception/image_crop.hpp"
+#include "sim/objects/object_catalogue.hpp"
+
+namespace icub::datasets {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+struct PresetDefaults {
+  int frames, width, height;
+  double frame_rate;
+};
+
+PresetDefaults defaults_of(DatasetPreset preset) {
+  switch (preset) {
+    case DatasetPreset::hello_icubworld:
+      return {500, 320, 240, 20.0};  // iCubWorld 1.0: 500 frames per acquisition, 320×240
+    case DatasetPreset::categorization:
+      return {200, 640, 480, 20.0};  // 200 frames (~10 s of observation) at 640×480
+    case DatasetPreset::transformations:
+      return {150, 640, 480, 10.0};  // ~10 frames/s, 640×480, left and right
+  }
+  throw Error("unknown preset").field("GeneratorOptions.preset");
+}
+
+// The acquisition days of a preset: same dataset seed and day number → same look everywhere.
+sim::AcquisitionDay make_day(const GeneratorOptions& options, int index) {
+  sim::AcquisitionDay day;
+  day.index = index;
+  day.seed = derived_seed(
+      options.seed, std::string(preset_name(options.preset)) + ":day" + std::to_string(index));
+  if (options.preset == DatasetPreset::categorization && index == 3) {
+    // The "background" test set: the same objects in front of a clearly different background.
+    day.background_colour_jitter = 0.45;
+    day.clutter_objects = 5;
+  }
+  return day;
+}
+
+class PlanBuilder {
+ public:
+  explicit PlanBuilder(const GeneratorOptions& options)
+      : options_(options), defaults_(defaults_of(options.preset)) {
+    frames_ = options.frames > 0 ? options.frames : defaults_.frames;
+    width_ = options.width > 0 ? options.width : defaults_.width;
+    height_ = options.height > 0 ? options.height : defaults_.height;
+  }
+
+  void add(SequenceKey key, const sim::ObjectSpec& object,
+           std::optional<sim::Transformation> t = {}) {
+    key.preset = options_.preset;
+    PlannedSequence s;
+    s.position = sequences_.size();
+    s.object = object.name;
+    s.frames = frames_;
+    s.seed =
+        derived_seed(options_.seed, std::string(preset_name(options_.preset)) + ":" + key.id());
+    s.day = make_day(options_, key.day);
+    s.transformation = t;
+    s.outputs.width = width_;
+    s.outputs.height = height_;
+    s.outputs.frame_rate = defaults_.frame_rate;
+    // Categorization crops are 160×160 at 640×480 in both modes (FACTS §3); the other presets
+    // use the real app's side per mode (80 / 160 at 320 wide), scaled with the width.
+    if (options_.preset == DatasetPreset::categorization)
+      s.outputs.crop_side = std::max(8, 160 * width_ / 640);
+    s.outputs.right_eye = options_.preset == DatasetPreset::transformations;
+    s.outputs.segmentation_image = true;  // img_info.txt's blobPixels: visible object pixels
+    s.key = std::move(key);
+    sequences_.push_back(std::move(s));
+  }
+
+  std::vector<PlannedSequence> take() { return std::move(sequences_); }
+
+ private:
+  const GeneratorOptions& options_;
+  PresetDefaults defaults_;
+  int frames_ = 0, width_ = 0, height_ = 0;
+  std::vector<PlannedSequence> sequences_;
+};
+
+SequenceKey make_key(std::string mode, std::string split, std::string set, const sim::ObjectSpec& o,
+                     std::string instance, int day) {
+  SequenceKey key;
+  key.mode = std::move(mode);
+  key.split = std::move(split);
+  key.set = std::move(set);
+  key.category = o.category;
+  key.instance = std::move(instance);
+  key.day = day;
+  return key;
+}
+
+// "mug1" for mug_1: the iCubWorld instance folder names.
+std::string instance_name(const sim::ObjectSpec& o) {
+  return o.category + std::to_string(o.instance);
+}
+
+void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
+  const auto objects = catalogue.in_set("icubworld1");
+  if (objects.size() != 7)
+    throw Error("the catalogue's icubworld1 set has " + std::to_string(objects.size()) +
+                " objects, iCubWorld 1.0 has 7")
+        .file(sim::ObjectCatalogue::builtin_path());
+  for (const char* mode : {"human", "robot"})
+    for (const char* split : {"train", "test"})
+      for (const sim::ObjectSpec* o : objects)  // each object is its own class: folder = name
+        plan.add(make_key(mode, split, split, *o, o->name, std::string(split) == "train" ? 1 : 2),
+                 *o);
+}
+
+void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
+  const auto categories = catalogue.categories("categorization");
+  struct Set {
+    const char* name;
+    const char* mode;
+    int day;
+    bool new_instances;  // the categorization test: the instance never seen in training
+  };
+  const Set sets[] = {{"train", "human", 1, false},
+                      {"demonstrator", "human", 2, false},
+                      {"categorization", "human", 2, true},
+                      {"robot", "robot", 2, false},
+                      {"background", "human", 3, false}};
+  for (const Set& set : sets) {
+    for (const std::string& category : categories) {
+      const auto instances = catalogue.in_category(category, "categorization");
+      if (instances.size() < 4)
+        throw Error("category '" + category + "' needs 4 instances (3 training + 1 new)")
+            .file(sim::ObjectCatalogue::builtin_path());
+      const std::string split = std::string(set.name) == "train" ? "train" : "test";
+      for (std::size_t i = set.new_instances ? 3 : 0; i < (set.new_instances ? 4u : 3u); ++i)
+        plan.add(make_key(set.mode, split, set.name, *instances[i], instance_name(*instances[i]),
+                          set.day),
+                 *instances[i]);
+    }
+  }
+}
+
+void plan_transformations(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
+  const auto objects = catalogue.in_set("categorization");
+  // No split in iCubWorld Transformations; the manifest says "train" for day 1 and "test" for
+  // day 2, the usual protocol (learn on one day, recognise on the other).
+  for (sim::Transformation t : sim::all_transformations)
+    for (int day : {1, 2})
+      for (const sim::ObjectSpec* o : objects)
+        plan.add(make_key("human", day == 1 ? "train" : "test", std::string(transformation_name(t)),
+                          *o, instance_name(*o), day),
+                 *o, t);
+}
+
+}  // namespace
+
+void GeneratorOptions::check() const {
+  if (out.empty()) throw usage_error("an output directory is required", "--out");
+  if (frames < 0 || frames > 100000)
+    throw usage_error("must lie in [1, 100000] (0 = the preset's default)", "--frames");
+  if ((width == 0) != (height == 0))
+    throw usage_error("give both width and height (WxH)", "--resolution");
+  if (width != 0 && (width < 64 || width > 1920 || height < 48 || height > 1440))
+    throw usage_error("must lie within 64x48 .. 1920x1440", "--resolution");
+  if (jobs < 1 || jobs > 64) throw usage_error("must lie in [1, 64]", "--jobs");
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+    throw usage_error("I/N needs 0 <= I < N", "--shard");
+  images.check();
+}
+
+std::uint64_t derived_seed(std::uint64_t dataset_seed, std::string_view name) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a, byte by byte: machine independent
+  for (const char c : name) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ull;
+  }
+  return splitmix64(dataset_seed ^ splitmix64(hash));
+}
+
+std::uint64_t DatasetPlan::shard_frames() const {
+  std::uint64_t n = 0;
+  for (std::size_t p : shard) n += std::uint64_t(sequences[p].frames);
+  return n;
+}
+
+std::uint64_t DatasetPlan::total_frames() const {
+  std::uint64_t n = 0;
+  for (const PlannedSequence& s : sequences) n += std::uint64_t(s.frames);
+  return n;
+}
+
+std::vector<SequenceKey> DatasetPlan::keys() const {
+  std::vector<SequenceKey> keys;
+  keys.reserve(sequences.size());
+  for (const PlannedSequence& s : sequences) keys.push_back(s.key);
+  return keys;
+}
+
+DatasetPlan plan_dataset(const GeneratorOptions& options) {
+  options.check();
+  const sim::ObjectCatalogue& catalogue = sim::ObjectCatalogue::builtin();
+  PlanBuilder builder(options);
+  switch (options.preset) {
+    case DatasetPreset::hello_icubworld:
+      plan_hello_icubworld(catalogue, builder);
+      break;
+    case DatasetPreset::categorization:
+      plan_categorization(catalogue, builder);
+      break;
+    case DatasetPreset::transformations:
+      plan_transformations(catalogue, builder);
+      break;
+  }
+  DatasetPlan plan;
+  plan.preset = options.preset;
+  plan.sequences = builder.take();
+  plan.shard = shard_positions(plan.sequences.size(), options.shard);
+  return plan;
+}
+
+std::uint64_t estimate_disk_bytes(const DatasetPlan& plan) {
+  // Average encoded sizes measured on the twin's frames (camera noise on: lossless PNG
+  // compresses them poorly). At the generator's PNG setting (kPngFastest): ≈ 1.63 bytes per pixel
+  // for 320×240 frames (1.43 at 640×480), 1.92 for human and 1.76 for robot crops; JPEG
+  // (quality 95) ≈ 0.2 per eye; a manifest line ≈ 2.3 kB (45 joints). Checked: hello-icubworld
+  // --frames 60 wrote 269.3 MB; estimated 266.5 MB. (At PNG level 1: 1.75 and 2.1.)
+  constexpr double png_bytes_per_pixel = 1.65, crop_bytes_per_pixel = 1.85;
+  constexpr double jpeg_bytes_per_pixel = 0.2, manifest_line_bytes = 2300.0;
+  double bytes = 0.0;
+  for (std::size_t p : plan.shard) {
+    const PlannedSequence& s = plan.sequences[p];
+    const double pixels = double(s.outputs.width) * double(s.outputs.height);
+    const bool jpeg = plan.preset == DatasetPreset::transformations;
+    const double frame = pixels * (jpeg ? jpeg_bytes_per_pixel : png_bytes_per_pixel) *
+                         (s.outputs.right_eye ? 2.0 : 1.0);
+    const perception::CropMode mode =
+        s.key.mode == "robot" ? perception::CropMode::robot : perception::CropMode::human;
+    const int side = s.outputs.crop_side > 0
+                         ? s.outputs.crop_side
+                         : default_crop_side(mode, cv::Size(s.outputs.width, s.outputs.height));
+    const double crop = double(side) * double(side) * crop_bytes_per_pixel;
+    bytes += double(s.frames) * (frame + crop + manifest_line_bytes);
+  }
+  return std::uint64_t(bytes);
+}
+
+}  // namespace icub::datasets

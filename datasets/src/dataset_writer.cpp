@@ -1,0 +1,320 @@
+#include "datasets/dataset_writer.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+
+namespace icub::datasets {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json box_json(const std::optional<perception::ImageBox>& box) {
+  if (!box) return nullptr;
+  return json::array({box->x, box->y, box->width, box->height});
+}
+
+const json& member(const json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end()) throw Error("missing field").field(std::string("manifest.") + key);
+  return *it;
+}
+
+template <typename T>
+T value(const json& object, const char* key) {
+  try {
+    return member(object, key).get<T>();
+  } catch (const json::exception& e) {
+    throw Error(std::string("bad value: ") + e.what()).field(std::string("manifest.") + key);
+  }
+}
+
+std::optional<perception::ImageBox> parse_box(const json& object, const char* key) {
+  const json& j = member(object, key);
+  if (j.is_null()) return std::nullopt;
+  if (!j.is_array() || j.size() != 4 ||
+      !std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_number(); }))
+    throw Error("expected [x, y, w, h] or null").field(std::string("manifest.") + key);
+  return perception::ImageBox{j[0].get<double>(), j[1].get<double>(), j[2].get<double>(),
+                              j[3].get<double>()};
+}
+
+std::string relative_to_root(const fs::path& path, const fs::path& root) {
+  return path.lexically_relative(root).generic_string();
+}
+
+void write_all(int fd, std::string_view text, const fs::path& path) {
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw Error(std::string("cannot write: ") + std::strerror(n < 0 ? errno : EIO))
+          .file(path.string());
+    written += std::size_t(n);
+  }
+}
+
+void make_directories(const fs::path& directory) {
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error)
+    throw Error("cannot create the directory: " + error.message()).file(directory.string());
+}
+
+void remove_tree(const fs::path& path) {
+  std::error_code error;
+  fs::remove_all(path, error);
+  if (error) throw Error("cannot remove: " + error.message()).file(path.string());
+}
+
+}  // namespace
+
+std::string manifest_line(const ManifestRecord& r) {
+  json j = json::object();
+  j["image"] = r.image;
+  j["crop"] = r.crop.empty() ? json(nullptr) : json(r.crop);
+  j["t"] = r.t;
+  j["mode"] = r.mode;
+  j["split"] = r.split;
+  j["set"] = r.set;
+  j["category"] = r.category;
+  j["instance"] = r.instance;
+  j["day"] = r.day;
+  j["box_detected"] = box_json(r.box_detected);
+  j["box_true"] = box_json(r.box_true);
+  j["iou"] = r.iou;
+  j["visible_fraction"] = r.visible_fraction;
+  j["joints"] = r.joints;
+  j["camera_pose"] = r.camera_pose;
+  j["seed"] = r.seed;
+  j["object_centre_px"] = r.object_centre_px
+                              ? json::array({r.object_centre_px->x, r.object_centre_px->y})
+                              : json(nullptr);
+  return j.dump();
+}
+
+ManifestRecord parse_manifest_line(std::string_view line) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::exception& e) {
+    throw Error(std::string("not JSON: ") + e.what()).field("manifest");
+  }
+  if (!j.is_object()) throw Error("a manifest line must be a JSON object").field("manifest");
+  ManifestRecord r;
+  r.image = value<std::string>(j, "image");
+  const json& crop = member(j, "crop");
+  r.crop = crop.is_null() ? std::string() : value<std::string>(j, "crop");
+  r.t = value<double>(j, "t");
+  r.mode = value<std::string>(j, "mode");
+  r.split = value<std::string>(j, "split");
+  r.set = value<std::string>(j, "set");
+  r.category = value<std::string>(j, "category");
+  r.instance = value<std::string>(j, "instance");
+  r.day = value<int>(j, "day");
+  r.box_detected = parse_box(j, "box_detected");
+  r.box_true = parse_box(j, "box_true");
+  r.iou = value<double>(j, "iou");
+  r.visible_fraction = value<double>(j, "visible_fraction");
+  r.joints = value<std::map<std::string, double>>(j, "joints");
+  r.camera_pose = value<std::array<double, 7>>(j, "camera_pose");
+  r.seed = value<std::uint64_t>(j, "seed");
+  if (const auto it = j.find("object_centre_px"); it != j.end() && !it->is_null()) {
+    const auto xy = value<std::array<double, 2>>(j, "object_centre_px");
+    r.object_centre_px = cv::Point2d(xy[0], xy[1]);
+  }
+  return r;
+}
+
+ManifestWriter::ManifestWriter(const fs::path& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw Error(std::string("cannot open for writing: ") + std::strerror(errno))
+        .file(path.string());
+}
+
+ManifestWriter::~ManifestWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void ManifestWriter::append(const ManifestRecord& record) {
+  if (fd_ < 0) throw Error("append after close").file(path_.string());
+  write_all(fd_, manifest_line(record) + "\n", path_);
+  ++lines_;
+}
+
+void ManifestWriter::close() {
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  fd_ = -1;
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  if (::close(fd) != 0 || !synced)
+    throw Error(std::string("cannot flush to disk: ") + std::strerror(synced ? errno : sync_error))
+        .file(path_.string());
+}
+
+std::vector<ManifestRecord> read_manifest(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open the manifest").file(path.string());
+  std::vector<ManifestRecord> records;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      records.push_back(parse_manifest_line(line));
+    } catch (Error& e) {
+      e.file(path.string()).line(number);
+      throw;
+    }
+  }
+  return records;
+}
+
+SequenceState sequence_state(const fs::path& root, const SequenceKey& key) {
+  const SequencePaths paths = sequence_paths(root, key);
+  if (fs::exists(paths.manifest)) return SequenceState::complete;
+  if (fs::exists(paths.manifest_partial) || fs::exists(paths.frames_dir))
+    return SequenceState::partial;
+  return SequenceState::absent;
+}
+
+void clear_sequence(const fs::path& root, const SequenceKey& key) {
+  const SequencePaths paths = sequence_paths(root, key);
+  remove_tree(paths.frames_dir);
+  if (!paths.right_frames_dir.empty()) remove_tree(paths.right_frames_dir);
+  if (paths.crop_prefix.empty()) {
+    remove_tree(paths.crops_dir);
+  } else if (fs::is_directory(paths.crops_dir)) {
+    // This sequence's crops and the temporaries of their atomic writes ("." + name + ".tmp-…").
+    std::vector<fs::path> owned;
+    for (const auto& entry : fs::directory_iterator(paths.crops_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with(paths.crop_prefix) || name.starts_with("." + paths.crop_prefix))
+        owned.push_back(entry.path());
+    }
+    for (const auto& path : owned) remove_tree(path);
+  }
+  remove_tree(paths.manifest);
+  remove_tree(paths.manifest_partial);
+}
+
+namespace {
+SequencePaths prepared_paths(const fs::path& root, const SequenceKey& key) {
+  clear_sequence(root, key);
+  SequencePaths paths = sequence_paths(root, key);
+  make_directories(paths.frames_dir);
+  if (!paths.right_frames_dir.empty()) make_directories(paths.right_frames_dir);
+  make_directories(paths.crops_dir);
+  make_directories(paths.manifest.parent_path());
+  return paths;
+}
+}  // namespace
+
+SequenceWriter::SequenceWriter(fs::path root, SequenceKey key, ImageWriteOptions images)
+    : root_(std::move(root)),
+      key_(std::move(key)),
+      images_(images),
+      paths_(prepared_paths(root_, key_)),
+      manifest_(paths_.manifest_partial) {
+  images_.check();
+  images_.sync = FileSync::none;
+}
+
+void SequenceWriter::write_frame(FrameOutput frame) {
+  if (committed_) throw Error("write after commit").file(paths_.manifest.string());
+  const std::string name = paths_.frame_name(frame.index);
+  const fs::path image = paths_.frames_dir / name;
+  write_image_atomically(image, frame.frame, images_);
+  if (!frame.right_frame.empty()) {
+    if (paths_.right_frames_dir.empty())
+      throw Error("this preset has no right-eye frames").field("FrameOutput.right_frame");
+    write_image_atomically(paths_.right_frames_dir / name, frame.right_frame, images_);
+  }
+  ManifestRecord& record = frame.record;
+  record.image = relative_to_root(image, root_);
+  record.crop.clear();
+  if (!frame.crop.empty()) {
+    const fs::path crop = paths_.crops_dir / paths_.crop_name(frame.index);
+    write_image_atomically(crop, frame.crop, images_);
+    record.crop = relative_to_root(crop, root_);
+  }
+  record.mode = key_.mode;
+  record.split = key_.split;
+  record.set = key_.set;
+  record.category = key_.category;
+  record.instance = key_.instance;
+  record.day = key_.day;
+  record.iou =
+      record.box_detected && record.box_true ? iou(*record.box_detected, *record.box_true) : 0.0;
+  manifest_.append(record);
+  img_info_.push_back(
+      format_img_info_line({name, record.t, frame.box_time < 0.0 ? record.t : frame.box_time,
+                            record.box_detected, frame.blob_pixels}));
+}
+
+void SequenceWriter::commit() {
+  if (committed_) return;
+  std::string text;
+  for (const std::string& line : img_info_) text += line + "\n";
+  write_file_atomically(paths_.frames_dir / "img_info.txt", text);
+  // Every image of the sequence reaches the disk before the completion marker does.
+  const int directory = ::open(paths_.frames_dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (directory < 0 || ::syncfs(directory) != 0) {
+    const int error_number = errno;
+    if (directory >= 0) ::close(directory);
+    throw Error(std::string("cannot sync the sequence to disk: ") + std::strerror(error_number))
+        .file(paths_.frames_dir.string());
+  }
+  ::close(directory);
+  manifest_.close();
+  std::error_code error;
+  // A crop directory the sequence owns stays only if it holds crops (a human-mode sequence whose
+  // detector never fired has none), so every class folder of a crop root has images.
+  if (paths_.crop_prefix.empty() && fs::is_empty(paths_.crops_dir, error))
+    fs::remove(paths_.crops_dir, error);
+  fs::rename(paths_.manifest_partial, paths_.manifest, error);
+  if (error)
+    throw Error("cannot mark the sequence complete: " + error.message())
+        .file(paths_.manifest.string());
+  committed_ = true;
+}
+
+AssembledManifest assemble_manifest(const fs::path& root, const std::vector<SequenceKey>& keys,
+                                    const fs::path& output) {
+  AssembledManifest result;
+  AtomicFileWriter out(output);
+  std::vector<char> buffer(1 << 16);
+  for (const SequenceKey& key : keys) {
+    const SequencePaths paths = sequence_paths(root, key);
+    std::ifstream in(paths.manifest, std::ios::binary);
+    if (!in) {
+      result.missing.push_back(key.id());
+      continue;
+    }
+    ++result.sequences;
+    while (in) {
+      in.read(buffer.data(), std::streamsize(buffer.size()));
+      const std::size_t n = std::size_t(in.gcount());
+      result.lines +=
+          std::size_t(std::count(buffer.begin(), buffer.begin() + std::ptrdiff_t(n), '\n'));
+      out.write(std::string_view(buffer.data(), n));
+    }
+    if (in.bad()) throw Error("cannot read the sequence manifest").file(paths.manifest.string());
+  }
+  out.commit();
+  return result;
+}
+
+}  // namespace icub::datasets

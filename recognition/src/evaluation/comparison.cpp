@@ -1,0 +1,189 @@
+// The method comparison of Tables 1–4 (see comparison.hpp).
+#include "recognition/comparison.hpp"
+
+#include <chrono>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "evaluation/comparison_stages.hpp"
+
+namespace icub::recognition {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string levels_text(const std::vector<int>& levels) {
+  std::string text;
+  for (int l : levels) {
+    if (!text.empty()) text += ',';
+    text += std::to_string(l);
+  }
+  return text.empty() ? "-" : text;
+}
+
+}  // namespace
+
+std::vector<MethodSpec> paper_comparison_methods() {
+  using enum CoderType;
+  return {
+      {"coding", vq, "max", {0, 1, 2}},     {"coding", sc, "max", {0, 1, 2}},
+      {"coding", llc, "max", {0, 1, 2}},    {"coding", bce, "max", {0, 1, 2}},
+      {"pooling", llc, "mwl", {0, 1, 2}},   {"pooling", llc, "mlcw", {0, 1, 2}},
+      {"combined", bce, "mlcw", {0, 1, 2}}, {"no pyramid", llc, "max", {0}},
+      {"no pyramid", llc, "mwl", {0}},      {"no pyramid", llc, "mlcw-fsr", {}},
+  };
+}
+
+void ComparisonOptions::check() const {
+  PipelineOptions pipeline;
+  pipeline.sift = sift;
+  pipeline.dictionary = dictionary;
+  pipeline.coder = coder;
+  pipeline.pooling = pooling;
+  pipeline.normalization = normalization;
+  pipeline.classifier = classifier;
+  pipeline.check();
+  if (methods.empty()) throw usage_error("no method to compare", "methods");
+  for (const auto& m : methods) {
+    PoolingOptions p = pooling;
+    p.type = m.pooling;
+    p.levels = m.levels.empty() ? std::vector<int>{0} : m.levels;
+    p.grids.clear();
+    p.check();
+  }
+}
+
+ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& test,
+                                const ComparisonOptions& options, const Progress& progress) {
+  options.check();
+  if (train.class_names != test.class_names)
+    throw Error("train and test folders have different classes").file(test.root);
+  ComparisonReport report;
+  report.class_names = train.class_names;
+  report.dictionary_size = options.dictionary.size;
+  const DenseSift sift(options.sift);
+  const detail::DescribedSet train_set =
+      detail::describe_folder(train, sift, options.threads, progress, "describing train images");
+  const detail::DescribedSet test_set =
+      detail::describe_folder(test, sift, options.threads, progress, "describing test images");
+  report.n_train = static_cast<int>(train_set.descriptors.size());
+  report.n_test = static_cast<int>(test_set.descriptors.size());
+
+  const Eigen::MatrixXf sample = detail::dictionary_sample(
+      train_set.descriptors, options.dictionary.max_samples, options.dictionary.seed);
+  if (progress)
+    progress("learning the dictionary from " + std::to_string(sample.cols()) + " descriptors", 0,
+             1);
+  const auto start = Clock::now();
+  const auto dictionary =
+      std::make_shared<const Dictionary>(learn_dictionary(sample, options.dictionary));
+  report.dictionary_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+
+  // Coder by coder (encodings shared by that coder's rows, then freed), rows in the given order.
+  std::map<CoderType, std::vector<std::size_t>> rows_of;
+  for (std::size_t r = 0; r < options.methods.size(); ++r)
+    rows_of[options.methods[r].coder].push_back(r);
+  report.rows.resize(options.methods.size());
+  for (const auto& [coder_type, rows] : rows_of) {
+    CoderOptions coder_options = options.coder;
+    coder_options.type = coder_type;
+    const auto coder = make_coder(coder_options, dictionary);
+    const std::string name = to_string(coder_type);
+    const detail::EncodedSet train_codes =
+        detail::encode_all(*coder, train_set.descriptors, options.threads, progress,
+                           "coding train images (" + name + ")");
+    const detail::EncodedSet test_codes =
+        detail::encode_all(*coder, test_set.descriptors, options.threads, progress,
+                           "coding test images (" + name + ")");
+    for (std::size_t r : rows) {
+      const MethodSpec& method = options.methods[r];
+      PoolingOptions pooling = options.pooling;
+      pooling.type = method.pooling;
+      pooling.grids.clear();
+      pooling.levels = method.levels.empty() ? std::vector<int>{0} : method.levels;
+      if (progress) progress("method " + name + " + " + method.pooling, r, options.methods.size());
+      const detail::PoolingOutcome outcome = detail::evaluate_pooling(
+          pooling, options.normalization, options.classifier, train_set, train_codes, test_set,
+          test_codes, sample, report.class_names, options.threads, progress);
+      MethodResult& result = report.rows[r];
+      result.method = method;
+      result.accuracy = outcome.evaluation.accuracy;
+      result.mean_average_precision = outcome.evaluation.mean_average_precision;
+      result.per_class_accuracy = outcome.evaluation.per_class_accuracy;
+      result.times = {test_set.features_ms, test_codes.coding_ms, outcome.pooling_ms,
+                      outcome.classify_ms};
+      result.fit_ms = outcome.fit_ms;
+      result.representation_dim = outcome.representation_dim;
+      result.details = outcome.details;
+      if (progress)
+        progress("method " + name + " + " + method.pooling + ": accuracy " +
+                     std::to_string(result.accuracy),
+                 r + 1, options.methods.size());
+    }
+  }
+  return report;
+}
+
+void fit_pooler(Pooler& pooler, const Coder& coder, const std::vector<Descriptors>& train,
+                const std::vector<int>& labels, int n_classes, int sample_cap, std::uint64_t seed) {
+  if (!pooler.needs_fit()) return;
+  const detail::EncodedSet codes = detail::encode_all(coder, train, 1, {}, "");
+  pooler.fit(
+      {codes.encoded, labels, n_classes, detail::dictionary_sample(train, sample_cap, seed)});
+}
+
+nlohmann::json to_json(const ComparisonReport& report, bool with_map) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : report.rows) {
+    nlohmann::json row = {
+        {"group", r.method.group},
+        {"coder", to_string(r.method.coder)},
+        {"pooling", r.method.pooling},
+        {"levels", r.method.levels},
+        {"accuracy", r.accuracy},
+        {"timing_ms",
+         {{"features", r.times.features_ms},
+          {"coding", r.times.coding_ms},
+          {"pooling", r.times.pooling_ms},
+          {"classify", r.times.classify_ms},
+          {"fit", r.fit_ms}}},
+        {"representation_dim", r.representation_dim},
+        {"details", r.details},
+    };
+    nlohmann::json per_class = nlohmann::json::object();
+    for (std::size_t c = 0; c < r.per_class_accuracy.size() && c < report.class_names.size(); ++c)
+      per_class[report.class_names[c]] = r.per_class_accuracy[c];
+    row["per_class"] = per_class;
+    if (with_map) row["mean_ap"] = r.mean_average_precision;
+    rows.push_back(row);
+  }
+  return {{"dictionary_size", report.dictionary_size},
+          {"n_train", report.n_train},
+          {"n_test", report.n_test},
+          {"dictionary_ms", report.dictionary_ms},
+          {"rows", rows}};
+}
+
+std::string to_markdown(const ComparisonReport& report, bool with_map) {
+  std::ostringstream out;
+  out << std::fixed;
+  out << "K = " << report.dictionary_size << ", " << report.n_train << " train / " << report.n_test
+      << " test images; times in ms per test image.\n\n";
+  out << "| group | coder | pooling | levels | accuracy (%) |" << (with_map ? " mAP (%) |" : "")
+      << " features | coding | pooling | classify | dim |\n";
+  out << "|---|---|---|---|---|" << (with_map ? "---|" : "") << "---|---|---|---|---|\n";
+  for (const auto& r : report.rows) {
+    out << "| " << r.method.group << " | " << to_string(r.method.coder) << " | " << r.method.pooling
+        << " | " << levels_text(r.method.levels) << " | " << std::setprecision(1)
+        << 100 * r.accuracy << " |";
+    if (with_map) out << " " << 100 * r.mean_average_precision << " |";
+    out << std::setprecision(2) << " " << r.times.features_ms << " | " << r.times.coding_ms << " | "
+        << r.times.pooling_ms << " | " << r.times.classify_ms << " | " << r.representation_dim
+        << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace icub::recognition

@@ -1,0 +1,288 @@
+// The human and robot modes of the scenario runner (scenarios/scenario_runner.hpp): `train`,
+// `what` and `forget` over exploration sessions of the twin.
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "runner/runner_context.hpp"
+#include "scenarios/answer_voting.hpp"
+#include "scenarios/on_the_fly_learner.hpp"
+#include "scenarios/scenario_metrics.hpp"
+#include "scenarios/scenario_report.hpp"
+#include "sim/exploration/exploration_session.hpp"
+
+namespace icub::scenarios {
+namespace {
+
+std::string format(double value, int decimals = 2) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(decimals);
+  out << value;
+  return out.str();
+}
+
+class ExplorationRunner {
+ public:
+  explicit ExplorationRunner(RunContext& context)
+      : c_(context), learner_(context.spec.pipeline), voter_(context.spec.voting) {}
+
+  void run() {
+    for (std::size_t i = 0; i < c_.spec.script.size(); ++i) {
+      const ScenarioCommand& command = c_.spec.script[i];
+      switch (command.kind) {
+        case CommandKind::train:
+          train(command, i);
+          break;
+        case CommandKind::what:
+          what(command, i);
+          break;
+        case CommandKind::forget:
+          forget(command);
+          break;
+        default:
+          c_.fail(command, "not a command of the " + to_string(c_.spec.mode) + " mode");
+      }
+    }
+    finish();
+  }
+
+ private:
+  const sim::AcquisitionDay& day_for(const ScenarioCommand& command, bool training) const {
+    const auto& world = c_.spec.world;
+    if (command.day) return *command.day == 2 ? *world.test_day : world.day;
+    return training || !world.test_day ? world.day : *world.test_day;
+  }
+
+  std::unique_ptr<sim::ExplorationSession> session(const ScenarioCommand& command,
+                                                   std::size_t index, bool training) const {
+    sim::SessionOutputs outputs;
+    outputs.frame_rate = c_.spec.world.frame_rate;
+    // Human and robot options share these fields (sim/exploration/exploration_session.hpp).
+    const auto common = [&](auto& options) {
+      options.scene_path = c_.spec.world.scene;
+      options.object = command.object;
+      options.seed = session_seed(c_.spec.seed, index);
+      options.day = day_for(command, training);
+      options.duration_s = command.seconds;
+      options.outputs = outputs;
+    };
+    if (c_.spec.mode == ScenarioMode::human) {
+      sim::HumanSessionOptions options;
+      common(options);
+      return sim::make_human_session(options);
+    }
+    sim::RobotSessionOptions options;
+    common(options);
+    options.calibration_error_px = c_.spec.world.calibration_error_px;
+    return sim::make_robot_session(options);
+  }
+
+  // Bookkeeping common to every frame: IoU, the frame record, the video.
+  void record(const sim::Frame& frame, const FrameRecord& record) {
+    if (frame.box_detected && frame.box_true) {
+      iou_sum_ += frame.iou;
+      ++iou_count_;
+    }
+    c_.result.frames.push_back(record);
+    if (c_.options.video) {
+      cv::Mat image = frame.rgb.clone();
+      draw_overlay(image, record);
+      c_.result.video_frames.push_back(image);
+    }
+  }
+
+  void train(const ScenarioCommand& command, std::size_t index) {
+    c_.event(c_.clock, "command",
+             "train " + command.label + " (" + command.object + ", " + format(command.seconds, 1) +
+                 " s)");
+    c_.log("train " + command.label + ": showing " + command.object);
+    auto shown = session(command, index, true);
+    std::vector<cv::Mat> crops;
+    double busy_until = -std::numeric_limits<double>::infinity();
+    bool pictured = false;
+    while (!shown->done()) {
+      const sim::Frame frame = shown->next_frame();
+      const double t = c_.clock + frame.t;
+      FrameRecord rec{t, command.label, "", "", frame.box_detected, frame.iou};
+      if (!frame.crop.empty()) {
+        if (!c_.realtime || t >= busy_until) {
+          crops.push_back(frame.crop);
+          busy_until = t + last_latency_ms_ / 1000.0;
+        } else {
+          ++dropped_;
+        }
+        if (!pictured && c_.want_picture() && frame.box_detected) {
+          c_.result.pictures.push_back(annotated_picture(
+              frame.rgb, rec, "train " + command.label + ": the box the crops come from"));
+          pictured = true;
+        }
+      }
+      record(frame, rec);
+    }
+    c_.clock += command.seconds;
+    LearnerUpdate update;
+    try {
+      update = learner_.teach(command.label, crops);
+    } catch (const Error& e) {
+      c_.fail(command, e.message());
+    }
+    c_.event(c_.clock, "learn",
+             command.label + ": " + std::to_string(crops.size()) + " crops, " + update.what +
+                 (update.what == "deferred" ? " until the first question"
+                                            : " in " + format(update.wall_ms, 1) + " ms"));
+  }
+
+  void forget(const ScenarioCommand& command) {
+    c_.event(c_.clock, "command", "forget " + command.label);
+    try {
+      const LearnerUpdate update = learner_.forget(command.label);
+      c_.event(c_.clock, "learn",
+               "forgot " + command.label + ", " + std::to_string(update.classes_after) +
+                   " classes left");
+    } catch (const Error& e) {
+      c_.fail(command, e.message());
+    }
+  }
+
+  void what(const ScenarioCommand& command, std::size_t index) {
+    c_.event(c_.clock, "command",
+             "what (" + command.object + " shown, expected " + command.expect + ")");
+    c_.log("what: showing " + command.object + ", expecting " + command.expect);
+    const std::size_t updates_before = learner_.updates().size();
+    try {
+      learner_.prepare();
+    } catch (const Error& e) {
+      c_.fail(command, e.message());
+    }
+    for (std::size_t i = updates_before; i < learner_.updates().size(); ++i) {
+      const LearnerUpdate& u = learner_.updates()[i];
+      c_.event(c_.clock, "learn",
+               "fit (dictionary, pooler, classifier) on " + std::to_string(u.examples) +
+                   " crops of " + std::to_string(u.classes_after) + " classes in " +
+                   format(u.wall_ms, 0) + " ms");
+    }
+    RequestRecord request;
+    request.t_request = c_.clock;
+    request.expected = command.expect;
+    request.classes_known = learner_.classes();
+    voter_.reset();
+    std::optional<std::string> announced;
+    std::optional<recognition::Codes> previous_codes;
+    recognition::Representation previous_z;
+    double busy_until = -std::numeric_limits<double>::infinity();
+    auto shown = session(command, index, false);
+    while (!shown->done()) {
+      const sim::Frame frame = shown->next_frame();
+      const double t = c_.clock + frame.t;
+      if (frame.box_true && !request.t_in_view) request.t_in_view = t;
+      FrameRecord rec{t, command.expect, "", "", frame.box_detected, frame.iou};
+      double t_answer = t;
+      if (frame.crop.empty()) {
+        voter_.push("");  // nothing detected: a vote for no label
+      } else if (c_.realtime && t < busy_until) {
+        ++dropped_;  // the pipeline is still busy with an earlier frame
+      } else {
+        const auto answer = learner_.classify(frame.crop);
+        if (!answer) {
+          voter_.push("");
+        } else {
+          latency_.add(answer->times);
+          ++processed_;
+          last_latency_ms_ = answer->times.total_ms();
+          if (c_.realtime) t_answer = t + last_latency_ms_ / 1000.0;
+          busy_until = t_answer;
+          rec.predicted = answer->label;
+          ++request.frames;
+          request.frames_right += answer->label == command.expect;
+          voter_.push(answer->label);
+          recognition::Codes codes = learner_.codes(frame.crop);
+          if (previous_codes && previous_codes->cols() == codes.cols()) {
+            const CodePairStability s = compare_consecutive_codes(*previous_codes, codes);
+            const double cosine = cosine_similarity(previous_z, answer->z);
+            c_.result.stability.push_back({t, s.msd, s.support_overlap, cosine});
+            normalized_msd_sum_ += s.normalized_msd;
+          }
+          previous_codes = std::move(codes);
+          previous_z = answer->z;
+        }
+      }
+      const auto said = voter_.current();
+      rec.voted = said.value_or("");
+      if (said && said != announced) {
+        announced = said;
+        c_.event(t_answer, "answer", "what → " + *said + " (expected " + command.expect + ")");
+        if (!request.first_answer) request.first_answer = *said;
+        if (*said == command.expect && !request.t_first_correct) {
+          request.t_first_correct = t_answer;
+        }
+        if (c_.want_picture()) {
+          c_.result.pictures.push_back(annotated_picture(
+              frame.rgb, rec,
+              "what (" + command.object + "): said " + *said + " at " + format(t_answer) + " s"));
+        }
+      }
+      record(frame, rec);
+    }
+    c_.clock += command.seconds;
+    request.t_end = c_.clock;
+    if (!announced)
+      c_.event(c_.clock, "answer", "what → no stable answer (expected " + command.expect + ")");
+    requests_.push_back(request);
+  }
+
+  void finish() {
+    ScenarioResult& result = c_.result;
+    add_recognition_metrics(requests_, result);
+    auto& m = result.metrics;
+    m["frames_processed"] = processed_;
+    m["frames_dropped_fraction"] =
+        processed_ + dropped_ > 0 ? static_cast<double>(dropped_) / (processed_ + dropped_) : 0.0;
+    if (iou_count_ > 0) m["detection_iou_mean"] = iou_sum_ / iou_count_;
+    result.stage_latency_ms = latency_.mean_ms();
+    for (const auto& [stage, ms] : result.stage_latency_ms) m["latency_ms." + stage] = ms;
+    if (!result.stability.empty()) {
+      double msd = 0, overlap = 0, cosine = 0;
+      for (const auto& s : result.stability) {
+        msd += s.msd;
+        overlap += s.support_overlap;
+        cosine += s.cosine;
+      }
+      const double n = static_cast<double>(result.stability.size());
+      m["code_msd_mean"] = msd / n;
+      m["code_normalized_msd_mean"] = normalized_msd_sum_ / n;
+      m["code_support_overlap_mean"] = overlap / n;
+      m["representation_cosine_mean"] = cosine / n;
+    }
+    // Incremental learning: frame accuracy of the requests asked while n classes were known.
+    std::map<int, std::pair<int, int>> by_classes;
+    for (const auto& request : requests_) {
+      by_classes[request.classes_known].first += request.frames_right;
+      by_classes[request.classes_known].second += request.frames;
+    }
+    for (const auto& [classes, counts] : by_classes) {
+      if (counts.second > 0) {
+        m["accuracy_after_class_" + std::to_string(classes)] =
+            static_cast<double>(counts.first) / counts.second;
+      }
+    }
+    add_training_metrics(learner_.updates(), result);
+  }
+
+  RunContext& c_;
+  OnTheFlyLearner learner_;
+  AnswerVoter voter_;
+  LatencyTally latency_;
+  std::vector<RequestRecord> requests_;
+  double iou_sum_ = 0, normalized_msd_sum_ = 0;
+  int iou_count_ = 0, processed_ = 0, dropped_ = 0;
+  double last_latency_ms_ = 0;
+};
+
+}  // namespace
+
+void run_exploration(RunContext& context) {
+  ExplorationRunner(context).run();
+}
+
+}  // namespace icub::scenarios

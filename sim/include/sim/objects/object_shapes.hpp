@@ -1,0 +1,51 @@
+// Object shapes — the geometry builders of the catalogue: an ObjectSpec (shape, bounding-box
+// size, shape parameters) becomes a list of parts, each a closed procedural mesh in the object
+// frame (upright, x forward, origin at the centre of the bounding box's bottom face) with a
+// surface: the spec's texture, its detail colour, or a dark colour (wheels, eyes).
+//
+// Shapes and their parameters (fractions of the size unless noted; defaults in shape_defaults):
+//   bottle   body of revolution + cap        neck_radius, shoulder, neck, cap_height
+//   mug      cup with a cavity + handle      wall (m), handle_radius (m)
+//   box      carton                          —
+//   can      cylinder with rims              —
+//   ball     sphere / ellipsoid              —
+//   toy_car  extruded body + 4 wheels        wheel_radius, body_width
+//   banana   tapered bent tube               —
+//   book     cover (3 slabs) + pages block   cover (m)
+//   duck     ellipsoid body, head, beak, eyes
+//   hammer   handle + head                   handle_radius
+//   bananas  a bunch of 3 bent tubes + stem  —
+//   octopus  head + 8 curled tentacles       —
+//   pig      body, head, snout, ears, legs   —
+//   sponge   soft block + scourer layer      scourer (fraction of height)
+//   turtle   domed shell, head, legs         —
+//
+//   std::vector<ObjectPart> parts = build_parts(spec, 32);
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/objects/object_catalogue.hpp"
+#include "sim/objects/procedural_mesh.hpp"
+
+namespace icub::sim {
+
+enum class PartSurface { textured, detail, dark };
+
+struct ObjectPart {
+  std::string name;  // unique within the object: "body", "cap", "wheel_fl", ...
+  Mesh mesh;         // closed, in the object frame
+  PartSurface surface = PartSurface::textured;
+};
+
+// The shapes known to build_parts, in a stable order.
+const std::vector<std::string>& shape_names();
+// Default parameters of a shape; throws icub::Error (field "shape") for an unknown shape.
+const std::map<std::string, double>& shape_defaults(const std::string& shape);
+
+// The parts of an object; `segments` around revolution axes (≥ 8).
+std::vector<ObjectPart> build_parts(const ObjectSpec& spec, int segments);
+
+}  // namespace icub::sim

@@ -1,0 +1,125 @@
+// Acquisition days (sim/exploration/exploration_session.hpp): the variation setting of one
+// iCubWorld-style acquisition day, applied to the scene spec (lights, background colours and
+// textures, clutter, object look) and to each captured image (exposure, blur, sensor noise).
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "common/error.hpp"
+#include "sim/exploration/exploration_session.hpp"
+
+namespace icub::sim {
+namespace {
+
+// Uniform numbers from a seeded mt19937_64 by hand (std distributions differ between standard
+// libraries; a day seed must mean the same look everywhere).
+class DayRandom {
+ public:
+  DayRandom(std::uint64_t seed, std::uint64_t stream)
+      : engine_(seed * 0x9e3779b97f4a7c15ull ^ stream) {}
+  double uniform(double low, double high) {
+    const double unit = static_cast<double>(engine_() >> 11) / 9007199254740992.0;  // [0, 1)
+    return low + (high - low) * unit;
+  }
+  std::uint64_t next() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+void jitter_colour(Eigen::Vector3d& colour, double amplitude, DayRandom& random) {
+  for (int c = 0; c < 3; ++c)
+    colour[c] = std::clamp(colour[c] + random.uniform(-amplitude, amplitude), 0.0, 1.0);
+}
+
+// The light direction turned by a random rotation of angle ≤ jitter about a random axis.
+Eigen::Vector3d jitter_direction(const Eigen::Vector3d& direction, double jitter,
+                                 DayRandom& random) {
+  Eigen::Vector3d axis(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  const double angle = random.uniform(-jitter, jitter);
+  if (axis.norm() < 1e-6) return direction;
+  return Eigen::AngleAxisd(angle, axis.normalized()) * direction;
+}
+
+// The day's exposure gain: fixed for the whole day (one camera setting).
+double exposure_gain(const AcquisitionDay& day) {
+  DayRandom random(day.seed, 0xE7905E);
+  return 1.0 + random.uniform(-day.exposure_gain_jitter, day.exposure_gain_jitter);
+}
+
+void require(bool ok, const std::string& field, const std::string& message) {
+  if (!ok) throw usage_error(message, "AcquisitionDay." + field);
+}
+
+}  // namespace
+
+void AcquisitionDay::check() const {
+  require(index >= 1, "index", "must be ≥ 1");
+  require(light_intensity_jitter >= 0.0 && light_intensity_jitter < 1.0, "light_intensity_jitter",
+          "must lie in [0, 1)");
+  require(light_colour_jitter >= 0.0 && light_colour_jitter <= 0.5, "light_colour_jitter",
+          "must lie in [0, 0.5]");
+  require(light_direction_jitter >= 0.0 && light_direction_jitter <= 1.5, "light_direction_jitter",
+          "must lie in [0, 1.5] rad");
+  require(background_colour_jitter >= 0.0 && background_colour_jitter <= 0.5,
+          "background_colour_jitter", "must lie in [0, 0.5]");
+  require(clutter_objects >= 0 && clutter_objects <= 10, "clutter_objects", "must lie in [0, 10]");
+  require(camera_noise_sigma >= 0.0 && camera_noise_sigma <= 50.0, "camera_noise_sigma",
+          "must lie in [0, 50] grey levels");
+  require(camera_blur_sigma >= 0.0 && camera_blur_sigma <= 10.0, "camera_blur_sigma",
+          "must lie in [0, 10] px");
+  require(exposure_gain_jitter >= 0.0 && exposure_gain_jitter < 1.0, "exposure_gain_jitter",
+          "must lie in [0, 1)");
+}
+
+SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day) {
+  day.check();
+  DayRandom random(day.seed, 0x5CE7E);
+  for (LightSpec& light : scene.lights) {
+    light.intensity = std::clamp(
+        light.intensity *
+            (1.0 + random.uniform(-day.light_intensity_jitter, day.light_intensity_jitter)),
+        0.0, 1.0);
+    jitter_colour(light.colour, day.light_colour_jitter, random);
+    light.direction = jitter_direction(light.direction, day.light_direction_jitter, random);
+  }
+  // Background: the walls, the floor and the table top change colour; the walls' texture too.
+  jitter_colour(scene.room.walls.colour, day.background_colour_jitter, random);
+  jitter_colour(scene.room.floor.colour, day.background_colour_jitter, random);
+  jitter_colour(scene.table.surface.colour, day.background_colour_jitter, random);
+  static const char* const kWallTextures[] = {"plain", "noise", "checker"};
+  scene.room.walls.texture = kWallTextures[random.next() % 3];
+  scene.room.walls.texture_scale = random.uniform(0.2, 0.8);
+  // Structured clutter: catalogue objects strewn on the table (as scenery, id "room").
+  if (scene.table.enabled && day.clutter_objects > 0) {
+    scene.clutter.count = day.clutter_objects;
+    scene.clutter.seed = static_cast<unsigned>(random.next() & 0x7fffffffu) + 1u;
+  }
+  // Seeded texture grain and, if asked, the objects' day look (object_fragment.hpp).
+  scene.variation.seed = static_cast<unsigned>(random.next() & 0x7fffffffu) + 1u;
+  scene.variation.object_look = day.object_day_look;
+  return scene;
+}
+
+void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t frame_seed) {
+  if (bgr.empty()) return;
+  if (bgr.type() != CV_8UC3) throw Error("camera effects need a CV_8UC3 image").field("bgr");
+  const double gain = exposure_gain(day);
+  const bool noisy = day.camera_noise_sigma > 0.0;
+  if (day.camera_blur_sigma > 0.0) cv::GaussianBlur(bgr, bgr, cv::Size(), day.camera_blur_sigma);
+  if (!noisy) {
+    if (gain != 1.0) bgr.convertTo(bgr, CV_8UC3, gain);
+    return;
+  }
+  // Gain and noise in one pass over a float image, saturated back to 8 bits.
+  cv::Mat noise(bgr.size(), CV_32FC3);
+  cv::RNG rng(frame_seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, day.camera_noise_sigma);
+  cv::Mat value;
+  bgr.convertTo(value, CV_32FC3, gain);
+  value += noise;
+  value.convertTo(bgr, CV_8UC3);
+}
+
+}  // namespace icub::sim

@@ -1,0 +1,151 @@
+#include "sim/exploration/frame_capture.hpp"
+
+#include <algorithm>
+#include <climits>
+
+#include "common/error.hpp"
+#include "common/frame_stage_timer.hpp"
+#include "sim/objects/object_catalogue.hpp"
+
+namespace icub::sim {
+namespace {
+
+// True if any pixel of `ids` lies in `box` grown by `margin` pixels.
+bool any_id_near(const cv::Mat& segmentation, const std::vector<int>& ids,
+                 const perception::ImageBox& box, int margin) {
+  const int x0 = std::max(0, static_cast<int>(box.x) - margin);
+  const int y0 = std::max(0, static_cast<int>(box.y) - margin);
+  const int x1 = std::min(segmentation.cols, static_cast<int>(box.x + box.width) + margin);
+  const int y1 = std::min(segmentation.rows, static_cast<int>(box.y + box.height) + margin);
+  for (int r = y0; r < y1; ++r) {
+    const int* row = segmentation.ptr<int>(r);
+    for (int c = x0; c < x1; ++c) {
+      if (std::find(ids.begin(), ids.end(), row[c]) != ids.end()) return true;
+    }
+  }
+  return false;
+}
+
+bool any_id(const cv::Mat& segmentation, const std::vector<int>& ids) {
+  return any_id_near(
+      segmentation, ids,
+      perception::ImageBox{0, 0, double(segmentation.cols), double(segmentation.rows)}, 0);
+}
+
+// A per-eye seed, so the two eyes do not share their noise.
+std::uint64_t eye_seed(std::uint64_t frame_seed, int eye) {
+  std::uint64_t z = frame_seed + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(eye + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::optional<perception::ImageBox> segmentation_box(const cv::Mat& segmentation, int id,
+                                                     int* pixels) {
+  if (segmentation.type() != CV_32S)
+    throw Error("segmentation must be CV_32S").field("segmentation");
+  int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1, count = 0;
+  for (int r = 0; r < segmentation.rows; ++r) {
+    const int* row = segmentation.ptr<int>(r);
+    for (int c = 0; c < segmentation.cols; ++c) {
+      if (row[c] != id) continue;
+      ++count;
+      x0 = std::min(x0, c);
+      x1 = std::max(x1, c);
+      y0 = std::min(y0, r);
+      y1 = std::max(y1, r);
+    }
+  }
+  if (pixels != nullptr) *pixels = count;
+  if (count == 0) return std::nullopt;
+  return perception::ImageBox{double(x0), double(y0), double(x1 - x0 + 1), double(y1 - y0 + 1)};
+}
+
+std::map<std::string, double> joint_positions(const World& world) {
+  std::map<std::string, double> joints;
+  for (const std::string& name : world.joint_names()) joints[name] = world.joint_position(name);
+  return joints;
+}
+
+int crop_side_for(const SessionOutputs& outputs, perception::CropMode mode) {
+  return outputs.crop_side > 0 ? outputs.crop_side
+                               : default_crop_side(mode, cv::Size(outputs.width, outputs.height));
+}
+
+Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRequest& request) {
+  // What a session does after capturing is find the box and steer the gaze: "detect".
+  FrameStageScope stage(FrameStage::capture);
+  stage.set_next(FrameStage::detect);
+  const PlacedObject& placed = world.object(request.object);
+  const ObjectSpec& spec = ObjectCatalogue::builtin().get(placed.catalogue_name);
+  const SessionOutputs& out = request.outputs;
+
+  Frame frame;
+  frame.t = world.time();
+  frame.object = placed.catalogue_name;
+  frame.category = spec.category;
+  frame.instance = std::to_string(spec.instance);
+
+  RenderRequest left_request;
+  left_request.width = out.width;
+  left_request.height = out.height;
+  left_request.depth = out.depth;
+  left_request.segmentation = true;  // the true box needs it
+  CameraImage left = renderer.render(request.left_camera, left_request);
+  frame.K = left.K;
+  frame.world_from_camera = left.world_from_camera;
+  frame.rgb = left.rgb;
+  if (out.depth) frame.depth = left.depth;
+
+  int visible_pixels = 0;
+  frame.box_true = segmentation_box(left.segmentation, placed.segmentation_id, &visible_pixels);
+  // Occlusion: only worth a pass when an occluder is next to (or instead of) the object.
+  const bool may_be_occluded =
+      !request.occluder_ids.empty() &&
+      (frame.box_true ? any_id_near(left.segmentation, request.occluder_ids, *frame.box_true, 1)
+                      : any_id(left.segmentation, request.occluder_ids));
+  if (may_be_occluded && request.segmentation_without_occluders) {
+    int unoccluded_pixels = 0;
+    segmentation_box(request.segmentation_without_occluders(), placed.segmentation_id,
+                     &unoccluded_pixels);
+    frame.visible_fraction =
+        unoccluded_pixels > 0
+            ? std::min(1.0, static_cast<double>(visible_pixels) / unoccluded_pixels)
+            : 0.0;
+  } else {
+    frame.visible_fraction = visible_pixels > 0 ? 1.0 : 0.0;
+  }
+  if (out.segmentation_image) frame.segmentation = left.segmentation;
+
+  const Pose pose = world.object_pose(request.object);
+  const Eigen::Vector3d centre =
+      pose.position + pose.rotation * Eigen::Vector3d(0.0, 0.0, spec.size.z() / 2.0);
+  const Eigen::Vector2d uv = left.project(centre);
+  frame.object_centre_px = {uv.x(), uv.y()};
+
+  if (out.right_eye) {
+    RenderRequest right_request;
+    right_request.width = out.width;
+    right_request.height = out.height;
+    frame.right_rgb = renderer.render(request.right_camera, right_request).rgb;
+  }
+  frame.joints = joint_positions(world);
+
+  if (request.day != nullptr) {
+    apply_camera_effects(frame.rgb, *request.day, eye_seed(request.frame_seed, 0));
+    if (!frame.right_rgb.empty())
+      apply_camera_effects(frame.right_rgb, *request.day, eye_seed(request.frame_seed, 1));
+  }
+  return frame;
+}
+
+void set_detected_box(Frame& frame, const std::optional<perception::ImageBox>& box, int crop_side) {
+  const FrameStageScope stage(FrameStage::crop);
+  frame.box_detected = box;
+  frame.iou = box && frame.box_true ? iou(*box, *frame.box_true) : 0.0;
+  frame.crop = box ? crop_square(frame.rgb, *box, crop_side).image : cv::Mat();
+}
+
+}  // namespace icub::sim

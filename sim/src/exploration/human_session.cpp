@@ -1,0 +1,270 @@
+// Human-mode exploration session (sim/exploration/exploration_session.hpp): the demonstrator
+// (sim/model/demonstrator_fragment.hpp) moves the object along a smooth random trajectory (or an
+// iCubWorld Transformations sequence) in front of the robot; the robot's gaze follows the motion
+// detector's box, back-projected at the depth the robot assumes for a demonstration (the
+// distance from its eyes to the middle of the demonstration volume), never at the true position.
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+#include "perception/motion_detector.hpp"
+#include "sim/control/gaze_controller.hpp"
+#include "sim/exploration/exploration_session.hpp"
+#include "sim/exploration/frame_capture.hpp"
+#include "sim/model/demonstrator_fragment.hpp"
+#include "sim/objects/object_catalogue.hpp"
+#include "sim/runtime/camera_renderer.hpp"
+
+namespace icub::sim {
+namespace {
+
+// The gaze controller's update period (the real iCub's runs at 100 Hz).
+constexpr double kGazePeriodS = 0.01;
+// A new fixation is started at most this often: each look_at restarts the minimum-jerk
+// profiles, so re-targeting every frame would keep the eyes at the slow start of the curve.
+constexpr double kRetargetPeriodS = 0.2;
+
+// How a person shows an object to the robot: livelier than the trajectory defaults (whose
+// acceleration bound keeps a 0.3 m volume's spline at a few cm/s), so that the motion detector,
+// like the real one, sees the object move.
+MotionLimits demonstration_limits() {
+  MotionLimits limits;
+  limits.max_speed = 0.5;
+  limits.max_acceleration = 3.0;
+  limits.max_angular_speed = 2.0;
+  limits.min_segment_s = 0.3;
+  return limits;
+}
+
+// The motion detector as tuned for the twin's renders (measured on 720 frames, 3 objects × 2
+// seeds, and the 840 human frames of hello-icubworld --frames 60): many catalogue objects are
+// plain-coloured against a plain wall, so a grey-level change of 8 (the sensor noise after the
+// detector's blur is ~1) marks motion, and the object is found against a rotation-compensated
+// background (a departure of 12 grey levels), which sees the whole of a plain object where
+// frame differencing sees only its edges. The background absorbs foreground unchanged for 4
+// frames (0.2 s): longer keeps the "ghost" of where the object stood when the background first
+// saw it (IoU ≥ 0.5, the detector replayed on recorded frames of those three sets: 86/90/91%
+// with 4, 86/78/88% with 10, 73/51/66% with 40; frame differencing alone, closing radius 8 with
+// a disc as before: 77/80/73%). A held object that pauses stays where it was for up to 2 s.
+perception::MotionDetectorOptions detector_options() {
+  perception::MotionDetectorOptions options;
+  options.difference_threshold = 8.0;
+  options.close_radius = 5;
+  options.min_blob_fraction = 0.005;  // edge lines of the table (eye parallax) are smaller
+  options.smoothing = 1.0;            // no smoothing: a held box lags less behind a pause
+  options.max_missed_frames = 40;
+  options.background_model = true;
+  options.background_threshold = 12.0;
+  options.background.absorb_after_frames = 4;
+  // A paused object fades into the background in those 4 frames, its blob shrinking: the held
+  // box is the one from before (replayed: 82 → 87% on the unit-test sequences as the closed
+  // loop saw them, 91.1 → 89.5% on hello-icubworld's, unchanged on three other sets).
+  options.hold_lookback_frames = 4;
+  return options;
+}
+
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + stream;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// The demonstration volume in the world: HumanTrajectoryOptions' default volume is in the iCub
+// root frame (x backwards, y right, z up); the robot's root body gives the transform.
+Eigen::AlignedBox3d world_volume(const World& world, const Eigen::AlignedBox3d& root_volume) {
+  const Pose root = world.body_pose(world.scene().robot_root_body);
+  Eigen::AlignedBox3d box;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d c =
+        root_volume.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    box.extend(root.position + root.rotation * c);
+  }
+  return box;
+}
+
+CameraFrame left_eye_frame(const World& world) {
+  const int cam = world.robot()->eye_camera(Side::left);
+  const mjData& d = world.data();
+  Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> mj(d.cam_xmat + 9 * cam);
+  CameraFrame frame;
+  frame.position = Eigen::Vector3d(d.cam_xpos + 3 * cam);
+  // MuJoCo cameras look along −z with +y up; OpenCV's axes are x right, y down, z forward.
+  frame.world_from_camera = mj * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  return frame;
+}
+
+SceneSpec session_scene(const HumanSessionOptions& options) {
+  SceneSpec spec =
+      load_scene_spec(options.scene_path.empty() ? default_scene_path() : options.scene_path);
+  if (!spec.robot.enabled) {
+    throw usage_error("human mode needs a scene with the robot", "HumanSessionOptions.scene_path");
+  }
+  spec.robot.camera_width = options.outputs.width;
+  spec.robot.camera_height = options.outputs.height;
+  // The demonstration area is lit from above and behind the robot (as the lab's lamps light a
+  // person facing the robot): the table scene's lights point down at the table and leave an
+  // object held at eye height dim, against a dim wall.
+  LightSpec front;
+  front.position = {-0.4, 0.2, 1.8};
+  front.direction = Eigen::Vector3d(0.45, 0.0, 0.9) - front.position;
+  front.intensity = 0.5;
+  front.cast_shadow = false;
+  spec.lights.push_back(front);
+  return apply_day(spec, options.day);
+}
+
+class HumanSession final : public ExplorationSession {
+ public:
+  explicit HumanSession(const HumanSessionOptions& options)
+      : options_(options), detector_(detector_options()) {
+    options_.check();
+    const ObjectSpec& object = ObjectCatalogue::builtin().get(options_.object);
+    SceneBuildOptions build;
+    build.offscreen_width = std::max(640, options_.outputs.width);
+    build.offscreen_height = std::max(480, options_.outputs.height);
+    BuiltScene built = build_scene(session_scene(options_), build);
+    DemonstratorOptions demo_options;
+    demo_options.object_variation_seed =
+        options_.day.object_day_look ? mix_seed(options_.day.seed, 0x0b7ec7) : 0;
+    demonstrator_ = add_demonstrator(built, object, demo_options);
+    world_ = std::make_unique<World>(std::move(built));
+    renderer_ = std::make_unique<CameraRenderer>(*world_);
+    GazeControllerOptions gaze_options;
+    // The eyes alone track the object (the neck holds the posture that looks at the middle of
+    // the demonstration volume): an eye turns about its own optical centre (checked: 0 mm of
+    // camera travel for a 0.2 rad pan or tilt, 13 mm for 0.2 rad of neck yaw), so the
+    // detector's rotation-only ego-motion compensation is exact up to resampling, while neck
+    // turns move the eyes and the parallax of the nearby table showed as motion (measured: the
+    // track jumped to the table edge and the gaze ran away).
+    gaze_options.use_neck = false;
+    gaze_ = std::make_unique<GazeController>(world_->model(), *world_->robot(), gaze_options);
+
+    // The robot starts looking at the middle of the demonstration volume.
+    const Eigen::AlignedBox3d volume = world_volume(*world_, HumanTrajectoryOptions{}.volume);
+    const Eigen::Vector3d middle = volume.center();
+    world_->set_eyes_fixating(middle);
+    world_->forward();
+    const CameraFrame eye = left_eye_frame(*world_);
+    // The demonstrator faces the robot's eyes (their midpoint at the start).
+    const int right = world_->robot()->eye_camera(Side::right);
+    demonstrator_.viewer =
+        0.5 * (eye.position + Eigen::Vector3d(world_->data().cam_xpos + 3 * right));
+    if (options_.transformation) {
+      TransformationOptions t;
+      t.duration_s = options_.duration_s;
+      t.limits = demonstration_limits();
+      trajectory_ = std::make_unique<SmoothTrajectory>(make_transformation_trajectory(
+          *options_.transformation, eye, t, mix_seed(options_.seed, 0x7a5f)));
+      depth_estimate_ = t.distance;
+    } else {
+      HumanTrajectoryOptions h;
+      h.volume = volume;
+      h.duration_s = options_.duration_s;
+      h.limits = demonstration_limits();
+      trajectory_ = std::make_unique<SmoothTrajectory>(
+          make_human_trajectory(h, mix_seed(options_.seed, 0x4a11)));
+      depth_estimate_ = (middle - eye.position).dot(eye.world_from_camera.col(2));
+    }
+    steps_per_frame_ = std::max(
+        1, static_cast<int>(std::lround(1.0 / (options_.outputs.frame_rate * world_->timestep()))));
+    gaze_steps_ = std::max(1, static_cast<int>(std::lround(kGazePeriodS / world_->timestep())));
+    frames_total_ = std::max(
+        1, static_cast<int>(std::floor(options_.duration_s * options_.outputs.frame_rate + 1e-9)));
+    crop_side_ = crop_side_for(options_.outputs, perception::CropMode::human);
+    place_object();
+    world_->forward();
+  }
+
+  bool done() const override { return index_ >= frames_total_; }
+  int frames_total() const override { return frames_total_; }
+
+  Frame next_frame() override {
+    if (done()) throw Error("the session has no more frames").field("next_frame");
+    if (index_ > 0) advance();
+    FrameCaptureRequest request;
+    request.object = demonstrator_.object_scene_name;
+    request.outputs = options_.outputs;
+    request.day = &options_.day;
+    request.frame_seed = mix_seed(options_.seed ^ mix_seed(options_.day.seed, 0xda7), index_);
+    request.occluder_ids = {segmentation_id::demonstrator};
+    request.segmentation_without_occluders = [this] { return segmentation_without_hand(); };
+    Frame frame = capture_frame(*world_, *renderer_, request);
+    frame.index = index_++;
+    frame.mode = "human";
+    const std::optional<perception::MotionDetection> detection =
+        detector_.update(frame.rgb, frame.K, frame.world_from_camera.linear());
+    set_detected_box(frame,
+                     detection ? std::optional<perception::ImageBox>(detection->box) : std::nullopt,
+                     crop_side_);
+    // Only a box seen moving in this frame steers the gaze: a held box (the object paused, or
+    // the blob was lost) may be stale.
+    if (detection && detection->blob_pixels > 0) track(detection->box, frame);
+    return frame;
+  }
+
+ private:
+  void place_object() {
+    const TrajectorySample s = trajectory_->sample(world_->time());
+    set_demonstrator_pose(*world_, demonstrator_, Pose{s.position, s.orientation});
+  }
+
+  // One frame period of physics: the object moves every step, the gaze every kGazePeriodS.
+  void advance() {
+    for (int k = 0; k < steps_per_frame_; ++k) {
+      if (k % gaze_steps_ == 0) gaze_->update(world_->model(), world_->data(), world_->time());
+      world_->step(1);
+      place_object();
+    }
+  }
+
+  // The gaze follows the detected box's centre, back-projected at the assumed depth.
+  void track(const perception::ImageBox& box, const Frame& frame) {
+    const double t = world_->time();
+    if (t - last_look_ < kRetargetPeriodS - 1e-9) return;
+    const cv::Point2d c = box.centre();
+    const Eigen::Vector3d ray = frame.K.inverse() * Eigen::Vector3d(c.x, c.y, 1.0);
+    const Eigen::Vector3d point = frame.world_from_camera * (depth_estimate_ * ray);
+    gaze_->look_at(world_->data(), point, t);
+    last_look_ = t;
+  }
+
+  // The left-eye segmentation with the hand and forearm out of the way (occlusion pass).
+  cv::Mat segmentation_without_hand() {
+    hide_demonstrator_hand(*world_, demonstrator_, true);
+    mj_kinematics(&world_->model(), &world_->data());
+    RenderRequest request;
+    request.width = options_.outputs.width;
+    request.height = options_.outputs.height;
+    request.segmentation = true;
+    request.rgb = false;
+    cv::Mat segmentation = renderer_->render("left_eye", request).segmentation;
+    hide_demonstrator_hand(*world_, demonstrator_, false);
+    mj_kinematics(&world_->model(), &world_->data());
+    return segmentation;
+  }
+
+  HumanSessionOptions options_;
+  Demonstrator demonstrator_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<CameraRenderer> renderer_;
+  std::unique_ptr<GazeController> gaze_;
+  std::unique_ptr<SmoothTrajectory> trajectory_;
+  perception::MotionDetector detector_;
+  double depth_estimate_ = 0.45;
+  double last_look_ = -std::numeric_limits<double>::infinity();
+  int steps_per_frame_ = 1, gaze_steps_ = 1, frames_total_ = 0, crop_side_ = 80, index_ = 0;
+};
+
+}  // namespace
+
+void HumanSessionOptions::check() const {
+  check_session_object_and_duration(object, duration_s, "HumanSessionOptions");
+  check_session_outputs_and_day(outputs, day, "HumanSessionOptions");
+}
+
+std::unique_ptr<ExplorationSession> make_human_session(const HumanSessionOptions& options) {
+  return std::make_unique<HumanSession>(options);
+}
+
+}  // namespace icub::sim

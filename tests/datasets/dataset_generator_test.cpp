@@ -1,0 +1,447 @@
+// The dataset generator (issue 6 item 5) against a fake exploration session: the plan of each
+// preset, shards, resume after a killed run, determinism, the summary's quality figures and
+// the error paths. The real sessions are exercised by tests/cli/generate_command_test.cpp.
+#include "datasets/dataset_generator.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "perception/image_crop.hpp"
+#include "sim/objects/object_catalogue.hpp"
+
+namespace icub::datasets {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every regular file under root (relative path → bytes), without the run-dependent summary.
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_regular_file() && entry.path().filename() != "summary.json")
+      files[entry.path().lexically_relative(root).generic_string()] = read(entry.path());
+  return files;
+}
+
+// A deterministic stand-in for the twin's sessions: noise images from the seed, a true box
+// moving across the image; the detected box equals it on even frames and is shifted by 3/4 of
+// its width on odd ones (IoU 1 and 1/7, so exactly half the human frames reach 0.5); in robot
+// mode every 4th box misses the object's centre (3/4 contain it).
+class FakeSession : public sim::ExplorationSession {
+ public:
+  FakeSession(const PlannedSequence& s, int throw_at) : s_(s), throw_at_(throw_at) {}
+  bool done() const override { return index_ >= s_.frames; }
+  int frames_total() const override { return s_.frames; }
+  sim::Frame next_frame() override {
+    if (index_ == throw_at_) throw Error("simulated kill at frame " + std::to_string(index_));
+    sim::Frame f;
+    f.index = index_;
+    f.t = index_ / s_.outputs.frame_rate;
+    f.mode = s_.key.mode;
+    f.object = s_.object;
+    const cv::Size size(s_.outputs.width, s_.outputs.height);
+    cv::RNG rng(s_.seed + std::uint64_t(index_));
+    f.rgb.create(size, CV_8UC3);
+    rng.fill(f.rgb, cv::RNG::UNIFORM, 0, 256);
+    if (s_.outputs.right_eye) {
+      f.right_rgb.create(size, CV_8UC3);
+      rng.fill(f.right_rgb, cv::RNG::UNIFORM, 0, 256);
+    }
+    const perception::ImageBox truth{4.0 + index_, 6.0, 16.0, 16.0};
+    f.box_true = truth;
+    perception::ImageBox detected = truth;
+    if (s_.key.mode == "human" && index_ % 2 == 1) detected.x += 12.0;
+    if (s_.key.mode == "robot" && index_ % 4 == 3) detected.x += 20.0;
+    f.box_detected = detected;
+    f.object_centre_px = truth.centre();
+    f.visible_fraction = 0.9;
+    f.segmentation = cv::Mat::zeros(size, CV_32S);
+    f.segmentation(cv::Rect(int(truth.x), int(truth.y), 16, 16))
+        .setTo(sim::ObjectCatalogue::builtin().get(s_.object).id);
+    f.crop = perception::crop_square(f.rgb, detected, 24).image;
+    f.joints = {{"neck_pitch", 0.01 * index_}, {"eyes_tilt", -0.2}};
+    f.world_from_camera.translation() = Eigen::Vector3d(0.1, 0.0, 0.5 + 0.001 * index_);
+    ++index_;
+    return f;
+  }
+
+ private:
+  PlannedSequence s_;
+  int throw_at_;
+  int index_ = 0;
+};
+
+// Makes fake sessions; the `kill_sequence`-th session created (0-based) throws at frame 1.
+struct FakeFactory {
+  int kill_sequence = -1;
+  std::shared_ptr<std::atomic<int>> created = std::make_shared<std::atomic<int>>(0);
+  SessionFactory factory() const {
+    return [*this](const PlannedSequence& s) {
+      const int n = created->fetch_add(1);
+      return std::make_unique<FakeSession>(s, n == kill_sequence ? 1 : -1);
+    };
+  }
+};
+
+class GeneratorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("icub-generator-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  GeneratorOptions small(const std::string& name,
+                         DatasetPreset preset = DatasetPreset::hello_icubworld) const {
+    GeneratorOptions o;
+    o.preset = preset;
+    o.out = dir_ / name;
+    o.seed = 7;
+    o.frames = 4;
+    o.width = 64;
+    o.height = 48;
+    return o;
+  }
+  fs::path dir_;
+};
+
+TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
+  GeneratorOptions o;
+  o.out = dir_ / "never-written";
+  o.preset = DatasetPreset::hello_icubworld;
+  DatasetPlan hello = plan_dataset(o);
+  ASSERT_EQ(hello.sequences.size(), 7u * 2 * 2);
+  EXPECT_EQ(hello.total_frames(), 7u * 2 * 2 * 500);
+  std::set<std::string> objects;
+  for (const PlannedSequence& s : hello.sequences) {
+    objects.insert(s.object);
+    EXPECT_EQ(sim::ObjectCatalogue::builtin().get(s.object).set, "icubworld1");
+    EXPECT_EQ(s.key.day, s.key.split == "train" ? 1 : 2) << s.key.id();
+    EXPECT_EQ(s.day.index, s.key.day);
+    EXPECT_EQ(s.outputs.width, 320);
+    EXPECT_EQ(s.outputs.height, 240);
+  }
+  EXPECT_EQ(objects.size(), 7u);
+
+  o.preset = DatasetPreset::categorization;
+  DatasetPlan cat = plan_dataset(o);
+  std::map<std::string, int> per_set;
+  std::map<std::string, std::set<int>> instances_per_set;
+  for (const PlannedSequence& s : cat.sequences) {
+    ++per_set[s.key.set];
+    instances_per_set[s.key.set].insert(sim::ObjectCatalogue::builtin().get(s.object).instance);
+    EXPECT_EQ(s.frames, 200);
+    EXPECT_EQ(s.key.mode, s.key.set == "robot" ? "robot" : "human");
+    EXPECT_EQ(s.outputs.crop_side, 160);
+  }
+  EXPECT_EQ(per_set, (std::map<std::string, int>{{"train", 30},
+                                                 {"demonstrator", 30},
+                                                 {"categorization", 10},
+                                                 {"robot", 30},
+                                                 {"background", 30}}));
+  EXPECT_EQ(instances_per_set["train"], (std::set<int>{1, 2, 3}));
+  EXPECT_EQ(instances_per_set["categorization"], (std::set<int>{4}));  // new instances only
+
+  o.preset = DatasetPreset::transformations;
+  o.frames = 12;  // --frames overrides every sequence
+  DatasetPlan tr = plan_dataset(o);
+  ASSERT_EQ(tr.sequences.size(), 40u * 5 * 2);
+  std::map<std::string, int> per_transformation;
+  for (const PlannedSequence& s : tr.sequences) {
+    ASSERT_TRUE(s.transformation.has_value());
+    EXPECT_EQ(sim::transformation_name(*s.transformation), s.key.set);
+    EXPECT_TRUE(s.outputs.right_eye);
+    EXPECT_EQ(s.frames, 12);
+    ++per_transformation[s.key.set + "/day" + std::to_string(s.key.day)];
+  }
+  EXPECT_EQ(per_transformation.size(), 10u);
+  for (const auto& [name, n] : per_transformation) EXPECT_EQ(n, 40) << name;
+
+  // Every sequence has its own id and seed; the day look is shared within a day.
+  for (const DatasetPlan* plan : {&hello, &cat, &tr}) {
+    std::set<std::string> ids;
+    std::set<std::uint64_t> seeds;
+    std::map<int, std::uint64_t> day_seeds;
+    for (const PlannedSequence& s : plan->sequences) {
+      ids.insert(s.key.id());
+      seeds.insert(s.seed);
+      const auto [it, fresh] = day_seeds.emplace(s.day.index, s.day.seed);
+      EXPECT_EQ(it->second, s.day.seed);
+    }
+    EXPECT_EQ(ids.size(), plan->sequences.size());
+    EXPECT_EQ(seeds.size(), plan->sequences.size());
+  }
+  EXPECT_FALSE(fs::exists(o.out));  // planning writes nothing
+}
+
+TEST_F(GeneratorTest, SeedsAndDiskEstimateFollowTheOptions) {
+  GeneratorOptions o = small("x");
+  const DatasetPlan a = plan_dataset(o);
+  o.seed = 8;
+  const DatasetPlan b = plan_dataset(o);
+  EXPECT_NE(a.sequences[0].seed, b.sequences[0].seed);
+  EXPECT_NE(a.sequences[0].day.seed, b.sequences[0].day.seed);
+  EXPECT_EQ(derived_seed(7, "hello-icubworld:human/train/bananas"), a.sequences[0].seed);
+  o.frames = 8;
+  EXPECT_NEAR(double(estimate_disk_bytes(plan_dataset(o))), 2.0 * double(estimate_disk_bytes(b)),
+              2.0);
+  o.shard = ShardSpec::parse("0/2");
+  const DatasetPlan half = plan_dataset(o);
+  EXPECT_EQ(half.shard.size(), 14u);
+  EXPECT_EQ(half.shard_frames(), 14u * 8);
+}
+
+TEST_F(GeneratorTest, ShardsAreDisjointAndTheirUnionIsTheFullRun) {
+  for (int n : {1, 3, 5, 28, 40}) {
+    GeneratorOptions o = small("plan");
+    std::multiset<std::size_t> all;
+    for (int i = 0; i < n; ++i) {
+      o.shard = ShardSpec{i, n};
+      for (std::size_t p : plan_dataset(o).shard) all.insert(p);
+    }
+    ASSERT_EQ(all.size(), 28u) << n;
+    for (std::size_t p = 0; p < 28; ++p) EXPECT_EQ(all.count(p), 1u) << n << " " << p;
+  }
+
+  GeneratorOptions full = small("full");
+  full.frames = 2;
+  generate_dataset(full, FakeFactory{}.factory());
+  GeneratorOptions sharded = small("sharded");
+  sharded.frames = 2;
+  GeneratorResult last;
+  for (int i = 0; i < 3; ++i) {
+    sharded.shard = ShardSpec{i, 3};
+    last = generate_dataset(sharded, FakeFactory{}.factory());
+  }
+  EXPECT_EQ(last.summary.frames, 28u * 2);
+  EXPECT_TRUE(last.summary.sequences_missing.empty());
+  const auto a = tree(full.out), b = tree(sharded.out);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b) << "sharded files differ from the unsharded run";
+}
+
+TEST_F(GeneratorTest, SameSeedGivesTheSameBytesWhateverTheJobCount) {
+  GeneratorOptions one = small("one", DatasetPreset::transformations);
+  one.frames = 2;
+  one.shard = ShardSpec{0, 20};  // 20 of the 400 sequences
+  GeneratorOptions two = one;
+  two.out = dir_ / "two";
+  two.jobs = 2;
+  generate_dataset(one, FakeFactory{}.factory());
+  const GeneratorResult r = generate_dataset(two, FakeFactory{}.factory());
+  EXPECT_EQ(r.summary.sequences_generated, 20u);
+  const auto a = tree(one.out);
+  EXPECT_TRUE(a == tree(two.out));
+  EXPECT_TRUE(a.count("manifest.jsonl"));
+  // Transformations: left and right JPEG frames and an img_info.txt in the left directory.
+  EXPECT_TRUE(a.count("Images/bottle/bottle1/ROT2D/day1/left/00001.jpg"));
+  EXPECT_TRUE(a.count("Images/bottle/bottle1/ROT2D/day1/right/00001.jpg"));
+  const std::string info = a.at("Images/bottle/bottle1/ROT2D/day1/left/img_info.txt");
+  std::istringstream lines(info);
+  std::string line;
+  std::getline(lines, line);
+  const ImgInfoLine first = parse_img_info_line(line);
+  EXPECT_EQ(first.name, "00000.jpg");
+  ASSERT_TRUE(first.box.has_value());
+  EXPECT_EQ(first.box->x, 4.0);
+  EXPECT_EQ(first.blob_pixels, 256);  // the fake's 16×16 object in the segmentation
+
+  GeneratorOptions other = one;
+  other.out = dir_ / "other";
+  other.seed = 8;
+  generate_dataset(other, FakeFactory{}.factory());
+  EXPECT_NE(read(one.out / "manifest.jsonl"), read(other.out / "manifest.jsonl"));
+}
+
+// What `icub-twin bench generate` relies on: `select` limits the run to some sequences (the rest
+// count as missing), the stage times cover the marked stages, and the generator's default PNG
+// setting (kPngFastest) is lossless and deterministic.
+TEST_F(GeneratorTest, SelectedSequencesOnlyWithStageTimesAndLosslessFastPng) {
+  GeneratorOptions o = small("selected");
+  o.record_stage_times = true;
+  o.jobs = 2;
+  EXPECT_EQ(o.images.png_compression, kPngFastest);
+  o.select = [](const PlannedSequence& s) { return s.key.mode == "robot" && s.position % 2 == 0; };
+  const DatasetPlan plan = plan_dataset(o);
+  std::set<std::string> wanted;
+  for (const PlannedSequence& s : plan.sequences)
+    if (o.select(s)) wanted.insert(s.key.id());
+  ASSERT_EQ(wanted.size(), 7u);  // 14 robot-mode sequences at positions 14..27
+  const GeneratorResult r = generate_dataset(o, FakeFactory{}.factory());
+  EXPECT_EQ(r.summary.sequences_generated, 7u);
+  EXPECT_EQ(r.summary.frames_generated, 7u * 4u);
+  EXPECT_EQ(r.summary.frames, 7u * 4u);
+  EXPECT_EQ(r.summary.sequences_missing.size(), plan.sequences.size() - 7u);
+  for (const ManifestRecord& record : read_manifest(r.manifest)) EXPECT_EQ(record.mode, "robot");
+  const FrameStageTimes& t = r.summary.stage_times;
+  for (FrameStage stage :
+       {FrameStage::setup, FrameStage::simulate, FrameStage::encode_write, FrameStage::commit})
+    EXPECT_GT(t.wall(stage), 0.0) << frame_stage_name(stage);
+  // The fake sessions neither render nor capture through the twin's frame capture.
+  EXPECT_EQ(t.wall(FrameStage::render), 0.0);
+  EXPECT_EQ(t.wall(FrameStage::capture), 0.0);
+  for (int i = 0; i < kFrameStageCount; ++i) EXPECT_GE(t.thread_cpu_s[i], 0.0);
+
+  // The fake's frame 2 of one selected sequence, decoded, is the frame it made: lossless.
+  const PlannedSequence* first = nullptr;
+  for (const PlannedSequence& s : plan.sequences)
+    if (o.select(s) && first == nullptr) first = &s;
+  ASSERT_NE(first, nullptr);
+  FakeSession session(*first, -1);
+  sim::Frame frame;
+  for (int i = 0; i < 3; ++i) frame = session.next_frame();
+  const SequencePaths paths = sequence_paths(o.out, first->key);
+  const cv::Mat written = cv::imread((paths.frames_dir / paths.frame_name(2)).string());
+  ASSERT_FALSE(written.empty());
+  EXPECT_EQ(cv::norm(written, frame.rgb, cv::NORM_INF), 0.0);
+  EXPECT_EQ(encode_image(frame.rgb, ImageFormat::png, o.images),
+            encode_image(frame.rgb, ImageFormat::png, o.images));
+}
+
+TEST_F(GeneratorTest, ResumeAfterAKilledRunCompletesWithoutDuplicates) {
+  GeneratorOptions o = small("resumed");
+  FakeFactory killing;
+  killing.kill_sequence = 5;  // the 6th session dies after writing one frame
+  EXPECT_THROW(generate_dataset(o, killing.factory()), Error);
+  const DatasetPlan plan = plan_dataset(o);
+  EXPECT_EQ(sequence_state(o.out, plan.sequences[4].key), SequenceState::complete);
+  EXPECT_EQ(sequence_state(o.out, plan.sequences[5].key), SequenceState::partial);
+  EXPECT_EQ(sequence_state(o.out, plan.sequences[6].key), SequenceState::absent);
+  EXPECT_FALSE(fs::exists(o.out / "manifest.jsonl"));  // no manifest of an unfinished run
+
+  o.resume = true;
+  FakeFactory counting;
+  std::vector<ProgressReport> reports;
+  const GeneratorResult r = generate_dataset(
+      o, counting.factory(), [&](const ProgressReport& report) { reports.push_back(report); });
+  ASSERT_FALSE(reports.empty());
+  EXPECT_TRUE(reports.back().finished);
+  EXPECT_EQ(reports.back().done, 28u * 4);  // skipped (complete) frames count as done
+  EXPECT_EQ(reports.back().total, 28u * 4);
+  EXPECT_EQ(r.summary.sequences_skipped, 5u);
+  EXPECT_EQ(r.summary.sequences_generated, 23u);
+  EXPECT_EQ(counting.created->load(), 23);
+  EXPECT_EQ(r.summary.frames, 28u * 4);
+  EXPECT_EQ(r.summary.frames_generated, 23u * 4);
+
+  const std::vector<ManifestRecord> records = read_manifest(r.manifest);
+  std::set<std::string> images;
+  for (const ManifestRecord& record : records) images.insert(record.image);
+  EXPECT_EQ(images.size(), records.size());  // no duplicates
+  EXPECT_EQ(records.size(), 28u * 4);
+
+  GeneratorOptions clean = small("clean");
+  generate_dataset(clean, FakeFactory{}.factory());
+  const auto resumed = tree(o.out);
+  EXPECT_TRUE(resumed == tree(clean.out)) << "a resumed dataset differs from a clean run";
+  for (const auto& [name, bytes] : resumed) EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+}
+
+TEST_F(GeneratorTest, SummaryReportsTheQualityFigures) {
+  GeneratorOptions o = small("summary");
+  const GeneratorResult r = generate_dataset(o, FakeFactory{}.factory());
+  const nlohmann::json j = nlohmann::json::parse(read(r.summary_json));
+  EXPECT_EQ(j.at("frames").get<int>(), 28 * 4);
+  EXPECT_DOUBLE_EQ(j.at("human_iou_ge_0_5_fraction").get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j.at("robot_box_contains_centre_fraction").get<double>(), 0.75);
+  EXPECT_GT(j.at("frames_per_s").get<double>(), 0.0);
+  const auto counts = j.at("human_iou_histogram").at("counts").get<std::vector<int>>();
+  ASSERT_EQ(counts.size(), 10u);
+  EXPECT_EQ(counts[9], 28);  // IoU 1
+  EXPECT_EQ(counts[1], 28);  // IoU 1/7
+  EXPECT_NE(format_iou_histogram(r.summary.quality).find("[0.9, 1.0]      28"), std::string::npos)
+      << format_iou_histogram(r.summary.quality);
+}
+
+TEST(ManifestObjectCentre, RoundTripsAndIsOptional) {
+  ManifestRecord r;
+  r.image = "frames/a.png";
+  r.object_centre_px = cv::Point2d(12.5, -3.25);
+  const std::string line = manifest_line(r);
+  EXPECT_EQ(parse_manifest_line(line), r);
+  r.object_centre_px.reset();
+  EXPECT_NE(manifest_line(r).find("\"object_centre_px\":null"), std::string::npos);
+  nlohmann::json without = nlohmann::json::parse(line);
+  without.erase("object_centre_px");  // lines written before the field existed
+  EXPECT_FALSE(parse_manifest_line(without.dump()).object_centre_px.has_value());
+}
+
+TEST_F(GeneratorTest, ErrorsNameTheFlagOrThePath) {
+  GeneratorOptions o = small("x");
+  o.frames = -1;
+  try {
+    plan_dataset(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "--frames");
+  }
+  o = small("x");
+  o.width = 10;
+  o.height = 10;
+  EXPECT_THROW(plan_dataset(o), Error);
+  o = small("x");
+  o.jobs = 0;
+  EXPECT_THROW(plan_dataset(o), Error);
+
+  // An output "directory" below a regular file cannot be created.
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "file") << "x";
+  o = small("x");
+  o.out = dir_ / "file" / "data";
+  try {
+    generate_dataset(o, FakeFactory{}.factory());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("file/data"), std::string::npos) << e.what();
+  }
+
+  // Resuming a directory of another dataset is refused.
+  o = small("first");
+  o.frames = 1;
+  o.shard = ShardSpec{0, 28};
+  generate_dataset(o, FakeFactory{}.factory());
+  o.seed = 99;
+  o.resume = true;
+  try {
+    generate_dataset(o, FakeFactory{}.factory());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
+    EXPECT_NE(std::string(e.what()).find("\"seed\":7"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(GeneratorTest, AFailingJobStopsTheOthersAndReportsItsError) {
+  GeneratorOptions o = small("failing");
+  o.jobs = 2;
+  FakeFactory killing;
+  killing.kill_sequence = 0;
+  try {
+    generate_dataset(o, killing.factory());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("simulated kill"), std::string::npos) << e.what();
+  }
+  // The other job stopped at its next frame or sequence instead of finishing the plan.
+  EXPECT_LT(killing.created->load(), 28);
+}
+
+}  // namespace
+}  // namespace icub::datasets

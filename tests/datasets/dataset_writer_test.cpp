@@ -1,0 +1,349 @@
+// Dataset writer infrastructure: layout paths, shards, img_info.txt lines, the JSON-lines
+// manifest, sequence completion and resume after a killed run, progress reports.
+#include "datasets/dataset_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/progress_reporter.hpp"
+
+namespace icub::datasets {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class TempDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("icub-dataset-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+SequenceKey categorization_key(const std::string& instance, const std::string& set = "train") {
+  SequenceKey key;
+  key.preset = DatasetPreset::categorization;
+  key.set = set;
+  key.split = set == "train" ? "train" : "test";
+  key.category = "mug";
+  key.instance = instance;
+  return key;
+}
+
+ManifestRecord sample_record() {
+  ManifestRecord r;
+  r.image = "frames/train/mug/mug1/00003.png";
+  r.crop = "crops/train/mug/mug1_00003.png";
+  r.t = 0.1 / 3.0;
+  r.mode = "human";
+  r.split = "train";
+  r.set = "train";
+  r.category = "mug";
+  r.instance = "mug1";
+  r.day = 2;
+  r.box_detected = perception::ImageBox{10.5, 20, 40, 30.25};
+  r.iou = 0.123456789012345;
+  r.visible_fraction = 0.75;
+  r.joints = {{"neck_pitch", -0.1}, {"r_wrist_prosup", 1e-17}, {"eyes_tilt", 0.3}};
+  r.camera_pose = {0.1, -0.2, 0.3, 0.5, 0.5, -0.5, 0.5};
+  r.seed = 18446744073709551557ull;
+  return r;
+}
+
+cv::Mat frame_image(int value, cv::Size size = {32, 24}) {
+  cv::Mat image(size, CV_8UC3);
+  cv::randu(image, value, value + 60);
+  return image;
+}
+
+// Writes `frames` frames of a sequence (deterministic content from the key and index).
+void write_sequence(const fs::path& root, const SequenceKey& key, int frames, bool commit = true) {
+  SequenceWriter writer(root, key);
+  for (int i = 0; i < frames; ++i) {
+    FrameOutput frame;
+    frame.index = i;
+    cv::setRNGSeed(int(std::hash<std::string>{}(key.id()) % 1000) * 100 + i);
+    frame.frame = frame_image(10 * i);
+    frame.crop = frame_image(5 * i, {8, 8});
+    frame.record.t = 0.1 * i;
+    frame.record.box_detected = perception::ImageBox{1.0 + i, 2, 10, 8};
+    frame.record.box_true = perception::ImageBox{1.0 + i, 2, 10, 10};
+    frame.record.seed = 7;
+    frame.blob_pixels = 60 + i;
+    writer.write_frame(frame);
+  }
+  if (commit) writer.commit();
+}
+
+TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
+  SequenceKey hello;
+  hello.mode = "robot";
+  hello.split = "test";
+  hello.category = "sodabottle";
+  hello.instance = "sodabottle";
+  const SequencePaths h = sequence_paths("out", hello);
+  EXPECT_EQ(hello.id(), "robot/test/sodabottle");
+  EXPECT_EQ(h.frames_dir, fs::path("out/frames/robot/test/sodabottle"));
+  EXPECT_EQ(h.crops_dir, fs::path("out/crops/robot/test/sodabottle"));
+  EXPECT_EQ(h.crop_name(7), "00007.png");
+  EXPECT_EQ(h.manifest, fs::path("out/sequences/robot/test/sodabottle.jsonl"));
+
+  const SequencePaths c = sequence_paths("out", categorization_key("mug3", "demonstrator"));
+  EXPECT_EQ(c.crops_dir, fs::path("out/crops/demonstrator/mug"));
+  EXPECT_EQ(c.crop_name(12), "mug3_00012.png");
+
+  SequenceKey t;
+  t.preset = DatasetPreset::transformations;
+  t.set = "ROT2D";
+  t.day = 2;
+  t.category = "mug";
+  t.instance = "mug3";
+  const SequencePaths p = sequence_paths("out", t);
+  EXPECT_EQ(t.id(), "ROT2D/day2/mug/mug3");
+  EXPECT_EQ(p.frames_dir, fs::path("out/Images/mug/mug3/ROT2D/day2/left"));
+  EXPECT_EQ(p.right_frames_dir, fs::path("out/Images/mug/mug3/ROT2D/day2/right"));
+  EXPECT_EQ(p.frame_name(3), "00003.jpg");
+  EXPECT_EQ(p.crops_dir, fs::path("out/crops/ROT2D/day2/mug"));
+
+  SequenceKey bad = categorization_key("../evil");
+  EXPECT_THROW(bad.id(), Error);
+  bad.instance = "";
+  EXPECT_THROW(sequence_paths("out", bad), Error);
+  EXPECT_EQ(parse_preset("transformations"), DatasetPreset::transformations);
+  try {
+    parse_preset("imagenet");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "--preset");
+    EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
+  }
+}
+
+TEST(ShardSpec, ShardsPartitionTheListAndTheirUnionIsAll) {
+  for (int n : {1, 2, 3, 7}) {
+    std::multiset<std::size_t> seen;
+    for (int i = 0; i < n; ++i) {
+      const ShardSpec shard = ShardSpec::parse(std::to_string(i) + "/" + std::to_string(n));
+      EXPECT_EQ(shard.index, i);
+      EXPECT_EQ(shard.count, n);
+      for (std::size_t p : shard_positions(20, shard)) {
+        EXPECT_TRUE(shard.owns(p));
+        seen.insert(p);
+      }
+    }
+    ASSERT_EQ(seen.size(), 20u) << n;
+    for (std::size_t p = 0; p < 20; ++p) EXPECT_EQ(seen.count(p), 1u);
+  }
+  EXPECT_EQ(shard_positions(5, ShardSpec::parse("0/2")), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_EQ(shard_positions(5, ShardSpec::parse("1/2")), (std::vector<std::size_t>{1, 3}));
+}
+
+TEST(ShardSpec, BadSpecsAreUsageErrorsOnTheShardFlag) {
+  for (const char* text :
+       {"3/2", "2/2", "a/b", "1/0", "1", "", "-1/2", "1/2/3", " 1/2", "1/+2", "99999999999/3"}) {
+    try {
+      ShardSpec::parse(text);
+      ADD_FAILURE() << "accepted '" << text << "'";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.field().value_or(""), "--shard") << text;
+      EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
+      EXPECT_NE(e.message().find(text), std::string::npos) << e.message();
+    }
+  }
+}
+
+TEST(ImgInfo, LinesHaveTheICubWorldTransformationsFormat) {
+  ImgInfoLine line{"00012.jpg", 1.5, 1.4666666, perception::ImageBox{10.4, 20.6, 40.2, 30.0}, 812};
+  EXPECT_EQ(format_img_info_line(line), "00012.jpg 1.500000 1.466667 31 36 812 10 21 40 30");
+  const ImgInfoLine parsed = parse_img_info_line(format_img_info_line(line));
+  EXPECT_EQ(parsed.name, "00012.jpg");
+  EXPECT_EQ(parsed.box, (perception::ImageBox{10, 21, 40, 30}));
+  EXPECT_EQ(parsed.blob_pixels, 812);
+  EXPECT_NEAR(parsed.box_time, 1.466667, 1e-9);
+  ImgInfoLine none{"00013.jpg", 2.0, 2.0, std::nullopt, 0};
+  EXPECT_EQ(format_img_info_line(none), "00013.jpg 2.000000 2.000000 -1 -1 0 -1 -1 -1 -1");
+  EXPECT_FALSE(parse_img_info_line(format_img_info_line(none)).box);
+  EXPECT_THROW(parse_img_info_line("00013.jpg 2.0 2.0 1 2 3"), Error);
+  EXPECT_THROW(parse_img_info_line("00013.jpg 2.0 2.0 1 2 3 4 5 6 7 extra"), Error);
+  EXPECT_THROW(format_img_info_line({"a b.jpg", 0, 0, std::nullopt, 0}), Error);
+}
+
+TEST(Manifest, LinesRoundTripExactlyWithTheContractFields) {
+  const ManifestRecord record = sample_record();
+  const std::string line = manifest_line(record);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  for (const char* field :
+       {"\"image\"", "\"crop\"", "\"t\"", "\"mode\"", "\"split\"", "\"set\"", "\"category\"",
+        "\"instance\"", "\"day\"", "\"box_detected\"", "\"box_true\":null", "\"iou\"",
+        "\"visible_fraction\"", "\"joints\"", "\"camera_pose\"", "\"seed\":18446744073709551557"})
+    EXPECT_NE(line.find(field), std::string::npos) << field << " in " << line;
+  EXPECT_EQ(parse_manifest_line(line), record);
+  ManifestRecord no_crop = record;
+  no_crop.crop.clear();
+  EXPECT_NE(manifest_line(no_crop).find("\"crop\":null"), std::string::npos);
+  EXPECT_EQ(parse_manifest_line(manifest_line(no_crop)), no_crop);
+}
+
+TEST(Manifest, MalformedLinesNameTheField) {
+  EXPECT_THROW(parse_manifest_line("not json"), Error);
+  std::string line = manifest_line(sample_record());
+  const std::string without_day = line.replace(line.find("\"day\":2,"), 8, "");
+  try {
+    parse_manifest_line(without_day);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "manifest.day");
+  }
+  std::string bad_box = manifest_line(sample_record());
+  bad_box.replace(bad_box.find("[10.5,20.0,40.0,30.25]"), 22, "[1,2]");
+  try {
+    parse_manifest_line(bad_box);
+    FAIL() << bad_box;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "manifest.box_detected");
+  }
+}
+
+TEST_F(TempDir, SequenceWriterWritesImagesManifestAndImgInfo) {
+  const SequenceKey key = categorization_key("mug1");
+  EXPECT_EQ(sequence_state(dir_, key), SequenceState::absent);
+  write_sequence(dir_, key, 4, /*commit=*/false);
+  EXPECT_EQ(sequence_state(dir_, key), SequenceState::partial);
+  write_sequence(dir_, key, 4);
+  EXPECT_EQ(sequence_state(dir_, key), SequenceState::complete);
+  const SequencePaths paths = sequence_paths(dir_, key);
+  const auto records = read_manifest(paths.manifest);
+  ASSERT_EQ(records.size(), 4u);
+  EXPECT_EQ(records[2].image, "frames/train/mug/mug1/00002.png");
+  EXPECT_EQ(records[2].crop, "crops/train/mug/mug1_00002.png");
+  EXPECT_EQ(records[2].category, "mug");
+  EXPECT_NEAR(records[2].iou, 0.8, 1e-12);  // computed by the writer from the two boxes
+  EXPECT_TRUE(fs::exists(dir_ / records[3].image));
+  EXPECT_TRUE(fs::exists(dir_ / records[3].crop));
+  std::istringstream info(read(paths.frames_dir / "img_info.txt"));
+  std::string line;
+  int lines = 0;
+  while (std::getline(info, line)) {
+    const ImgInfoLine parsed = parse_img_info_line(line);
+    EXPECT_EQ(parsed.name, paths.frame_name(lines));
+    EXPECT_EQ(parsed.blob_pixels, 60 + lines);
+    ++lines;
+  }
+  EXPECT_EQ(lines, 4);
+}
+
+// A killed run: sequence A complete, B half-written (with a stray temporary of an atomic
+// write), C never started. Resuming skips A, redoes B, does C: complete, no duplicates, A's files
+// untouched.
+TEST_F(TempDir, ResumeAfterAKilledRunRedoesPartialSequencesOnly) {
+  const std::vector<SequenceKey> keys = {categorization_key("mug1"), categorization_key("mug2"),
+                                         categorization_key("mug3")};
+  write_sequence(dir_, keys[0], 3);
+  write_sequence(dir_, keys[1], 5, /*commit=*/false);
+  write_file_atomically(dir_ / "crops/train/mug/.mug2_00009.png.tmp-killed", std::string_view("x"));
+  const auto a_time = fs::last_write_time(dir_ / "crops/train/mug/mug1_00000.png");
+
+  int redone = 0;
+  for (const SequenceKey& key : keys) {
+    if (sequence_state(dir_, key) == SequenceState::complete) continue;
+    write_sequence(dir_, key, 3);
+    ++redone;
+  }
+  EXPECT_EQ(redone, 2);
+  EXPECT_EQ(fs::last_write_time(dir_ / "crops/train/mug/mug1_00000.png"), a_time);
+
+  const AssembledManifest assembled = assemble_manifest(dir_, keys, dir_ / "manifest.jsonl");
+  EXPECT_EQ(assembled.sequences, 3u);
+  EXPECT_TRUE(assembled.missing.empty());
+  EXPECT_EQ(assembled.lines, 9u);
+  const auto records = read_manifest(dir_ / "manifest.jsonl");
+  ASSERT_EQ(records.size(), 9u);
+  std::set<std::string> images, crops;
+  for (const auto& r : records) {
+    images.insert(r.image);
+    crops.insert(r.crop);
+  }
+  EXPECT_EQ(images.size(), 9u);
+  EXPECT_EQ(crops.size(), 9u);
+  std::size_t crop_files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "crops/train/mug")) {
+    ++crop_files;
+    EXPECT_TRUE(crops.count("crops/train/mug/" + entry.path().filename().string())) << entry.path();
+  }
+  EXPECT_EQ(crop_files, 9u);  // mug2's frames 3, 4 and the stray temporary are gone
+  EXPECT_FALSE(fs::exists(dir_ / "frames/train/mug/mug2/00004.png"));
+}
+
+TEST_F(TempDir, ShardedRunsUnionToTheUnshardedRun) {
+  std::vector<SequenceKey> keys;
+  for (const char* set : {"train", "robot"})
+    for (const char* instance : {"mug1", "mug2", "mug3"})
+      keys.push_back(categorization_key(instance, set));
+  const fs::path full = dir_ / "full", sharded = dir_ / "sharded";
+  for (const auto& key : keys) write_sequence(full, key, 2);
+  for (const char* spec : {"1/2", "0/2"})  // any order
+    for (std::size_t p : shard_positions(keys.size(), ShardSpec::parse(spec)))
+      write_sequence(sharded, keys[p], 2);
+  assemble_manifest(full, keys, full / "manifest.jsonl");
+  const AssembledManifest union_manifest =
+      assemble_manifest(sharded, keys, sharded / "manifest.jsonl");
+  EXPECT_EQ(union_manifest.lines, 12u);
+  EXPECT_EQ(read(full / "manifest.jsonl"), read(sharded / "manifest.jsonl"));
+  for (const auto& r : read_manifest(full / "manifest.jsonl")) {
+    EXPECT_EQ(read(full / r.image), read(sharded / r.image)) << r.image;
+    EXPECT_EQ(read(full / r.crop), read(sharded / r.crop)) << r.crop;
+  }
+  // One shard alone: the assembled manifest says what is missing.
+  const fs::path half = dir_ / "half";
+  for (std::size_t p : shard_positions(keys.size(), ShardSpec::parse("0/2")))
+    write_sequence(half, keys[p], 2);
+  const AssembledManifest partial = assemble_manifest(half, keys, half / "manifest.jsonl");
+  EXPECT_EQ(partial.sequences, 3u);
+  EXPECT_EQ(partial.missing, (std::vector<std::string>{keys[1].id(), keys[3].id(), keys[5].id()}));
+}
+
+TEST(ProgressReporter, ReportsRateAndEtaThrottledByTheInterval) {
+  double now = 100.0;
+  std::vector<ProgressReport> reports;
+  ProgressReporter progress(
+      100, [&](const ProgressReport& r) { reports.push_back(r); }, 1.0, [&] { return now; });
+  progress.skip(20);  // already on disk (resume): done, but not in the rate
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].done, 20u);
+  EXPECT_EQ(reports[0].eta_s, -1.0);
+  for (int i = 0; i < 40; ++i) {
+    now += 0.125;  // exact in binary
+    progress.advance();
+  }
+  // Calls at most once per second: at t = 101, 102, 103, 104, 105 (+ the first).
+  EXPECT_EQ(reports.size(), 6u);
+  const ProgressReport last = progress.report();
+  EXPECT_EQ(last.done, 60u);
+  EXPECT_NEAR(last.elapsed_s, 5.0, 1e-9);
+  EXPECT_NEAR(last.rate_per_s, 8.0, 1e-9);
+  EXPECT_NEAR(last.eta_s, 5.0, 1e-9);
+  EXPECT_EQ(reports.back().done, 60u);
+  progress.finish();
+  progress.finish();
+  EXPECT_EQ(reports.size(), 7u);
+  EXPECT_TRUE(reports.back().finished);
+}
+
+}  // namespace
+}  // namespace icub::datasets

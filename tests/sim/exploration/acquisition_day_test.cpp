@@ -1,0 +1,127 @@
+// Acquisition days: one seeded variation setting (lights, background, clutter, object look,
+// camera exposure/blur/noise). Same day → same look (spec and pixels); another day → another look.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/error.hpp"
+#include "sim/exploration/exploration_session.hpp"
+#include "sim/runtime/camera_renderer.hpp"
+#include "sim/runtime/world.hpp"
+
+namespace icub::sim {
+namespace {
+
+AcquisitionDay day_with_seed(std::uint64_t seed) {
+  AcquisitionDay day;
+  day.seed = seed;
+  return day;
+}
+
+std::string field_of_check(const AcquisitionDay& day) {
+  try {
+    day.check();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
+    return e.field().value_or("");
+  }
+  return "(no error)";
+}
+
+cv::Mat flat_image(unsigned char value) {
+  return cv::Mat(60, 80, CV_8UC3, cv::Scalar(value, value, value));
+}
+
+TEST(AcquisitionDay, BadValuesNameTheField) {
+  EXPECT_EQ(field_of_check(AcquisitionDay{}), "(no error)");
+  AcquisitionDay d;
+  d.index = 0;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.index");
+  d = {};
+  d.light_intensity_jitter = 1.0;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.light_intensity_jitter");
+  d = {};
+  d.clutter_objects = -1;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.clutter_objects");
+  d = {};
+  d.camera_blur_sigma = -0.5;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.camera_blur_sigma");
+  d = {};
+  d.exposure_gain_jitter = 1.5;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.exposure_gain_jitter");
+}
+
+TEST(AcquisitionDay, SameDaySameSceneAnotherDayAnotherScene) {
+  const SceneSpec base = load_scene_spec(default_scene_path());
+  const SceneSpec a = apply_day(base, day_with_seed(5));
+  const SceneSpec b = apply_day(base, day_with_seed(5));
+  const SceneSpec c = apply_day(base, day_with_seed(6));
+  ASSERT_EQ(a.lights.size(), base.lights.size());
+  for (size_t i = 0; i < a.lights.size(); ++i) {
+    EXPECT_EQ(a.lights[i].intensity, b.lights[i].intensity);
+    EXPECT_EQ(a.lights[i].direction, b.lights[i].direction);
+    EXPECT_EQ(a.lights[i].colour, b.lights[i].colour);
+    EXPECT_LE(std::abs(a.lights[i].intensity / base.lights[i].intensity - 1.0), 0.25 + 1e-9);
+  }
+  EXPECT_NE(a.lights[0].intensity, c.lights[0].intensity);
+  EXPECT_NE(a.room.walls.colour, c.room.walls.colour);
+  EXPECT_EQ(a.room.walls.colour, b.room.walls.colour);
+  EXPECT_EQ(a.clutter.count, 2);
+  EXPECT_EQ(a.clutter.seed, b.clutter.seed);
+  EXPECT_NE(a.clutter.seed, c.clutter.seed);
+  EXPECT_TRUE(a.variation.object_look);
+  EXPECT_NO_THROW(a.check());
+  EXPECT_NO_THROW(c.check());
+  // A day without clutter leaves the table as it is.
+  AcquisitionDay quiet = day_with_seed(5);
+  quiet.clutter_objects = 0;
+  EXPECT_EQ(apply_day(base, quiet).clutter.count, base.clutter.count);
+}
+
+TEST(AcquisitionDay, CameraEffectsAreSeededPerFrame) {
+  const AcquisitionDay day = day_with_seed(3);
+  cv::Mat a = flat_image(120), b = flat_image(120), c = flat_image(120);
+  apply_camera_effects(a, day, 11);
+  apply_camera_effects(b, day, 11);
+  apply_camera_effects(c, day, 12);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);  // same frame seed, same pixels
+  EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);   // another frame, other noise
+  // Noise of the asked sigma around the day's gain (one gain for the whole day).
+  cv::Scalar mean_a, sd_a, mean_c, sd_c;
+  cv::meanStdDev(a, mean_a, sd_a);
+  cv::meanStdDev(c, mean_c, sd_c);
+  EXPECT_NEAR(sd_a[0], day.camera_noise_sigma, 0.3);
+  EXPECT_NEAR(mean_a[0], mean_c[0], 0.5);
+  EXPECT_LE(std::abs(mean_a[0] / 120.0 - 1.0), day.exposure_gain_jitter + 0.01);
+  // No effects: the image is untouched; blur smooths an edge.
+  AcquisitionDay none = day;
+  none.camera_noise_sigma = 0.0;
+  none.exposure_gain_jitter = 0.0;
+  cv::Mat untouched = flat_image(90);
+  apply_camera_effects(untouched, none, 1);
+  EXPECT_EQ(cv::norm(untouched, flat_image(90), cv::NORM_INF), 0.0);
+  none.camera_blur_sigma = 2.0;
+  cv::Mat edge = flat_image(0);
+  edge.colRange(40, 80).setTo(cv::Scalar(200, 200, 200));
+  apply_camera_effects(edge, none, 1);
+  EXPECT_GT(edge.at<cv::Vec3b>(30, 39)[0], 20);
+  EXPECT_LT(edge.at<cv::Vec3b>(30, 40)[0], 180);
+}
+
+TEST(AcquisitionDay, RenderedDaysLookDifferentAndTheSameDayLooksTheSame) {
+  SceneSpec base = load_scene_spec(default_scene_path());
+  auto render = [&](std::uint64_t seed) {
+    AcquisitionDay day = day_with_seed(seed);
+    day.clutter_objects = 1;
+    World world(apply_day(base, day));
+    CameraRenderer renderer(world);
+    return renderer.render("left_eye", {.width = 160, .height = 120}).rgb;
+  };
+  const cv::Mat a = render(21), b = render(21), c = render(22);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  const double mean_difference = cv::norm(a, c, cv::NORM_L1) / static_cast<double>(a.total() * 3);
+  EXPECT_GT(mean_difference, 3.0) << "grey levels per channel";
+}
+
+}  // namespace
+}  // namespace icub::sim

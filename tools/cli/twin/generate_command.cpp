@@ -1,0 +1,232 @@
+// `icub-twin generate`: the synthetic iCubWorld generator (issue 6 item 5) — the twin's human-
+// and robot-mode exploration sessions written out as iCubWorld-layout datasets (frames, crops,
+// img_info.txt, a JSON-lines manifest, summary.json). The work is datasets::generate_dataset
+// (datasets/dataset_generator.hpp); this file parses the flags, prints the --dry-run plan, draws
+// the progress bar and prints the summary.
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "datasets/dataset_generator.hpp"
+
+namespace icub::cli {
+namespace {
+
+struct GenerateArguments {
+  std::string preset;
+  std::string out;
+  std::uint64_t seed = 1;
+  int frames = 0;
+  std::string resolution;
+  std::string shard = "0/1";
+  int jobs = 1;
+  bool resume = false;
+  bool dry_run = false;
+  std::string scene;
+};
+
+// "WxH" → width, height (usage error on --resolution otherwise).
+std::pair<int, int> parse_resolution(const std::string& text) {
+  const auto bad = [&] {
+    return usage_error("expected WxH in pixels, e.g. 320x240, got '" + text + "'", "--resolution");
+  };
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw bad();
+  int w = 0, h = 0;
+  const char* begin = text.data();
+  const auto [end_w, e1] = std::from_chars(begin, begin + x, w);
+  const auto [end_h, e2] = std::from_chars(begin + x + 1, begin + text.size(), h);
+  if (x == 0 || e1 != std::errc() || end_w != begin + x || x + 1 == text.size() ||
+      e2 != std::errc() || end_h != begin + text.size() || w <= 0 || h <= 0)
+    throw bad();
+  return {w, h};
+}
+
+std::string human_bytes(double bytes) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
+  int u = 0;
+  while (bytes >= 1000.0 && u < 4) {
+    bytes /= 1000.0;
+    ++u;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %s", bytes, units[u]);
+  return text;
+}
+
+std::string duration(double seconds) {
+  if (seconds < 0) return "?";
+  const long s = long(seconds + 0.5);
+  char text[32];
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  return text;
+}
+
+void print_plan(const datasets::GeneratorOptions& options, const datasets::DatasetPlan& plan) {
+  const datasets::PlannedSequence& first = plan.sequences.front();
+  std::printf("plan: %s, seed %llu, %zu sequences of %d frames at %dx%d; this shard (%d/%d): %zu\n",
+              std::string(datasets::preset_name(plan.preset)).c_str(),
+              (unsigned long long)options.seed, plan.sequences.size(), first.frames,
+              first.outputs.width, first.outputs.height, options.shard.index, options.shard.count,
+              plan.shard.size());
+  std::printf("%5s  %-36s %-10s %-5s %3s %6s  %s\n", "#", "sequence", "object", "mode", "day",
+              "frames", "seed");
+  for (std::size_t p : plan.shard) {
+    const datasets::PlannedSequence& s = plan.sequences[p];
+    std::printf("%5zu  %-36s %-10s %-5s %3d %6d  %llu\n", p, s.key.id().c_str(), s.object.c_str(),
+                s.key.mode.c_str(), s.key.day, s.frames, (unsigned long long)s.seed);
+  }
+  std::printf("total: %llu frames in %zu sequences, about %s on disk (estimate); nothing written\n",
+              (unsigned long long)plan.shard_frames(), plan.shard.size(),
+              human_bytes(double(datasets::estimate_disk_bytes(plan))).c_str());
+}
+
+// A progress bar on stderr: redrawn in place on a terminal, a line every 10 s otherwise.
+datasets::GeneratorProgress progress_bar() {
+  if (spdlog::get_level() > spdlog::level::info) return {};
+  const bool terminal = ::isatty(2) != 0;
+  auto last_line = std::make_shared<double>(-1e9);
+  return [terminal, last_line](const icub::ProgressReport& r) {
+    // Off a terminal: a line every 10 s and the final one (not the last frame's twice).
+    if (!terminal && !r.finished && (r.elapsed_s - *last_line < 10.0 || r.done == r.total)) return;
+    *last_line = r.elapsed_s;
+    const double fraction = r.total > 0 ? double(r.done) / double(r.total) : 1.0;
+    const int width = 30, filled = int(fraction * width + 0.5);
+    std::fprintf(stderr, "%s[%s%s] %llu/%llu frames  %.1f frames/s  ETA %s%s", terminal ? "\r" : "",
+                 std::string(std::size_t(filled), '#').c_str(),
+                 std::string(std::size_t(width - filled), '.').c_str(), (unsigned long long)r.done,
+                 (unsigned long long)r.total, r.rate_per_s,
+                 duration(r.finished ? 0.0 : r.eta_s).c_str(), terminal && !r.finished ? "" : "\n");
+    std::fflush(stderr);
+  };
+}
+
+void print_summary(const datasets::GeneratorResult& result) {
+  const datasets::GeneratorSummary& s = result.summary;
+  const auto fraction = [](const std::optional<double>& v) {
+    char text[32];
+    if (!v) return std::string("n/a");
+    std::snprintf(text, sizeof text, "%.3f", *v);
+    return std::string(text);
+  };
+  std::printf(
+      "generated %llu frames (%zu sequences, %zu already complete) at %.1f frames/s "
+      "(%.1f per CPU second)\n",
+      (unsigned long long)s.frames_generated, s.sequences_generated, s.sequences_skipped,
+      s.frames_per_s, s.cpu_s > 0.0 ? double(s.frames_generated) / s.cpu_s : 0.0);
+  std::printf("dataset: %llu frames in %zu complete sequences\n", (unsigned long long)s.frames,
+              s.sequences_complete);
+  std::printf("human mode: detector IoU >= 0.5 on %s of the frames with the object visible\n",
+              fraction(s.quality.human_iou_ge_0_5_fraction()).c_str());
+  std::printf("robot mode: FK box contains the object's centre on %s of the frames\n",
+              fraction(s.quality.robot_box_contains_centre_fraction()).c_str());
+  std::printf("%s", datasets::format_iou_histogram(s.quality).c_str());
+  std::printf("manifest: %s\nsummary:  %s\n", result.manifest.c_str(), result.summary_json.c_str());
+  if (!s.sequences_missing.empty())
+    spdlog::warn(
+        "{} sequences of the plan are not complete yet (other shards?); the manifest lists "
+        "the complete ones only — run again with --resume to finish them",
+        s.sequences_missing.size());
+}
+
+void run_generate(const GenerateArguments& args) {
+  datasets::GeneratorOptions options;
+  options.preset = datasets::parse_preset(args.preset);
+  options.out = args.out;
+  options.seed = args.seed;
+  if (args.frames < 1 && args.frames != 0) throw usage_error("must be >= 1", "--frames");
+  options.frames = args.frames;
+  if (!args.resolution.empty())
+    std::tie(options.width, options.height) = parse_resolution(args.resolution);
+  options.shard = datasets::ShardSpec::parse(args.shard);
+  options.jobs = args.jobs;
+  options.resume = args.resume;
+  const datasets::DatasetPlan plan = datasets::plan_dataset(options);  // checks every option
+  if (args.dry_run) {
+    print_plan(options, plan);
+    return;
+  }
+  spdlog::info("generating {} frames ({} sequences) into {} with {} job(s)", plan.shard_frames(),
+               plan.shard.size(), args.out, options.jobs);
+  const datasets::GeneratorResult result = datasets::generate_dataset(
+      options, datasets::exploration_session_factory(args.scene), progress_bar());
+  print_summary(result);
+}
+
+constexpr const char* kFooter = R"(
+Presets (FACTS §3):
+  hello-icubworld  iCubWorld 1.0: 7 objects x {human, robot} x {train (day 1), test (day 2,
+                   new trajectories)} x 500 frames, 320x240, crops 80x80 (human) / 160x160 (robot)
+                     DIR/frames/<mode>/<split>/<object>/NNNNN.png
+                     DIR/crops/<mode>/<split>/<object>/NNNNN.png
+  categorization   10 categories x 3 training instances x 200 frames (human, day 1); test sets
+                   demonstrator (same instances), categorization (new instance), robot,
+                   background; 640x480, crops 160x160
+                     DIR/frames/<set>/<category>/<instance>/NNNNN.png
+                     DIR/crops/<set>/<category>/<instance>_NNNNN.png
+  transformations  40 objects x {ROT2D, ROT3D, SCALE, TRANSL, MIX} x days {1, 2}, 150 frames at
+                   10 frames/s, left and right eye, 640x480
+                     DIR/Images/<category>/<instance>/<set>/day<N>/{left,right}/NNNNN.jpg
+                     DIR/crops/<set>/day<N>/<category>/<instance>_NNNNN.png
+Every frame folder has an img_info.txt (name img_t bb_t cx cy blobPixels tlx tly w h); every
+crop root (DIR/crops/<mode>/<split>, DIR/crops/<set>, DIR/crops/<set>/day<N>) is an image folder
+for `icub-twin evaluate --train ... --test ...`. DIR/manifest.jsonl has one JSON line per frame
+(boxes, IoU, visible fraction, joints, camera pose, seed); DIR/summary.json the frame count,
+frames/s and the quality figures; DIR/generator.json what the dataset was made with.
+
+Robustness: files appear atomically; a sequence is complete once DIR/sequences/<id>.jsonl
+exists. After a crash or Ctrl-C, run the same command with --resume: complete sequences are
+kept, partial ones redone. Shards split the sequences (position p goes to shard p mod N); run
+them on several machines or one after the other, then merge the folders and run once more with
+--resume (no --shard) to assemble the manifest.
+
+Examples:
+  icub-twin generate --preset hello-icubworld --out hello --dry-run
+  icub-twin generate --preset hello-icubworld --out hello --frames 50 --jobs 2
+  icub-twin generate --preset categorization --out cat --shard 0/4 --resume
+  icub-twin evaluate --train hello/crops/human/train --test hello/crops/human/test
+)";
+
+void register_generate_command(CLI::App& app) {
+  auto args = std::make_shared<GenerateArguments>();
+  auto* command = app.add_subcommand(
+      "generate",
+      "Generate a synthetic iCubWorld dataset with the twin (human- and robot-mode "
+      "exploration): frames, crops, img_info.txt, a JSON-lines manifest and a quality summary.");
+  command->footer(kFooter);
+  command
+      ->add_option("--preset", args->preset,
+                   "hello-icubworld, categorization or transformations (see below)")
+      ->required();
+  command->add_option("--out", args->out, "Dataset directory (created)")->required();
+  command->add_option("--seed", args->seed, "Dataset seed; every sequence's seed derives from it")
+      ->capture_default_str();
+  command->add_option("--frames", args->frames,
+                      "Frames per sequence (default: the preset's 500 / 200 / 150)");
+  command->add_option("--resolution", args->resolution,
+                      "Eye image size WxH (default 320x240, 640x480 for categorization and "
+                      "transformations); crops scale with the width");
+  command->add_option("--shard", args->shard, "Generate only shard I of N (I/N, 0-based)")
+      ->capture_default_str();
+  command->add_option("--jobs", args->jobs, "Worker threads, each with its own twin")
+      ->capture_default_str();
+  command->add_flag("--resume", args->resume,
+                    "Keep the complete sequences of DIR, redo partial ones");
+  command->add_flag("--dry-run", args->dry_run,
+                    "Print the plan (sequences, frames, disk estimate) and write nothing");
+  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)");
+  command->callback([args] { run_generate(*args); });
+}
+
+const CommandRegistration registration{"generate", register_generate_command};
+
+}  // namespace
+}  // namespace icub::cli

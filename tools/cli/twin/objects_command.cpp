@@ -1,0 +1,117 @@
+// `icub-twin objects`: the object catalogue (models/objects/catalogue.yaml) — a table of the
+// objects (name, segmentation id, set, category, instance, shape, size, mass, friction), or JSON
+// lines with --json, optionally filtered by set or category, and a rendered contact sheet with
+// --sheet (every listed object alone, from 0.3–0.6 m, as the eyes see it).
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "sim/objects/catalogue_sheet.hpp"
+#include "sim/objects/object_catalogue.hpp"
+
+namespace icub::cli {
+namespace {
+
+struct ObjectsArguments {
+  std::string catalogue = sim::ObjectCatalogue::builtin_path();
+  std::string set;
+  std::string category;
+  bool json = false;
+  std::string sheet;
+  int tile = 96;
+  std::uint64_t variation_seed = 0;
+};
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp.png");
+  if (!cv::imwrite(temporary.string(), image)) {
+    std::filesystem::remove(temporary);
+    throw Error("cannot write the PNG").file(path).field("--sheet");
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+void run_objects(const ObjectsArguments& args) {
+  const sim::ObjectCatalogue catalogue = sim::ObjectCatalogue::load(args.catalogue);
+  if (!args.set.empty() && catalogue.in_set(args.set).empty())
+    throw usage_error("no objects in set '" + args.set + "' (categorization, icubworld1)", "--set");
+  std::vector<const sim::ObjectSpec*> chosen;
+  for (const sim::ObjectSpec& o : catalogue.objects()) {
+    if ((args.set.empty() || o.set == args.set) &&
+        (args.category.empty() || o.category == args.category))
+      chosen.push_back(&o);
+  }
+  if (chosen.empty()) {
+    std::string hint;
+    for (const std::string& c : sim::close_names(args.category, catalogue.categories()))
+      hint += (hint.empty() ? "" : ", ") + c;
+    throw usage_error("no objects in category '" + args.category + "'; close: " + hint,
+                      "--category");
+  }
+  for (const sim::ObjectSpec* o : chosen) {
+    if (args.json) {
+      const nlohmann::json line = {{"name", o->name},
+                                   {"id", o->id},
+                                   {"set", o->set},
+                                   {"category", o->category},
+                                   {"instance", o->instance},
+                                   {"shape", o->shape},
+                                   {"size", {o->size.x(), o->size.y(), o->size.z()}},
+                                   {"mass", o->mass},
+                                   {"friction", o->friction},
+                                   {"pattern", sim::pattern_name(o->texture.pattern)},
+                                   {"text", o->texture.text}};
+      std::cout << line.dump() << '\n';
+    } else {
+      std::printf("%-12s %4d  %-15s %-9s %d  %-8s %5.3f x %5.3f x %5.3f m  %5.3f kg  mu %.2f\n",
+                  o->name.c_str(), o->id, o->set.c_str(), o->category.c_str(), o->instance,
+                  o->shape.c_str(), o->size.x(), o->size.y(), o->size.z(), o->mass, o->friction);
+    }
+  }
+  if (!args.sheet.empty()) {
+    spdlog::info("rendering {} objects off-screen", chosen.size());
+    sim::CatalogueSheetOptions options;
+    options.tile = args.tile;
+    options.variation_seed = args.variation_seed;
+    const sim::CatalogueSheet sheet = sim::render_catalogue_sheet(chosen, options);
+    write_png(args.sheet, sheet.image);
+    spdlog::info("wrote the contact sheet to {}", args.sheet);
+  }
+}
+
+void register_objects_command(CLI::App& app) {
+  auto args = std::make_shared<ObjectsArguments>();
+  auto* command = app.add_subcommand(
+      "objects",
+      "List the object catalogue (names, segmentation ids, sizes, masses) and optionally render "
+      "a contact sheet of the objects.");
+  command->add_option("--catalogue", args->catalogue, "Catalogue file (YAML)")
+      ->capture_default_str();
+  command->add_option("--set", args->set, "Only this set: categorization or icubworld1");
+  command->add_option("--category", args->category, "Only this category (e.g. mug)");
+  command->add_flag("--json", args->json, "One JSON object per line instead of a table");
+  command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG");
+  command->add_option("--tile", args->tile, "Pixels per object view on the sheet")
+      ->capture_default_str();
+  command
+      ->add_option("--variation-seed", args->variation_seed,
+                   "A seeded 'acquisition day' look (0 = the catalogue's colours)")
+      ->capture_default_str();
+  command->callback([args] {
+    if (args->tile < 16 || args->tile > 1024) throw usage_error("must lie in [16, 1024]", "--tile");
+    run_objects(*args);
+  });
+}
+
+const CommandRegistration registration{"objects", register_objects_command};
+
+}  // namespace
+}  // namespace icub::cli

@@ -1,6 +1,6 @@
-# GoogleTest suites, mirroring the libraries: one test program per tests/<dir>/*_test.cpp, every
-# test case registered with CTest. Label `scenario` for files named *_scenario_test.cpp or under
-# tests/scenarios/ (end-to-end runs of the twin and the pipeline), `unit` for the rest.
+# GoogleTest suites, mirroring the source folders: one test program per tests/<dir>/*_test.cpp,
+# every test case registered with CTest. Label `scenario` for files named *_scenario_test.cpp or
+# under tests/end_to_end/ (end-to-end runs of the twin and the pipeline), `unit` for the rest.
 # Data sets are found through ICUB_TWIN_SHARED_DIR (the ../shared folder beside the checkout).
 include(GoogleTest)
 
@@ -19,7 +19,7 @@ foreach(source ${test_sources})
   get_filename_component(directory ${relative} DIRECTORY)
   string(REPLACE "/" "_" directory "${directory}")
   set(name ${directory}_${stem})  # e.g. recognition_bce_test
-  if(relative MATCHES "^scenarios/" OR stem MATCHES "_scenario_test$")
+  if(relative MATCHES "^end_to_end/" OR stem MATCHES "_scenario_test$")
     set(label scenario)
   else()
     set(label unit)

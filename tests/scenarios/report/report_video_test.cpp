@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "common/error.hpp"
-#include "reports/report_test_support.hpp"
+#include "scenarios/report/report_test_support.hpp"
 #include "scenarios/scenario_report.hpp"
 #include "support/run_command.hpp"
 

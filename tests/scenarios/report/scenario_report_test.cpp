@@ -11,8 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.hpp"
-#include "reports/report_test_support.hpp"
-#include "reports/xml_test_parser.hpp"
+#include "scenarios/report/report_test_support.hpp"
+#include "scenarios/report/xml_test_parser.hpp"
 #include "scenarios/report_plots.hpp"
 #include "support/run_command.hpp"
 

@@ -5,7 +5,7 @@
 //   scenario's) TABLETOP_SWEEP_SEEDS    comma-separated seeds (default 1,2,3)
 //   TABLETOP_SWEEP_ACTIONS  comma-separated actions (default point,touch,push,grasp)
 //   TABLETOP_SWEEP_OBJECTS  keep only the scene's first N objects (default: all)
-//   tests/tabletop_tabletop_action_sweep_test --gtest_also_run_disabled_tests
+//   tests/scenarios_tabletop_tabletop_action_sweep_test --gtest_also_run_disabled_tests
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// The sequence plan of each generator preset (issue 6 item 5; see dataset_generator.hpp), the
+// The sequence plan of each generator preset (see dataset_generator.hpp), the
 // derived seeds and the disk estimate of --dry-run.
 #include <algorithm>
 
@@ -71,7 +71,8 @@ class PlanBuilder {
     s.outputs.width = width_;
     s.outputs.height = height_;
     s.outputs.frame_rate = defaults_.frame_rate;
-    // Categorization crops are 160×160 at 640×480 in both modes (FACTS §3); the other presets
+    // Categorization crops are 160×160 at 640×480 in both modes, as in the released set
+    // (docs/datasets.md#the-released-icubworld-sets); the other presets
     // use the real app's side per mode (80 / 160 at 320 wide), scaled with the width.
     if (options_.preset == DatasetPreset::categorization)
       s.outputs.crop_side = std::max(8, 160 * width_ / 640);
@@ -227,11 +228,8 @@ DatasetPlan plan_dataset(const GeneratorOptions& options) {
 }
 
 std::uint64_t estimate_disk_bytes(const DatasetPlan& plan) {
-  // Average encoded sizes measured on the twin's frames (camera noise on: lossless PNG
-  // compresses them poorly). At the generator's PNG setting (kPngFastest): ≈ 1.63 bytes per pixel
-  // for 320×240 frames (1.43 at 640×480), 1.92 for human and 1.76 for robot crops; JPEG
-  // (quality 95) ≈ 0.2 per eye; a manifest line ≈ 2.3 kB (45 joints). Checked: hello-icubworld
-  // --frames 60 wrote 269.3 MB; estimated 266.5 MB. (At PNG level 1: 1.75 and 2.1.)
+  // Average encoded sizes of the twin's frames at the generator's PNG setting (camera noise on:
+  // lossless PNG compresses them poorly); the measurements are in docs/tuning.md#disk-estimate.
   constexpr double png_bytes_per_pixel = 1.65, crop_bytes_per_pixel = 1.85;
   constexpr double jpeg_bytes_per_pixel = 0.2, manifest_line_bytes = 2300.0;
   double bytes = 0.0;

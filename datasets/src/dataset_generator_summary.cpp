@@ -1,4 +1,4 @@
-// The generator's quality figures (issue 6 "Quality": human-mode detector IoU, robot-mode FK box
+// The generator's quality figures (human-mode detector IoU, robot-mode FK box
 // containing the object's centre), computed by streaming a manifest, and summary.json.
 #include <cmath>
 #include <cstdio>

@@ -1,15 +1,15 @@
 // Atomic file writes — how every file of a generated dataset reaches the disk, so that a killed
 // run, a full disk or an unwritable directory never leaves a half-written file under its final
-// name (issue 6, "Robustness").
+// name.
 //
 // A file is written to a temporary name in the same directory (".<name>.tmp-XXXXXX", created
 // with mkstemp), fsync'ed, then renamed onto the final name (rename is atomic within a file
 // system). On any error the temporary is removed and an icub::Error is thrown that names the
 // final path and the OS reason (strerror: "No space left on device", "Not a directory", ...).
 // FileSync::none skips the fsync: a killed process still never leaves a partial file under the
-// final name (only a power loss could); the dataset writer uses it for images (an fsync costs
-// ~8 ms per file on this machine's disk, more than a frame's budget) and syncs the file system
-// once per sequence before marking it complete.
+// final name (only a power loss could); the dataset writer uses it for images (an fsync per file
+// costs more than a frame's budget, docs/tuning.md#file-sync) and syncs the file system once per
+// sequence before marking it complete.
 //
 //   write_file_atomically("out/summary.json", text);
 //   write_image_atomically("out/crops/00001.png", crop);       // PNG or JPEG by extension
@@ -66,8 +66,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 enum class ImageFormat { png, jpeg };
 
 // png_compression kPngFastest: OpenCV's own speed setting (the SUB filter on every row, zlib
-// level 1, run-length strategy) — still lossless, 2–3x faster than level 1 with libpng's
-// adaptive filters (measured on 320×240 twin frames: ~6 vs ~13 ms) and ~5% smaller.
+// level 1, run-length strategy) — still lossless, faster than level 1 with libpng's adaptive
+// filters and slightly smaller (docs/tuning.md#png-setting).
 inline constexpr int kPngFastest = -1;
 
 struct ImageWriteOptions {

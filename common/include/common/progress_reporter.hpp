@@ -1,4 +1,4 @@
-// ProgressReporter — rate and ETA of a long run (the generator's progress bar, issue 6), as a
+// ProgressReporter — rate and ETA of a long run (the generator's progress bar), as a
 // callback: the library never prints; the command line renders the reports.
 //
 // advance(n) counts frames produced; skip(n) counts frames already on disk (a resumed run), which

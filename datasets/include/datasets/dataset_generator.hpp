@@ -1,4 +1,4 @@
-// The synthetic iCubWorld generator behind `icub-twin generate` (issue 6 item 5): the sequence
+// The synthetic iCubWorld generator behind `icub-twin generate`: the sequence
 // plan of each preset, and the run that turns the plan into a dataset on disk with sharding,
 // worker threads, resume, a progress report, the assembled manifest and DIR/summary.json.
 //
@@ -62,8 +62,8 @@ struct GeneratorOptions {
   ShardSpec shard;            // this run's part of the plan
   int jobs = 1;               // worker threads, each with its own sessions and GL context
   bool resume = false;        // skip complete sequences (partial ones are redone)
-  // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest: about 6 ms
-  // instead of 13 for a 320×240 frame at level 1, files ~5% smaller).
+  // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
+  // docs/tuning.md#png-setting).
   ImageWriteOptions images{.png_compression = kPngFastest};
   // Benchmarks (`icub-twin bench generate`): generate only the shard's sequences for which this
   // returns true (empty: all); the others count as missing in the assembled manifest.
@@ -112,7 +112,7 @@ using SessionFactory =
 // (dataset_generator_sessions.cpp).
 SessionFactory exploration_session_factory(const std::string& scene_path = "");
 
-// Quality figures of a dataset (issue 6 "Quality"), computed from its manifest.
+// Quality figures of a dataset, computed from its manifest.
 struct DatasetQuality {
   std::uint64_t frames = 0;
   std::uint64_t human_frames_visible = 0;  // human-mode frames with a true box

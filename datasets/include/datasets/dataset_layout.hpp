@@ -1,4 +1,5 @@
-// Where the synthetic iCubWorld generator puts things (FACTS §3, issue 6), and how its work is
+// Where the synthetic iCubWorld generator puts things (the released layouts these follow are in
+// docs/datasets.md#the-released-icubworld-sets), and how its work is
 // split into shards.
 //
 // A dataset is a list of sequences (acquisitions: one object, one mode, one set, one day). Each

@@ -1,7 +1,7 @@
-// Writing a synthetic iCubWorld dataset sequence by sequence (issue 6): the JSON-lines manifest,
+// Writing a synthetic iCubWorld dataset sequence by sequence: the JSON-lines manifest,
 // the per-sequence writer with its completion marker, and resume.
 //
-// Manifest lines (the contract of issue 6), one JSON object per frame:
+// Manifest lines (a stable format: docs/datasets.md lists the fields), one JSON object per frame:
 //   {"image": path, "crop": path|null, "t": s, "mode": "human|robot", "split": ..., "set": ...,
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},

@@ -2,7 +2,7 @@
 // eyes; sim/runtime/mujoco_camera.hpp reads them off a model).
 //
 // MuJoCo 2.2 cameras are ideal pinholes with a vertical field of view `fovy`, square pixels and
-// the principal point at the image centre (FACTS §1). For a W×H image:
+// the principal point at the image centre (docs/robot.md#eye-cameras). For a W×H image:
 //   fx = fy = H / (2 tan(fovy / 2)),  cx = W / 2,  cy = H / 2,
 // with continuous pixel coordinates whose pixel (0,0) has its centre at (0.5, 0.5), u to the
 // right and v down. MuJoCo cameras look along their -z axis with +y up, so a point with camera

@@ -1,6 +1,7 @@
-// Square crops around a box centre — what the on-the-fly recognition app feeds the coder
-// (FACTS §2: side 80 px in human mode, 160 px in robot mode, at 320×240; radius 40 / 80 around
-// the target). The crop keeps its side S at the image borders in one of two ways:
+// Square crops around a box centre — what the robot's on-the-fly recognition app feeds the coder:
+// side 80 px in human mode, 160 px in robot mode, at 320×240 (a radius of 40 / 80 px around the
+// target; docs/robot.md#the-robots-own-recognition-apps). The crop keeps its side S at the image
+// borders in one of two ways:
 //  - CropBorder::shift (default): the S×S window is moved inside the image, so every crop pixel
 //    is a real pixel and the box centre is off-centre near the borders (S must fit the image);
 //  - CropBorder::pad: the window stays centred on the box and pixels outside the image are

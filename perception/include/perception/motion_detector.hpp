@@ -1,5 +1,6 @@
 // MotionDetector — the twin's model of the iCub's independent-motion detector (human mode,
-// paper §2.2; FACTS §2: "optical-flow nodes, a blob persisting ≥ 3 frames"). It finds the
+// paper §2.2; the robot's detector tracks optical-flow nodes and reports a blob that persists for
+// at least 3 frames, docs/robot.md#the-robots-own-recognition-apps). It finds the
 // object a demonstrator waves in front of the robot while the robot's own head and eyes move.
 //
 // Per frame:
@@ -12,11 +13,9 @@
 //     about the optical centre is exact; the iCub's eyes also translate a little when the neck
 //     turns, which leaves a small parallax residual that the threshold absorbs.
 //  2. A residual image: the absolute grey-level difference between the current frame and the
-//     warped previous one (a few ms at 320×240). Pixels that the warp brought in from outside the
-//     previous image, plus a margin, are ignored. (Farneback dense-flow residuals were measured as
-//     an alternative on the synthetic panning sequences of the tests: ~15× slower and their
-//     smoothed flow field spills over the background, IoU ≥ 0.5 on ≤ 32% of frames against 92%
-//     for differencing — so differencing it is.)
+//     warped previous one. Pixels that the warp brought in from outside the previous image, plus
+//     a margin, are ignored. (Dense optical flow is slower and its smoothed field spills over the
+//     background, docs/tuning.md#motion-residual.)
 //  2b. Optionally (`background_model`, what human mode uses) the departure from a running-average
 //     background kept in rotation-compensated coordinates
 //     (perception/rotation_compensated_background.hpp) decides wherever that background is known:

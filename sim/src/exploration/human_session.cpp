@@ -36,16 +36,13 @@ MotionLimits demonstration_limits() {
   return limits;
 }
 
-// The motion detector as tuned for the twin's renders (measured on 720 frames, 3 objects × 2
-// seeds, and the 840 human frames of hello-icubworld --frames 60): many catalogue objects are
-// plain-coloured against a plain wall, so a grey-level change of 8 (the sensor noise after the
-// detector's blur is ~1) marks motion, and the object is found against a rotation-compensated
-// background (a departure of 12 grey levels), which sees the whole of a plain object where
-// frame differencing sees only its edges. The background absorbs foreground unchanged for 4
-// frames (0.2 s): longer keeps the "ghost" of where the object stood when the background first
-// saw it (IoU ≥ 0.5, the detector replayed on recorded frames of those three sets: 86/90/91%
-// with 4, 86/78/88% with 10, 73/51/66% with 40; frame differencing alone, closing radius 8 with
-// a disc as before: 77/80/73%). A held object that pauses stays where it was for up to 2 s.
+// The motion detector as tuned for the twin's renders (docs/tuning.md#human-mode-detector): many
+// catalogue objects are plain-coloured against a plain wall, so a grey-level change of 8 marks
+// motion, and the object is found against a rotation-compensated background (a departure of 12
+// grey levels), which sees the whole of a plain object where frame differencing sees only its
+// edges. The background absorbs foreground unchanged for 4 frames (0.2 s): longer keeps the
+// "ghost" of where the object stood when the background first saw it. A held object that
+// pauses stays where it was for up to 2 s.
 perception::MotionDetectorOptions detector_options() {
   perception::MotionDetectorOptions options;
   options.difference_threshold = 8.0;
@@ -57,8 +54,7 @@ perception::MotionDetectorOptions detector_options() {
   options.background_threshold = 12.0;
   options.background.absorb_after_frames = 4;
   // A paused object fades into the background in those 4 frames, its blob shrinking: the held
-  // box is the one from before (replayed: 82 → 87% on the unit-test sequences as the closed
-  // loop saw them, 91.1 → 89.5% on hello-icubworld's, unchanged on three other sets).
+  // box is the one from before (docs/tuning.md#human-mode-detector).
   options.hold_lookback_frames = 4;
   return options;
 }
@@ -132,11 +128,10 @@ class HumanSession final : public ExplorationSession {
     renderer_ = std::make_unique<CameraRenderer>(*world_);
     GazeControllerOptions gaze_options;
     // The eyes alone track the object (the neck holds the posture that looks at the middle of
-    // the demonstration volume): an eye turns about its own optical centre (checked: 0 mm of
-    // camera travel for a 0.2 rad pan or tilt, 13 mm for 0.2 rad of neck yaw), so the
-    // detector's rotation-only ego-motion compensation is exact up to resampling, while neck
-    // turns move the eyes and the parallax of the nearby table showed as motion (measured: the
-    // track jumped to the table edge and the gaze ran away).
+    // the demonstration volume): an eye turns about its own optical centre, so the detector's
+    // rotation-only ego-motion compensation is exact up to resampling, while neck turns move the
+    // eyes and the parallax of the nearby table shows as motion
+    // (docs/tuning.md#eyes-only-tracking).
     gaze_options.use_neck = false;
     gaze_ = std::make_unique<GazeController>(world_->model(), *world_->robot(), gaze_options);
 

@@ -27,8 +27,8 @@ constexpr double kHandoverS = 0.8;        // the person holds the object while t
 constexpr double kSettleS = 0.3;          // then lets go; the grasp is judged after this
 constexpr double kPi = 3.14159265358979323846;
 
-// Exploration box in the iCub root frame (x backwards, y right, z up, FACTS §1): 24–32 cm in
-// front of the waist, 6–20 cm to the right, 12–24 cm up — where the right hand reaches a side
+// Exploration box in the iCub root frame (x backwards, y right, z up, docs/robot.md#frames): 24–32
+// cm in front of the waist, 6–20 cm to the right, 12–24 cm up — where the right hand reaches a side
 // grasp posture and a held object of up to 30 cm stays clear of the table.
 const Eigen::AlignedBox3d kRootWorkspace(Eigen::Vector3d(-0.32, 0.06, 0.12),
                                          Eigen::Vector3d(-0.24, 0.20, 0.24));
@@ -129,8 +129,8 @@ struct RobotSession::State {
     const auto placed =
         std::find_if(built.objects.begin(), built.objects.end(),
                      [](const PlacedObject& o) { return o.name == held_object_name; });
-    // The weld fallback (HandController::grasp_weld_fragment, stiffer: MuJoCo's default solref
-    // 0.02 s let a 300 g mug sag ~1.5 cm in the hand during the arm's motions).
+    // The weld fallback (HandController::grasp_weld_fragment), stiffer than MuJoCo's default
+    // solref, under which a heavy mug sagged in the hand (docs/tuning.md#grasp-physics).
     MjcfFragment weld;
     weld.equalities = std::string("  <weld name=\"") + kWeldName + "\" body1=\"" +
                       side_prefix(kHand) + "_hand\" body2=\"" + placed->body_name +

@@ -134,8 +134,8 @@ std::string header_text(const SceneSpec& spec, const SceneBuildOptions& options)
                          : std::max(spec.robot.camera_height, options.minimum_offscreen_height);
   std::ostringstream header;
   // exactmeshinertia: MuJoCo 2.2's default mesh inertia underestimates the catalogue's hollow
-  // shapes (a bottle's volume by 8%); impratio 10 keeps squeezed objects in the robot's fingers
-  // (sim/model/robot_fragment.hpp, kRobotGraspOptions).
+  // shapes (docs/tuning.md#mesh-inertia); impratio 10 keeps squeezed objects in the robot's
+  // fingers (sim/model/robot_fragment.hpp, kRobotGraspOptions).
   header << "<compiler angle=\"radian\" autolimits=\"true\" exactmeshinertia=\"true\"/>\n"
          << (spec.robot.enabled ? robot_compiler_settings() + "\n" : std::string())
          << "<option timestep=\"" << spec.timestep << "\" "

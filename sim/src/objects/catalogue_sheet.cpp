@@ -124,7 +124,7 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
     for (int y = 0; y < options.tile; ++y) {
       for (int x = 0; x < options.tile; ++x) {
         const cv::Vec3b p = ids.at<cv::Vec3b>(y, x);
-        const int segid = p[0] + 256 * p[1] + 65536 * p[2] - 1;  // FACTS §4: colour = segid + 1
+        const int segid = p[0] + 256 * p[1] + 65536 * p[2] - 1;  // MuJoCo packs segid + 1 in RGB
         if (segid < 0 || segid >= scene.ngeom) continue;
         const mjvGeom& g = scene.geoms[segid];
         if (g.objtype == mjOBJ_GEOM && model->geom_bodyid[g.objid] == body)

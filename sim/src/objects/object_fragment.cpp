@@ -61,7 +61,7 @@ std::vector<Eigen::Vector3d> support_feet(const std::vector<ObjectPart>& parts, 
   for (const auto& p : footprint) centre += p;
   centre /= static_cast<double>(footprint.size());
   // At most four feet spanning the footprint — every foot is a contact the solver pays for on
-  // every step (eight cost ~25 % of the physics time): the two points farthest apart, then on
+  // every step (docs/tuning.md#support-feet): the two points farthest apart, then on
   // each side of the line through them the point farthest from it. For a box these are its
   // corners, for a disc two diameters, for a crescent (banana) its tips and the middles of its
   // curves.

@@ -1,5 +1,5 @@
 // GazeController — fixates a 3-D point with the neck and the eyes, like the iCub gaze
-// controller (paper §2.1: 3-DoF neck, common eye tilt, independent pans; FACTS §1).
+// controller (paper §2.1: 3-DoF neck, common eye tilt, independent pans).
 //
 // look_at() solves the final neck posture (yaw and pitch with the eyes centred, roll 0) by
 // Gauss-Newton on the eye cameras' view of the point (finite-difference Jacobians on a scratch
@@ -9,7 +9,7 @@
 // cameras), reached with a minimum-jerk profile of `eyes_time` and then tracked, so the eyes
 // land on the target first and stay on it while the neck completes its motion (as the real
 // controller's vestibulo-ocular compensation does). Version and vergence are clipped to
-// FACTS §1's ±30° / 0..45°.
+// the real robot's ±30° / 0..45° (docs/robot.md#head-and-eyes).
 //
 //   GazeController gaze(*model, robot);
 //   gaze.look_at(*data, {0.4, 0.0, 0.7}, data->time);

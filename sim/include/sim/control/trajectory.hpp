@@ -1,5 +1,6 @@
 // Smooth random trajectories for the human demonstrator's object (human mode, paper §2.2) and
-// the iCubWorld Transformations sequences (FACTS §3), plus the robot-mode exploration targets.
+// the iCubWorld Transformations sequences (docs/datasets.md), plus the robot-mode exploration
+// targets.
 //
 // A trajectory is a pose curve p(t), R(t), all from a seed:
 //  - shape: uniform cubic B-splines (C², inside the convex hull of their control points) for the
@@ -89,8 +90,8 @@ class SmoothTrajectory {
 };
 
 // Human demonstrator: positions anywhere in `volume`, rotations about all axes. The default
-// volume is in the iCub root frame (x backwards, y right, z up; FACTS §1): 0.3–0.6 m in front of
-// the robot around eye height. The generator passes the volume of its scene.
+// volume is in the iCub root frame (x backwards, y right, z up; docs/robot.md#frames): 0.3–0.6 m in
+// front of the robot around eye height. The generator passes the volume of its scene.
 struct HumanTrajectoryOptions {
   Eigen::AlignedBox3d volume{Eigen::Vector3d(-0.6, -0.15, 0.2), Eigen::Vector3d(-0.3, 0.15, 0.45)};
   Eigen::Vector3d max_rotation{3.14159, 1.2, 1.2};  // |r_x|, |r_y|, |r_z| bounds (rad), world axes
@@ -103,7 +104,7 @@ struct HumanTrajectoryOptions {
 
 SmoothTrajectory make_human_trajectory(const HumanTrajectoryOptions& options, std::uint64_t seed);
 
-// iCubWorld Transformations sequences (FACTS §3).
+// iCubWorld Transformations sequences (the sets ROT2D, ROT3D, SCALE, TRANSL and MIX).
 enum class Transformation {
   rot2d,   // rotation about the optical axis, fixed position
   rot3d,   // rotation about one axis in the image plane ("in depth"), fixed position

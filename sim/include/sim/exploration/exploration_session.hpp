@@ -1,5 +1,5 @@
-// Exploration sessions — the twin acting out the paper's two on-the-fly acquisition modes (§2.2,
-// FACTS §2) one frame at a time, for the dataset generator (`icub-twin generate`) and the
+// Exploration sessions — the twin acting out the paper's two on-the-fly acquisition modes (§2.2)
+// one frame at a time, for the dataset generator (`icub-twin generate`) and the
 // scenario runner (`icub-twin run`):
 //  - human mode: a demonstrator's hand and forearm hold a catalogue object and move it along a
 //    smooth random trajectory in front of the robot; the robot's gaze tracks the *motion

@@ -1,4 +1,4 @@
-// Held-object box — the robot-mode "detected" box (paper §2.2, FACTS §2): the robot knows where
+// Held-object box — the robot-mode "detected" box (paper §2.2): the robot knows where
 // the object in its hand is from the forward kinematics of the arm and the grasp, so it projects
 // the object's 3-D bounding box through the eye camera instead of detecting anything.
 //

@@ -1,4 +1,4 @@
-// Robot-mode exploration session (paper §2.2, FACTS §2) — what make_robot_session returns, with
+// Robot-mode exploration session (paper §2.2) — what make_robot_session returns, with
 // the grasp's own report (sim/exploration/exploration_session.hpp has the common interface).
 //
 // The session:

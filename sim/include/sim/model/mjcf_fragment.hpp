@@ -1,6 +1,6 @@
 // MjcfFragment — a piece of an MJCF document, by section, plus the files it refers to.
 //
-// MuJoCo 2.2 has no model-editing API (FACTS §4), so the twin composes MJCF text: the robot
+// MuJoCo 2.2 has no model-editing API (it came with 3.x), so the twin composes MJCF text: the robot
 // generator, the object catalogue and the scene builder each produce a fragment, and
 // `compose_document` splices them into one <mujoco> document whose files are compiled from
 // memory (VirtualFiles). Element names must be unique across fragments: each producer prefixes

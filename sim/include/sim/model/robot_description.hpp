@@ -2,10 +2,10 @@
 // joints the twin drives.
 //
 // The twin's own iCub (models/icub/icub.urdf, written by models/icub/generate_urdf.py from the
-// iKin DH tables of FACTS.md §1) uses the official iCub joint names, so any URDF with the same
-// names can be swapped in (e.g. icub-models with meshes converted to STL/OBJ). Loading checks
-// that every joint of `required_joint_groups()` (torso, head, eyes, both arms and hands, paper
-// §2.1: 3-DoF neck, common eye tilt + independent pans, 7-DoF arms, hands) exists, moves
+// iKin DH tables, docs/robot.md#kinematics) uses the official iCub joint names, so any URDF with
+// the same names can be swapped in (e.g. icub-models with meshes converted to STL/OBJ). Loading
+// checks that every joint of `required_joint_groups()` (torso, head, eyes, both arms and hands,
+// paper §2.1: 3-DoF neck, common eye tilt + independent pans, 7-DoF arms, hands) exists, moves
 // (revolute) and has limits lower < upper; anything else is an icub::Error naming the file and
 // the joint or field. Values only: no urdfdom types leak out, and the description never changes
 // once loaded (the MJCF generator reads it, robot_mjcf.hpp).

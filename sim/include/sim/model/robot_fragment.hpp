@@ -1,24 +1,25 @@
 // robot_fragment — the MuJoCo model of the robot, generated from its RobotDescription.
 //
-// MuJoCo's own URDF importer drops visuals, cameras and frames (FACTS §4), so the twin writes
-// the MJCF itself from the urdfdom tree: one body per link (fixed links become jointless bodies,
-// or sites when they are empty frames such as r_hand_dh_frame and fingertips), hinge joints with
-// limits, damping and armature, the URDF inertials, visual geoms (group 1, no contacts) and
-// collision geoms (group 3; contype 2 / conaffinity 1: they touch the table and objects but never
-// each other, so the robot's links do not fight), a position actuator per driven joint (named as
-// the joint), the ring-little coupling as joint equalities, and one camera per eye.
+// MuJoCo's own URDF importer drops visuals, cameras and frames (docs/robot.md#mujoco-22), so the
+// twin writes the MJCF itself from the urdfdom tree: one body per link (fixed links become
+// jointless bodies, or sites when they are empty frames such as r_hand_dh_frame and fingertips),
+// hinge joints with limits, damping and armature, the URDF inertials, visual geoms (group 1, no
+// contacts) and collision geoms (group 3; contype 2 / conaffinity 1: they touch the table and
+// objects but never each other, so the robot's links do not fight), a position actuator per driven
+// joint (named as the joint), the ring-little coupling as joint equalities, and one camera per eye.
 //
 // Eye cameras: `left_eye` / `right_eye`, at the eye DH end frames (z = optical axis, x right,
-// y down: FACTS §1), turned by pi about x because MuJoCo cameras look along -z with +y up. MuJoCo
-// 2.2 cameras are pinholes with a vertical field of view and a centred principal point, so
-// fovy = 2 atan(H / (2 fy)) with square pixels (fx = fy) and cx = W/2, cy = H/2 (FACTS §1; see
-// camera_model.hpp). The real iCub's fx = fy ≈ 219 px at 320×240 is the default.
+// y down: docs/robot.md#frames), turned by pi about x because MuJoCo cameras look along -z with +y
+// up. MuJoCo 2.2 cameras are pinholes with a vertical field of view and a centred principal point,
+// so fovy = 2 atan(H / (2 fy)) with square pixels (fx = fy) and cx = W/2, cy = H/2 (see
+// perception/camera_model.hpp). The real iCub's fx = fy ≈ 219 px at 320×240 is the default
+// (docs/robot.md#eye-cameras).
 //
 // The fragment writes angles in RADIANS: the composed document must declare
 // `robot_compiler_settings()` (<compiler angle="radian"/>) in its header. For physical grasps,
 // add kRobotGraspOptions to the document's <option> element: MuJoCo's default soft friction
-// (impratio 1) lets a squeezed object creep out of the fingers; impratio 10 holds it (measured:
-// a 100 g box moved 0.4-0.6 mm in the hand through a 12 cm lift, versus 4-120 mm at impratio 1).
+// (impratio 1) lets a squeezed object creep out of the fingers; impratio 10 holds it
+// (docs/tuning.md#grasp-physics).
 //
 //   auto description = load_robot_description(default_robot_urdf_path());
 //   MjcfFragment robot = robot_fragment(description, RobotModelOptions{});
@@ -46,7 +47,7 @@ struct JointGains {
 };
 
 struct RobotModelOptions {
-  int image_width = 320;           // eye camera image width [px] (iCub default stream, FACTS §1)
+  int image_width = 320;           // eye camera image width [px] (the iCub's default stream)
   int image_height = 240;          // eye camera image height [px]
   double focal_length_px = 219.0;  // fy = fx at image_height [px] (real iCub 219 at 320×240)
   Eigen::Vector3d base_position{0.0, 0.0, 0.6};  // root_link (waist) in the world [m]

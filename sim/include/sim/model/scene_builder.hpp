@@ -1,5 +1,5 @@
 // SceneBuilder — turns a SceneSpec into one MJCF document plus the files it needs (textures as
-// PNG bytes, meshes), ready to compile from memory (MuJoCo VFS, FACTS §4).
+// PNG bytes, meshes), ready to compile from memory (MuJoCo's virtual file system).
 //
 // The document is composed from MjcfFragments (sim/model/mjcf_fragment.hpp): a header (compiler in
 // radians, physics time step, <visual> with the off-screen buffer sized for the largest camera and
@@ -30,7 +30,7 @@
 namespace icub::sim {
 
 enum class RenderQuality {
-  speed,  // no shadows, no reflections, no multisampling: ~4–10× faster on llvmpipe (FACTS §4)
+  speed,    // no shadows, no reflections, no multisampling: several times faster on llvmpipe
   quality,  // shadows (4096² map), reflections, 4× multisampling
 };
 

@@ -80,7 +80,7 @@ struct ClutterSpec {
 struct RobotSpec {
   bool enabled = true;     // false: no robot (scene-only renders and tests)
   std::string urdf_path;   // empty: the twin's own iCub URDF (models/icub/)
-  int camera_width = 320;  // eye-camera image size in pixels (FACTS §1 default)
+  int camera_width = 320;  // eye-camera image size in pixels (the iCub's default stream)
   int camera_height = 240;
   std::optional<double> camera_fx;  // focal length in pixels (fx = fy); unset: robot default
   // Joint angles set at reset, by official joint name (radians), e.g. the head looking at the

@@ -16,10 +16,10 @@
 //     mesh rocks forever on a box; the feet rest on dedicated sphere-box/plane contacts. An
 //     object standing on a surface therefore rests with its origin ≈ 1 mm above it.
 // With `free_joint`, the body gets a <freejoint/>.
-// Scene header: MuJoCo's default (legacy) mesh inertia is not exact (≈ 0.92× the volume of a
-// bottle profile); add <compiler exactmeshinertia="true"/> for exact inertias (masses are exact
-// either way, being explicit).
-// Variation (issue 6, "acquisition day"): a non-zero `variation_seed` perturbs the colours
+// Scene header: MuJoCo's default (legacy) mesh inertia is not exact (docs/tuning.md#mesh-inertia);
+// add <compiler exactmeshinertia="true"/> for exact inertias (masses are exact either way, being
+// explicit).
+// Variation (an acquisition day's look): a non-zero `variation_seed` perturbs the colours
 // (hue, saturation, value) and reseeds the texture grain; seed 0 gives the catalogue's look.
 //
 //   ObjectPlacement at{.body_name = "obj_mug_2", .position = {0.3, 0.0, 0.62}};

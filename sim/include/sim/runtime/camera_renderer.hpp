@@ -8,7 +8,7 @@
 //   - rgb: CV_8UC3, BGR channel order (OpenCV's, cv::imwrite-ready), top row first;
 //   - depth: CV_32F, metres along the optical axis (camera z, not the ray length), linearised from
 //     the GL depth buffer d in [0, 1]: z = n / (1 − d·(1 − n/f)), n = znear·extent,
-//     f = zfar·extent (FACTS §4);
+//     f = zfar·extent (MuJoCo's depth buffer is nonlinear);
 //   - segmentation: CV_32S ids (sim/objects/object_catalogue.hpp): 0 background, 1 robot, 2 table,
 //     3 room and clutter, objects ≥ 10 — MuJoCo renders segid+1 packed in RGB (mjRND_SEGMENT +
 //     mjRND_IDCOLOR), decoded as scn.geoms[segid] → geom → body → id; with multisampling

@@ -1,7 +1,7 @@
 // GlContext — an RAII off-screen OpenGL context for MuJoCo rendering, with no display.
 //
 // The backend is fixed at build time (CMake ICUB_TWIN_GL_BACKEND = OSMESA, the default, or EGL),
-// because MuJoCo's GL loader picks EGL before OSMesa when both are in one process (FACTS §4).
+// because MuJoCo's GL loader picks EGL before OSMesa when both are in one process.
 // Create the context before `mjr_makeContext`; it becomes current on the calling thread and must
 // outlive every mjrContext made while it is current. Contexts are not shared between threads.
 #pragma once

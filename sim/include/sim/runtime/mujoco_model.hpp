@@ -1,6 +1,6 @@
 // Compiling MuJoCo models from memory, with MuJoCo's errors turned into icub::Error.
 //
-// MuJoCo 2.2.2 calls exit() on a fatal error unless `mju_user_error` is set (FACTS §4).
+// MuJoCo 2.2.2 calls exit() on a fatal error unless `mju_user_error` is set.
 // `install_mujoco_error_handlers()` routes errors into a thrown icub::Error and warnings into a
 // callback (default: dropped, the CLI installs a logger). It is idempotent and called by every
 // entry point of this file, so a bad model is an error message, never a dead process.
@@ -32,7 +32,7 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 void install_mujoco_error_handlers();
 void set_mujoco_warning_callback(std::function<void(const std::string&)> callback);
 
-// A MuJoCo virtual file system owned on the heap (mjVFS is ~2 MB, FACTS §4).
+// A MuJoCo virtual file system owned on the heap (an mjVFS is about 2 MB, too large for a stack).
 class VirtualFiles {
  public:
   VirtualFiles();

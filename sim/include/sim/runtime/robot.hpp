@@ -6,7 +6,8 @@
 // left_arm, right_arm, left_hand, right_hand. Targets are the position actuators' ctrl, clipped
 // to the joint limits; followers of a coupling (the little fingers) have no actuator.
 //
-// Eyes (FACTS §1): the real robot drives them as version, vergence and tilt, with
+// Eyes (docs/robot.md#head-and-eyes): the real robot drives them as version, vergence and tilt,
+// with
 //   left pan = version + vergence / 2,   right pan = version - vergence / 2,
 // positive pan turning the gaze to the robot's right; `eye_pans` and `eye_version_vergence`
 // convert both ways.

@@ -1,5 +1,5 @@
-# The object catalogue of icub-twin (read by sim/src/object_catalogue.cpp, see
-# sim/include/sim/object_catalogue.hpp and object_shapes.hpp).
+# The object catalogue of icub-twin (read by sim/src/objects/object_catalogue.cpp, see
+# sim/include/sim/objects/object_catalogue.hpp and sim/include/sim/objects/object_shapes.hpp).
 #
 # Every object: name (unique), id (stable segmentation id >= 10; never renumber), set
 # ("categorization": 10 shape categories x 4 instances; "icubworld1": the 7 iCubWorld 1.0 objects),

@@ -5,7 +5,7 @@
 # the physical side grasp (docs/scenarios.md). The objects stand in two rows so that every push
 # has a free corridor and a forearm path that sweeps no other object (front row 26 cm apart,
 # back row 20 cm, 17 cm between the rows). Units: metres, radians; +x forward from the robot,
-# +y left, +z up. Schema: sim/include/sim/scene_spec.hpp (unknown keys are errors).
+# +y left, +z up. Schema: sim/include/sim/model/scene_spec.hpp (unknown keys are errors).
 name: tabletop-actions
 timestep: 0.002
 

@@ -1,7 +1,7 @@
 # The default table-top scene: the iCub at the origin facing +x, a wooden table in front of it
 # with five catalogue objects (sim/objects/object_catalogue.hpp), the head and eyes fixating the middle of
 # the table. Units: metres, radians; +x forward from the robot, +y left, +z up.
-# Schema: sim/include/sim/scene_spec.hpp (unknown keys are errors).
+# Schema: sim/include/sim/model/scene_spec.hpp (unknown keys are errors).
 name: tabletop
 timestep: 0.002
 

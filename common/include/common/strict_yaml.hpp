@@ -1,6 +1,6 @@
-// Strict YAML reading, shared by the scene files (sim/src/scene_spec.cpp) and the scenario files
-// (scenarios/src/scenario_spec.cpp): every mapping key must be consumed, every value has the
-// expected type, and every error names "<file>:<line>: <field>: <message>".
+// Strict YAML reading, shared by the scene files (sim/src/model/scene_spec.cpp) and the scenario
+// files (scenarios/src/spec/scenario_spec.cpp): every mapping key must be consumed, every value has
+// the expected type, and every error names "<file>:<line>: <field>: <message>".
 //
 //   const YamlContext context{"scenario.yaml"};
 //   MapReader map(root, "", context);

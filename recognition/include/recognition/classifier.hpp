@@ -41,7 +41,7 @@ namespace icub::recognition {
 
 struct ClassifierOptions {
   std::string type = "svm";     // "svm" (liblinear) | "rls"
-  double c = 1.0;               // SVM cost C (FACTS §2: the iCub app uses C = 1)
+  double c = 1.0;               // SVM cost C (the iCub's classifier module uses C = 1)
   bool dual = true;             // SVM: dual solver (liblinear default); false: primal
   bool bias = true;             // SVM: append liblinear's bias feature (value 1)
   double epsilon = 0;           // SVM stopping tolerance; 0: liblinear's default for the solver

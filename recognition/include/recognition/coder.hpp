@@ -1,14 +1,14 @@
 // Coder — maps local descriptors to sparse codes over a dictionary (paper §3.1–3.2).
 //
 // One interface, four implementations, one registry: a new coder is one new file and one line in
-// `make_coder` (src/coder_registry.cpp).
+// `make_coder` (recognition/src/coding/coder_registry.cpp; docs/architecture.md#add-a-coder).
 //   vq   Vector quantisation / BOW, eq. 3: a single 1 at the nearest atom.
 //   sc   Sparse coding, eq. 4: argmin_u ||x − D u||² + λ ||u||₁ (feature-sign search).
 //   llc  Locality-constrained linear coding, eq. 5 (approximated LLC: k nearest atoms, ridge term).
 //   bce  Best Code Entries, eq. 7: the k atoms with the largest dot product, value = dot product
 //        (no clipping, no normalisation); exact (one matrix product) or approximate ("bce-ann":
-//        the k nearest atoms in L2 from a randomised kd-forest with c comparisons, as the iCub
-//        coder does with VLFeat's; the same atoms as exact when the atoms have equal norms),
+//        the k nearest atoms in L2 from our own randomised kd-forest with c comparisons, as the
+//        iCub coder does with a kd-tree; the same atoms as exact when the atoms have equal norms),
 //        value = dot product.
 // A zero descriptor (low-contrast patch) always gets a zero code.
 //
@@ -19,7 +19,8 @@
 // than the GEMM there; it pays off for large K).
 //
 // Coders are immutable after construction and safe to share between threads (the approximate
-// BCE creates a VLFeat searcher per encode call).
+// BCE keeps its kd-forest read-only and gives every encode call its own search scratch,
+// recognition/src/atom_search/kd_forest.hpp).
 //
 //   auto coder = make_coder(CoderOptions{.type = CoderType::bce}, dictionary);
 //   Codes u = coder->encode(descriptors.values);   // K × M sparse

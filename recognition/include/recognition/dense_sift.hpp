@@ -10,10 +10,10 @@
 // centred at (P/2 + 0.5 + step·grid_x, P/2 + 0.5 + step·grid_y); for odd bin sizes the first
 // patch spans [0, P), centre P/2 + step·grid. Descriptors are VLFeat's: 8 orientations fastest,
 // then 4 x bins, then 4 y bins; orientation 0 is a gradient along +x, 2 along +y (image y points
-// down); unit l2 norm. Flat-window mode (VLFeat's fast approximation, ~20× faster) is the default;
-// `gaussian_window = true` weights each bin with the exact Gaussian window instead. Multi-scale
-// images are not smoothed per scale (as in VLFeat's vl_phow with `magnif` folded into the bin
-// size).
+// down); unit l2 norm. Flat-window mode (VLFeat's fast approximation, far faster,
+// docs/tuning.md#dense-sift-window) is the default; `gaussian_window = true` weights each bin with
+// the exact Gaussian window instead. Multi-scale images are not smoothed per scale (as in VLFeat's
+// vl_phow with `magnif` folded into the bin size).
 //
 // Low-contrast patches: a patch whose total gradient energy (the descriptor's norm before VLFeat
 // normalises it) is below `contrast_threshold` is set to the zero vector instead of being

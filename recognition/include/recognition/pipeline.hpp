@@ -102,7 +102,7 @@ class Pipeline {
   const Dictionary& dictionary() const;
   const Classifier& classifier() const;
   int representation_dimension() const;
-  const Pooler& pooler() const { return *pooler_; }  // e.g. MLCW's learned d_S (issue 4)
+  const Pooler& pooler() const { return *pooler_; }  // e.g. MLCW's learned d_S
   // Mean time per training image of each stage during the last fit.
   const StageTimes& training_times() const { return training_times_; }
 

@@ -14,7 +14,7 @@
 // (top-left first), K entries per cell.
 //
 // Poolers are immutable while pooling (`pool` is const and thread-safe). Supervised poolers (MWL,
-// MLCW, issue 4) are "trainable": `needs_fit()` is true and the pipeline calls `fit` once, on the
+// MLCW) are "trainable": `needs_fit()` is true and the pipeline calls `fit` once, on the
 // training encodings, labels and a sample of training descriptors (`PoolerTrainingSet`), before
 // any `pool`; after that they are immutable too. A pooler that needs per-descriptor data beyond
 // codes and positions (MWL's feature-space cluster of each descriptor) overrides the two-argument
@@ -44,7 +44,7 @@ struct PoolingOptions {
   std::string type = "max";          // registry name: "max" | "avg" | "mwl" | "mlcw" | "mlcw-fsr"
   std::vector<int> levels{0, 1, 2};  // pyramid levels l, each a 2^l × 2^l grid (paper §4: 0,1,2)
   std::vector<PyramidGrid> grids;    // custom layout; when non-empty it replaces `levels`
-  // Supervised poolers (issue 4; mwl_pooler.hpp, mlcw_pooler.hpp):
+  // Supervised poolers (mwl_pooler.hpp, mlcw_pooler.hpp):
   int mwl_clusters = 16;           // MWL: P feature-space clusters (paper §4: 16)
   int mlcw_level = 4;              // MLCW: level of the mid-level cells, 2^l × 2^l (paper §4: 4)
   int mlcw_folds = 3;              // MLCW: cross-fitting folds of the mid-level classifiers (≥ 2)

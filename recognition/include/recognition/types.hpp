@@ -1,4 +1,5 @@
-// The values that flow between the recognition stages (DESIGN.md "Data flowing through it").
+// The values that flow between the recognition stages
+// (docs/architecture.md#one-frame-from-physics-to-label).
 //
 //   image ─▶ DenseSift ─▶ Descriptors ─▶ Coder ─▶ Codes ─▶ Pooler ─▶ Representation ─▶ Classifier
 //

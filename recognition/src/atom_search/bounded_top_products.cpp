@@ -116,7 +116,7 @@ void BoundedTopProducts::top_k_of_column(const float* x_data, int j, int g, Scra
                           3e-5f * std::sqrt(x_squared) * largest_norm_ -
                           s.slack[static_cast<std::size_t>(j)];
 
-  // ~99% of the atoms fail the bound (grocery-10, K = 1024, r = 48).
+  // Nearly every atom fails the bound (docs/tuning.md#bce-projection-rank).
   const int count = kernels.indices_above(scores, residual_norms_.data(), x_residual, threshold,
                                           size, s.candidates.data());
   // The candidates' atoms are scattered in memory: ask for all of them before the first dot.

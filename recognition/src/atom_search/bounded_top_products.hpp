@@ -13,8 +13,8 @@
 // upper bound reaches τ are scored exactly (a 128-D dot each).
 // The result is the exact top k (a small margin covers float rounding). Where the CPU has AVX-512
 // BF16, the projected product runs in bfloat16 (twice as fast) and the threshold is lowered by a
-// bound on that rounding: |aᵀy − ãᵀỹ| ≤ ||a − ã|| ||y|| + ||ã|| ||y − ỹ||. On grocery-10 SIFT with
-// K = 1024, ~3% of the atoms reach τ at r = 32 (20% at r = 16, 1.2% at r = 48: the coder uses 48).
+// bound on that rounding: |aᵀy − ãᵀỹ| ≤ ||a − ã|| ||y|| + ||ã|| ||y − ỹ||. The larger r, the fewer
+// atoms reach τ (docs/tuning.md#bce-projection-rank: the coder uses r = 48).
 //
 //   BoundedTopProducts top(dictionary.atoms, /*rank=*/48);
 //   top.for_each_top_k(descriptors, 5, [&](int column, const TopK& best) { ... });

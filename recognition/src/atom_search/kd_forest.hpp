@@ -2,11 +2,10 @@
 // comparisons (internal to the approximate BCE coder; not a public header).
 //
 // Why not VLFeat's kd-forest (which this replaced): Debian's libvl is built without its SIMD
-// distances, and its trees (like FLANN's, measured too: OpenCV's cvflann, same 4 trees, checks =
-// 500) end in single-atom leaves, so every comparison is one scalar 128-D distance plus a
-// descent and several priority-queue operations: ~150 µs per query at c = 500, ~40× the exact
-// matrix product at K = 1024. Here a leaf holds up to `leaf_size` atoms stored contiguously, and a
-// leaf is scored with one OpenBLAS sgemv (AVX-512 on this machine): c = 500 with 16-atom leaves
+// distances, and its trees (like OpenCV's FLANN) end in single-atom leaves, so every comparison
+// is one scalar 128-D distance plus a descent and several priority-queue operations
+// (docs/tuning.md#approximate-bce-kd-forest). Here a leaf holds up to `leaf_size` atoms stored
+// contiguously, and a leaf is scored with one OpenBLAS sgemv: c = 500 with 16-atom leaves
 // means a few dozen leaves, queue operations and small matrix–vector products per query, a cost
 // set by c and the tree depth (log K), not by K.
 //

@@ -34,7 +34,7 @@ int indices_above_baseline(const float* scores, const float* norms, float scale,
 }
 
 // Two columns at a time, 2 × 4 SSE2 accumulators (left to itself, GCC vectorised the plain loops
-// over the coordinates instead of the lanes, 10× slower than this).
+// over the coordinates instead of the lanes, much slower; docs/tuning.md#scan-kernels).
 void tile_scores_baseline(const float* packed, int tiles, int rank, const float* y, float* scores) {
   static_assert(kGroupColumns % 2 == 0 && kTileWidth == 16);
   const int stride = tiles * kTileWidth;

@@ -91,7 +91,7 @@ ICUB_AVX512 int indices_above_avx512(const float* scores, const float* norms, fl
   const __m512i step = _mm512_set1_epi32(16);
   __m512i index = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   int count = 0;
-  // Without a branch: ~3% of the scores pass, scattered, so a test per block would mispredict.
+  // Without a branch: few scores pass, scattered, so a test per block would mispredict.
   for (int i = 0; i < n; i += 16, index = _mm512_add_epi32(index, step)) {
     const __mmask16 valid = first_lanes(n - i);
     const __m512 bound = _mm512_fmadd_ps(_mm512_maskz_loadu_ps(valid, norms + i), s,

@@ -1,7 +1,8 @@
 // Best Code Entries coder, eq. 7 with the linear kernel: the k atoms most similar to x get the
-// value Ker(x, μ) = μᵀx, every other entry is 0. No clipping and no normalisation (FACTS §2).
+// value Ker(x, μ) = μᵀx, every other entry is 0. No clipping and no normalisation (as the iCub's
+// own coder, docs/robot.md#the-robots-own-recognition-apps).
 //   exact        the k largest dot products: for SIFT-sized descriptors through a projected upper
-//                bound that scores only ~1-2% of the atoms in full (bounded_top_products.hpp),
+//                bound that scores only a few atoms in full (bounded_top_products.hpp),
 //                otherwise from one matrix product Dᵀ X and a top-k per column;
 //   approximate  the k nearest atoms in L2 from a randomised kd-forest built once on the atoms, at
 //                least c comparisons per query (paper §4: c = 500), whose cost does not grow with
@@ -17,10 +18,9 @@ namespace icub::recognition::detail {
 namespace {
 
 // Descriptors of at least twice this dimension (SIFT: 128) use the projected bound; below it the
-// bound would save little and the plain product is used. 48 rather than 32: with the bf16
-// product the projection is cheap and the exact dots of the candidates dominate (grocery-10,
-// thread CPU per image at load ~11: 2.03 ms at r = 32, 1.93 at 40, 1.92 at 48; the noisy-copy
-// dictionary of recognition_features_bench: 3.5 → 2.9 ms from 32 to 48).
+// bound would save little and the plain product is used. Rank 48 rather than 32: with the bf16
+// product the projection is cheap and the exact dots of the candidates dominate
+// (docs/tuning.md#bce-projection-rank).
 constexpr int kBoundRank = 48;
 
 class ExactBceCoder final : public Coder {
@@ -65,8 +65,7 @@ class ExactBceCoder final : public Coder {
   std::optional<BoundedTopProducts> bounded_;  // exact top k without the full product
 };
 
-// Atoms per kd-forest leaf (one sgemv each). Measured on grocery-10 descriptors, K = 1024,
-// c = 500: recall of the exact L2 top 5 is 0.95 (0.80 at K = 4096).
+// Atoms per kd-forest leaf (one sgemv each; docs/tuning.md#approximate-bce-kd-forest).
 constexpr int kLeafSize = 16;
 
 class ApproximateBceCoder final : public Coder {

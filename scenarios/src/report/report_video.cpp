@@ -109,7 +109,7 @@ void VideoEncoder::start(cv::Size size) {
   const int temporary_fd = ::mkstemp(temporary.data());
   if (temporary_fd < 0) fail(std::string("cannot create the video file: ") + std::strerror(errno));
   temporary_ = temporary;
-  ::fchmod(temporary_fd, 0644);  // mkstemp makes it 0600; as sim/atomic_file.cpp does
+  ::fchmod(temporary_fd, 0644);  // mkstemp makes it 0600; as common/src/atomic_file.cpp does
   ::close(temporary_fd);
   errors_ = std::tmpfile();
   int sockets[2] = {-1, -1};

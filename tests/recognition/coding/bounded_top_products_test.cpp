@@ -1,7 +1,7 @@
-// The exact top-k search of exact BCE (recognition/src/bounded_top_products.hpp) and its scan
-// kernels (scan_kernels.hpp), at every instruction-set level this CPU supports: the k values
-// found equal the brute-force k largest of Dᵀx (as values, so that ties may pick either atom),
-// each found value is the found atom's dot product, and the kernels match plain loops — on
+// The exact top-k search of exact BCE (recognition/src/atom_search/bounded_top_products.hpp) and
+// its scan kernels (scan_kernels.hpp), at every instruction-set level this CPU supports: the k
+// values found equal the brute-force k largest of Dᵀx (as values, so that ties may pick either
+// atom), each found value is the found atom's dot product, and the kernels match plain loops — on
 // random signed data, SIFT-like clustered data, ties, all-negative scores, zero descriptors,
 // sizes that are not multiples of the tile and group widths, and real grocery-10 SIFT.
 #include "atom_search/bounded_top_products.hpp"

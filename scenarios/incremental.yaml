@@ -3,10 +3,8 @@
 # retrained from scratch: the RLS classifier extends its factorisation with the new examples and
 # no old representation is recomputed. Metrics: accuracy_after_class_<n>, update_ms_class_<n>.
 # Every object is shown twice (two trajectories; the second showing adds examples to its class):
-# with one showing per object the CI-sized run (4 s per showing, 1.2 s per question) met the
-# criteria on none of seeds 1–3 after the motion detector changed (accuracy after 2 classes 0.50 /
-# 0.90 / 0.67, after 5: 0.59 / 0.56 / 0.79); two showings: 1.0 / 1.0 / 1.0 and 0.22 / 0.87 / 0.75,
-# seed 1 still failing (measured 23:50 UTC). The dictionary is learned at the first question,
+# with one showing per object the CI-sized run missed the criteria
+# (docs/tuning.md#two-showings-per-object). The dictionary is learned at the first question,
 # on the first two objects only: later objects are coded with it.
 name: incremental
 mode: human

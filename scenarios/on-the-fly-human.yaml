@@ -1,16 +1,12 @@
-# On-the-fly learning in human mode (paper §2.2, FACTS §2): a demonstrator holds each object in
+# On-the-fly learning in human mode (paper §2.2): a demonstrator holds each object in
 # front of the iCub and moves it; the robot tracks it with its motion detector, crops 80×80 around
 # the detected box and learns it on the fly ("train <label>"). Then the objects are shown again
 # and the robot is asked "what"; answers are voted over 15 frames (share ≥ 0.75) as in the real
 # app. `icub-twin demo` runs this file. Schema: scenarios/include/scenarios/scenario_spec.hpp.
 # The teacher shows every object twice, 6 s each time (12 s per object, the real app's ~10 s):
 # a second showing is another trajectory — other poses and distances — and the examples are
-# added to the class. Measured on seeds 1–3 (00:02 UTC, detector and coders as of then): one 8 s
-# showing per object, voted accuracy 0.74 / 0.86 / 0.77, request accuracy 0.6 / 0.6 / 0.8, the
-# bottle (nearly) never named on seeds 1 and 3 (its question shows it lying far away, a pose its
-# one training trajectory never had); two 6 s showings 0.94 / 1.00 / 0.97, request accuracy
-# 0.8 / 1.0 / 1.0. (23:30, earlier detector: one 12 s showing 0.74 / 0.97 / 0.96; two 6 s
-# showings 0.90 / 0.98 / 0.98, seeds 4, 5: 0.87, 1.00.)
+# added to the class; one showing left an object unnamed when its question showed a pose its one
+# training trajectory never had (docs/tuning.md#two-showings-per-object).
 name: on-the-fly-human
 mode: human
 seed: 1
@@ -43,7 +39,7 @@ criteria:
   # Voted reaction time, from the request (or the object entering the view) to the first right
   # answer; the floor is 0.7 s (3 frames for the motion detector, 12 votes at 20 frames/s). The
   # typical and the mean over every request (all are answered, above) are within 1.5 s. The
-  # slowest request (reaction_time_max_s, also p90) is NOT bounded by 1.5 s: after a burst of
-  # wrong frame answers it took 2.9 / 1.5 / 0.75 s on seeds 1–3 (00:02; 1.1–3.4 s at 23:30).
+  # slowest request (reaction_time_max_s, also p90) is NOT bounded by 1.5 s: a burst of wrong
+  # frame answers can delay it (docs/tuning.md#two-showings-per-object).
   - {metric: reaction_time_median_s, op: "<=", value: 1.5, units: s}
   - {metric: reaction_time_mean_s, op: "<=", value: 1.5, units: s}

@@ -1,4 +1,4 @@
-# On-the-fly learning in robot mode (paper §2.2, FACTS §2): each object is handed to the iCub's
+# On-the-fly learning in robot mode (paper §2.2): each object is handed to the iCub's
 # right hand; the arm explores random waypoints while the gaze follows the hand, and the crop
 # (160×160) comes from projecting the held object through the kinematics. Then the robot holds
 # each object again and is asked "what".

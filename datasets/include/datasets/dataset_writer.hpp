@@ -6,8 +6,8 @@
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
 //    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null}
-// ("object_centre_px", the projection of the object's centre, is an addition to the contract for
-// the robot-mode quality check; lines without it parse as null.) Paths are relative to the dataset
+// ("object_centre_px", the projection of the object's centre, serves the robot-mode quality
+// check; lines without it parse as null.) Paths are relative to the dataset
 // root; "iou" is 0 when either box is missing; camera_pose is the world-from-camera pose (position
 // in m, unit quaternion), camera axes as OpenCV's.
 //

@@ -1,9 +1,9 @@
-// AnswerVoter — the real on-the-fly app's answer rule (FACTS §2): the frame-level predictions go
-// into a buffer of the last `buffer` frames (default 15), and a label is announced only while its
-// votes are at least `share` (default 0.75) of the buffer's *capacity*, so a label needs
-// ceil(share · buffer) votes (12 of 15) before it is said, also while the buffer is filling up.
-// A frame without a prediction (no object detected, no crop) pushes an empty vote, which counts
-// against every label.
+// AnswerVoter — the real on-the-fly app's answer rule
+// (docs/robot.md#the-robots-own-recognition-apps): the frame-level predictions go into a buffer of
+// the last `buffer` frames (default 15), and a label is announced only while its votes are at least
+// `share` (default 0.75) of the buffer's *capacity*, so a label needs ceil(share · buffer) votes
+// (12 of 15) before it is said, also while the buffer is filling up. A frame without a prediction
+// (no object detected, no crop) pushes an empty vote, which counts against every label.
 //
 //   AnswerVoter voter(VotingOptions{});        // 15 frames, 0.75
 //   for (...) { std::optional<std::string> said = voter.push(prediction.name); }

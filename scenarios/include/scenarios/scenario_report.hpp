@@ -1,5 +1,5 @@
 // Scenario reports — pure functions of a ScenarioResult (scenarios/scenario_result.hpp) that judge
-// it and write it out, for `icub-twin run` (issue 7 items 5 and 6):
+// it and write it out, for `icub-twin run`:
 //  - criteria: evaluate_criterion() compares one metric with its threshold (a metric the run did
 //    not produce, or a NaN, is a failure that names the metric); ScenarioResult::success();
 //  - write_report(result, DIR): DIR/report.json (the contract below), DIR/report.md (Markdown),

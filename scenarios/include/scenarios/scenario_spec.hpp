@@ -78,8 +78,8 @@ struct WorldOptions {
 };
 
 struct VotingOptions {
-  int buffer = 15;      // frames voted over (FACTS §2: 15)
-  double share = 0.75;  // share of the buffer a label needs to be announced (FACTS §2: 0.75)
+  int buffer = 15;      // frames voted over (the real app's 15)
+  double share = 0.75;  // share of the buffer a label needs to be announced (the real app's 0.75)
   void check() const;   // throws icub::Error (bad_usage) naming the bad field
 };
 

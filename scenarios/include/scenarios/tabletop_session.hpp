@@ -38,7 +38,7 @@ struct TabletopSessionOptions {
   std::uint64_t seed = 1;  // variation of the scene and every other choice
   int width = 320, height = 240;
   int crop_side = 80;  // crop around a candidate (px at 320×240)
-  // Added by the implementation (tabletop_session.cpp):
+  // Scene variation and viewing (tabletop_session.cpp):
   int max_objects = 0;             // > 0: keep only the scene's first N objects (CI-sized table)
   double position_jitter = 0.015;  // seeded jitter of each object's x and y on the table (m)
   double yaw_jitter = 0.3;         // seeded jitter of each object's rotation about z (rad)
@@ -58,7 +58,7 @@ struct Candidate {
   perception::ImageBox box;                            // in the overview frame
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate from depth (m)
   double pixels = 0;                                   // blob area in the overview frame
-  // Added: the world box of the blob's depth points (m); `position` is its estimated centre.
+  // The world box of the blob's depth points (m); `position` is its estimated centre.
   Eigen::AlignedBox3d bounds;
   // For scoring only (never used to find or choose candidates): the scene object whose
   // ground-truth mask overlaps the blob most, "" if none.
@@ -99,7 +99,7 @@ class TabletopSession {
   ActionResult act(Action action, const Candidate& candidate);
   std::vector<std::string> object_names() const;  // scene objects (for scoring/reports)
   double time() const;                            // simulated seconds
-  // Added: the last overview frame (BGR), and a copy with the candidates' blobs, boxes and ids
+  // The last overview frame (BGR), and a copy with the candidates' blobs, boxes and ids
   // drawn on it (for reports); the table plane's estimated height (m).
   const cv::Mat& overview_frame() const;
   cv::Mat candidates_picture() const;

@@ -38,7 +38,7 @@ struct EvaluateArguments {
   bool weighted = false;
   std::uint64_t seed = 1;
   std::string json, confusion, model;
-  // Beyond the contract:
+  // Finer pipeline and training settings:
   int step = 4;
   bool approximate = false;
   std::string classifier = "svm";
@@ -47,7 +47,7 @@ struct EvaluateArguments {
   bool flip = false;
   int dict_samples = 1'000'000;
   int threads = 0;
-  // Supervised pooling (issue 4):
+  // Supervised pooling (MWL, MLCW):
   int mlcw_level = 4;
   int mwl_clusters = 16;
   std::string combine = "concat";

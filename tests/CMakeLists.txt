@@ -1,7 +1,8 @@
 # GoogleTest suites, mirroring the libraries: one test program per tests/<dir>/*_test.cpp, every
 # test case registered with CTest. Label `scenario` for files named *_scenario_test.cpp or under
 # tests/scenarios/ (end-to-end runs of the twin and the pipeline), `unit` for the rest.
-# Data sets are found through ICUB_TWIN_SHARED_DIR (the ../shared folder beside the checkout).
+# Data sets are found through ICUB_TWIN_SHARED_DIR: by default a folder named shared beside the
+# checkout, holding datasets/grocery-10 (tests that need it skip when it is missing).
 include(GoogleTest)
 
 set(ICUB_TWIN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, datasets)")

@@ -1,4 +1,4 @@
-// The dataset generator (issue 6 item 5) against a fake exploration session: the plan of each
+// The dataset generator against a fake exploration session: the plan of each
 // preset, shards, resume after a killed run, determinism, the summary's quality figures and
 // the error paths. The real sessions are exercised by tests/cli/generate_command_test.cpp.
 #include "datasets/dataset_generator.hpp"

@@ -1,9 +1,9 @@
 // The shipped on-the-fly human-mode scenario as shipped (it is the demo: every object shown twice
 // for 6 s, 5 questions of 4 s: 68 simulated seconds, 1–3 minutes): its criteria — including the
 // voted reaction time in lockstep: median and mean over every request ≤ 1.5 s — and what the
-// run must have recorded on the way. One showing per object (8 or 12 s) was not enough: an
-// object seen in the question in a pose no training trajectory had (the bottle, lying far away)
-// was never named on 2 of 3 seeds (numbers in scenarios/on-the-fly-human.yaml).
+// run must have recorded on the way. One showing per object was not enough: an object seen in
+// the question in a pose no training trajectory had was not named
+// (docs/tuning.md#two-showings-per-object).
 #include <gtest/gtest.h>
 
 #include "scenario_test_support.hpp"

@@ -4,26 +4,18 @@
 // name at least as many test crops right as max pooling.
 //
 // The setting follows the paper's iCubWorld experiment, shrunk to CI size:
-//  - every object is shown in 3 training sessions of 4 s (12 s of demonstration, the real app's
-//    ~10 s per object, FACTS §2; 240 frames, every 2nd crop kept: ~115 per object) and tested on
-//    2 other sessions of 3 s. With one 3 s session per object (the first version of this test)
-//    the training set covers a single trajectory: the bottle was then seen at one distance only
-//    and no method recognised it at the test's distance (0–8 % of its crops), and the
-//    supervised mid-level classifiers, which need views of the object parts, lost to max
-//    pooling at every K (max vs MLCW, K = 128: 0.730 vs 0.703, K = 1024: 0.743 vs 0.716).
+//  - every object is shown in 3 training sessions of 4 s (12 s of demonstration, near the real
+//    app's ~10 s per object; every 2nd crop kept) and tested on 2 other sessions of 3 s: one
+//    session per object covers a single trajectory, too few views for the supervised mid-level
+//    classifiers (docs/tuning.md#pooling-order-test).
 //  - K = 1024, the paper's K for iCubWorld (§4). The mid-level classifiers are linear in the
-//    K-dimensional cell descriptors; at K = 128 they are weak, and MLCW's margin over max comes
-//    with K (MLCW vs max on two sets of session seeds, 581/585 train and 924 test crops each,
-//    before the motion detector's 23:09 UTC change: K = 128: 0.895 vs 0.917 and 0.963 vs 0.958;
-//    K = 512: 0.937 vs 0.922 and 0.979 vs 0.961; K = 1024: 0.946 vs 0.918 and 0.979 vs 0.969).
+//    K-dimensional cell descriptors; at small K they are weak, and MLCW's margin over max comes
+//    with K.
 //  - mid-level cells at level 2 (4×4 cells of 20×20 px on the 80×80 crops, ~20 descriptors
 //    each): the paper's level 4 on an 80×80 crop leaves 1–2 descriptors per 5×5 px cell, nothing
-//    to pool (measured: level 4 no better than level 2, 3× slower).
+//    to pool.
 // Spatial pyramid 0,1,2, MLCW combine "concat", final linear SVM C = 1, as the paper (§4).
-// With the motion detector as of 23:55 UTC (456 test crops; other session seeds in brackets):
-// K = 512: max 0.844, MLCW 0.846 (0.848, 0.892) — a margin of 0.002 in this test's sessions;
-// K = 1024: max 0.822, MLCW 0.846 (0.855, 0.925) with shared codes; this test measured max
-// 0.814, MLCW 0.838 (62 s at load 1.5).
+// The accuracies this setting gives are in docs/tuning.md#pooling-order-test.
 #include <gtest/gtest.h>
 
 #include "recognition/pipeline.hpp"

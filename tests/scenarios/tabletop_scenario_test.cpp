@@ -1,6 +1,6 @@
 // The shipped table-top scenario: four objects named from one viewpoint each, what/where, then
 // every action (point, touch, push, grasp) on every object — 16 requests — judged physically with
-// the physical grasp (no weld); actions must succeed on >= 80 % of the requests (issue 7).
+// the physical grasp (no weld); actions must succeed on >= 80 % of the requests.
 // Measured (seed 1): docs/scenarios.md; every action on every object over seeds 1-3 is the
 // tabletop_tabletop_action_sweep_test measurement (disabled, run by hand).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 # Google Benchmark programs, one per tools/bench/*_bench.cpp (speed is measured here and by
-# `icub-twin bench`, never asserted in tests). Run e.g. build/tools/bench/recognition_bench.
+# `icub-twin bench`, never asserted in tests). Run e.g. build/tools/bench/recognition_features_bench.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)

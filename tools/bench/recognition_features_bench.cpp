@@ -1,4 +1,4 @@
-// Speed of the front of the recognition pipeline on one 160×160 image (issue 3 "Performance"):
+// Speed of the front of the recognition pipeline on one 160×160 image (docs/benchmarks.md):
 // dense SIFT (step 4, patch 16 → 1369 descriptors, flat and Gaussian window) and each coder at
 // K = 1024 (k = 5), plus approximate BCE at K = 1024 and 4096 (c = 500). The image is a
 // deterministic texture; the dictionary is sampled at random from its own descriptors. One thread.
@@ -7,7 +7,7 @@
 // timing is measured, not the accuracy); set ICUB_TWIN_GROCERY to the dataset's root to run it.
 //   build/tools/bench/recognition_features_bench --benchmark_repetitions=5
 //     --benchmark_report_aggregates_only=true
-//   ICUB_TWIN_GROCERY=../shared/datasets/grocery-10 build/tools/bench/recognition_features_bench
+//   ICUB_TWIN_GROCERY=/path/to/grocery-10 build/tools/bench/recognition_features_bench
 //     --benchmark_filter=Grocery
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
-// Speed of the pooling stage of prediction (issue 4 "Performance"): max pooling vs MWL (P = 16)
-// vs MLCW (level 4, N = 10 classes) on one 160×160 image's LLC codes at K = 1024 (k = 5), the
+// Speed of the pooling stage of prediction (docs/benchmarks.md#mlcw-vs-mwl): max pooling vs MWL (P
+// = 16) vs MLCW (level 4, N = 10 classes) on one 160×160 image's LLC codes at K = 1024 (k = 5), the
 // part of `predict` where the three differ: pool + normalise + the linear classifier's scores
 // (D × 10 weights, D = the representation size). Dense SIFT and coding are shared and benchmarked
 // in recognition_features_bench. The poolers are fitted on 30 synthetic textured images (3 per

@@ -1,8 +1,7 @@
 // End to end on real photographs: grocery-10 (10 classes × 40 train / 40 test, ~192 px, from the
-// Grocery Store Dataset; ../shared/datasets/grocery-10, never copied into the repository).
+// Grocery Store Dataset; found under ICUB_TWIN_SHARED_DIR, never copied into the repository).
 // Dense SIFT → BCE over a small k-means dictionary (K = 128, to keep CI fast) → max pooling over
-// levels 0,1,2 → l2 → one-vs-all linear SVM. Chance is 0.10; measured on this machine: see the
-// threshold comment below.
+// levels 0,1,2 → l2 → one-vs-all linear SVM. Chance is 0.10.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,8 +35,8 @@ TEST(GroceryScenario, SmallDictionaryPipelineIsWellAboveChance) {
 
   std::cout << "grocery-10, BCE K = 128: accuracy " << result.accuracy << ", mean AP "
             << result.mean_average_precision << '\n';
-  // Measured 0.47 (mean AP 0.50) on the 2-core AMD EPYC build machine; the threshold leaves a wide
-  // margin for other processors and library versions while staying 3.5× chance.
+  // The threshold leaves a wide margin below the measured accuracy (docs/tuning.md#test-thresholds)
+  // for other processors and library versions while staying 3.5× chance.
   EXPECT_GE(result.accuracy, 0.35) << to_json(result).dump();
   EXPECT_GE(result.mean_average_precision, 0.35);
   int classes_recognised = 0;

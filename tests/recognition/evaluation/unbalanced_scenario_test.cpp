@@ -67,7 +67,8 @@ TEST(UnbalancedScenario, WeightedSvmLiftsTheFiveExampleClass) {
   const double weighted = small_class_accuracy(true, train, test);
   RecordProperty("small_class_unweighted", std::to_string(plain));
   RecordProperty("small_class_weighted", std::to_string(weighted));
-  // Measured (seed 1): 12.5% → 77.5%. The paper: 28% → 72%.
+  // A lift of 30 points: the measured lift and the paper's are larger
+  // (docs/tuning.md#test-thresholds).
   EXPECT_GT(weighted, plain + 0.3);
 }
 

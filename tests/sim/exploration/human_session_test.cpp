@@ -79,8 +79,8 @@ TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred)
       frames, seen, 100.0 * good / seen, quantile(0.1), quantile(0.25), quantile(0.5),
       quantile(0.75), quantile(0.9), 100.0 * centred / seen, frames / seconds);
   EXPECT_GT(seen, frames * 9 / 10);  // the gaze keeps the object in view
-  // The target: IoU >= 0.5 on >= 80% of the frames where the object is seen (measured
-  // 87.2% with the rotation-compensated background model; frame differencing alone gave 76.7%).
+  // The target: IoU >= 0.5 on >= 80% of the frames where the object is seen
+  // (docs/tuning.md#human-mode-detector).
   EXPECT_GE(static_cast<double>(good) / seen, 0.8);
   EXPECT_GE(quantile(0.5), 0.7);
   EXPECT_GE(quantile(0.25), 0.5);

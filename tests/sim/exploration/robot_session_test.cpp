@@ -1,5 +1,5 @@
 // Robot-mode sessions (sim/exploration/robot_session.hpp): the kinematic box contains the object's
-// projected centre on ≥ 95% of the frames (issue 6 Quality), a physically grasped object stays in
+// projected centre on ≥ 95% of the frames, a physically grasped object stays in
 // the hand through the exploration, the weld fallback catches an object the fingers cannot hold,
 // the visible fraction is a fraction and drops below 1 when the hand hides part of the object,
 // the same options give the same pixels, the calibration error is one fixed offset per session,

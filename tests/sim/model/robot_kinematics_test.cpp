@@ -1,7 +1,7 @@
 // Kinematics of the generated iCub against an independent implementation of the iKin DH tables
-// (FACTS §1): the hands' DH frames and the eye cameras must agree within 1 mm (and 1 mrad) over
-// random postures inside the limits. Also: the camera model (K, projection, back-projection),
-// the version/vergence mapping, and position servos tracking their targets.
+// (docs/robot.md#kinematics): the hands' DH frames and the eye cameras must agree within 1 mm (and
+// 1 mrad) over random postures inside the limits. Also: the camera model (K, projection,
+// back-projection), the version/vergence mapping, and position servos tracking their targets.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -39,8 +39,9 @@ Eigen::Isometry3d dh(const DhRow& row, double q) {
   return t;
 }
 
-// iKin tables (iCubArm v2, iCubEye v1; FACTS §1). The arm chain's torso_yaw row carries the
-// shoulder offset (FACTS lists it as the first arm row), the eye chain's the neck offset.
+// iKin tables (iCubArm v2, iCubEye v1; docs/robot.md#kinematics). The arm chain's torso_yaw row
+// carries the shoulder offset (some copies of the table list it as the first arm row), the eye
+// chain's the neck offset.
 const std::vector<DhRow>& chain(const std::string& name) {
   static const std::map<std::string, std::vector<DhRow>> chains = {
       {"right_arm",
@@ -172,8 +173,8 @@ TEST_F(RobotKinematics, HandsAndEyeCamerasMatchTheDhTables) {
       worst_angle = std::max(worst_angle, eye_angle_error);
     }
     if (trial == 0) {
-      // Zero posture: eyes 0.068 m apart (FACTS baseline), the right eye on the robot's right
-      // (world -y), both looking forward (+x); the robot faces +x.
+      // Zero posture: eyes 0.068 m apart (the iCub's stereo baseline), the right eye on the robot's
+      // right (world -y), both looking forward (+x); the robot faces +x.
       const int l = robot.eye_camera(Side::left), r = robot.eye_camera(Side::right);
       const Eigen::Vector3d lp(data->cam_xpos + 3 * l), rp(data->cam_xpos + 3 * r);
       EXPECT_NEAR((lp - rp).norm(), 0.068, 1e-9);
@@ -216,7 +217,7 @@ TEST_F(RobotKinematics, CameraModelMatchesIntrinsicsAndProjects) {
 TEST(EyeMapping, VersionVergenceRoundTrip) {
   const EyeVersionVergence angles{0.2, 0.3};
   const EyePans pans = eye_pans(angles);
-  EXPECT_DOUBLE_EQ(pans.left, 0.2 + 0.15);   // FACTS §1: left = version + vergence / 2
+  EXPECT_DOUBLE_EQ(pans.left, 0.2 + 0.15);   // left = version + vergence / 2
   EXPECT_DOUBLE_EQ(pans.right, 0.2 - 0.15);  // right = version - vergence / 2
   const EyeVersionVergence back = eye_version_vergence(pans);
   EXPECT_NEAR(back.version, 0.2, 1e-15);

@@ -39,7 +39,8 @@ TEST(RobotDescription, TwinUrdfHasAllJointGroupsWithLimits) {
       EXPECT_LT(joint.lower, joint.upper) << name;
     }
   }
-  // FACTS §1 limits, e.g. the elbow 5.5..106 deg and the neck pitch -30..22 deg.
+  // The iCub's limits (docs/robot.md#kinematics), e.g. the elbow 5.5..106 deg and the neck pitch
+  // -30..22 deg.
   EXPECT_NEAR(description.joint("r_elbow").lower, 5.5 * M_PI / 180, 1e-9);
   EXPECT_NEAR(description.joint("r_elbow").upper, 106.0 * M_PI / 180, 1e-8);
   EXPECT_NEAR(description.joint("neck_pitch").lower, -30.0 * M_PI / 180, 1e-9);

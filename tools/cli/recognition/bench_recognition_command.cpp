@@ -1,12 +1,12 @@
 // `icub-twin bench recognition`: per-stage time per 160×160 image of the recognition pipeline
 // (dense SIFT step 4 / patch 16, K = 1024, k = 5, max pooling over levels 0,1,2, one-vs-all SVM
 // over 10 classes) for each coder, plus BCE approximate (kd-forest, c = 500) at K = 1024 and 4096
-// — the paper's Fig. 11 / Table 5 measured on this machine. Single thread; medians over
-// repetitions. The images are synthetic and deterministic (seeded oriented gratings, blobs and
-// noise, one texture family per class) so the benchmark needs no dataset; the dictionaries are
-// k-means on their descriptors (few iterations: the timing, not the accuracy, is measured).
-// Each stage is timed in wall clock (the JSON's *_ms) and in thread CPU time (*_cpu_ms, the
-// better measure on a loaded machine); classify_ms is the linear classifier alone.
+// — the paper's Fig. 11 / Table 5 on the machine it runs on (docs/benchmarks.md). Single thread;
+// medians over repetitions. The images are synthetic and deterministic (seeded oriented gratings,
+// blobs and noise, one texture family per class) so the benchmark needs no dataset; the
+// dictionaries are k-means on their descriptors (few iterations: the timing, not the accuracy, is
+// measured). Each stage is timed in wall clock (the JSON's *_ms) and in thread CPU time (*_cpu_ms,
+// the better measure on a loaded machine); classify_ms is the linear classifier alone.
 #include <spdlog/spdlog.h>
 #include <time.h>
 
@@ -125,7 +125,7 @@ Row bench_row(const std::string& name, const CoderOptions& coder_options,
               const std::string& pooling_type = "max") {
   const auto coder = make_coder(coder_options, dictionary);
   PoolingOptions pooling_options;
-  pooling_options.type = pooling_type;  // "mwl" / "mlcw": fitted on the training images (issue 4)
+  pooling_options.type = pooling_type;  // "mwl" / "mlcw": fitted on the training images
   const auto pooler = make_pooler(pooling_options);
   fit_pooler(*pooler, *coder, train, labels, kClasses);
   const NormalizationOptions normalization;

@@ -1,4 +1,4 @@
-// `icub-twin bench generate`: end-to-end speed of the dataset generator (issue 6, Performance) —
+// `icub-twin bench generate`: end-to-end speed of the dataset generator (docs/benchmarks.md) —
 // the real datasets::generate_dataset with the twin's sessions, for a few sequences of each preset
 // and mode, a short fixed number of frames each, into a temporary directory (removed after).
 // Per run (preset × mode) it reports:

@@ -1,4 +1,4 @@
-// `icub-twin generate`: the synthetic iCubWorld generator (issue 6 item 5) — the twin's human-
+// `icub-twin generate`: the synthetic iCubWorld generator (docs/datasets.md) — the twin's human-
 // and robot-mode exploration sessions written out as iCubWorld-layout datasets (frames, crops,
 // img_info.txt, a JSON-lines manifest, summary.json). The work is datasets::generate_dataset
 // (datasets/dataset_generator.hpp); this file parses the flags, prints the --dry-run plan, draws
@@ -162,7 +162,7 @@ void run_generate(const GenerateArguments& args) {
 }
 
 constexpr const char* kFooter = R"(
-Presets (FACTS §3):
+Presets (the layouts of the released iCubWorld sets):
   hello-icubworld  iCubWorld 1.0: 7 objects x {human, robot} x {train (day 1), test (day 2,
                    new trajectories)} x 500 frames, 320x240, crops 80x80 (human) / 160x160 (robot)
                      DIR/frames/<mode>/<split>/<object>/NNNNN.png

@@ -1,4 +1,4 @@
-// Subcommand registration. Each tools/cli/*_command.cpp registers itself with a file-scope
+// Subcommand registration. Each tools/cli/<room>/*_command.cpp registers itself with a file-scope
 //   const icub::cli::CommandRegistration registration{"name", register_function};
 // so adding a command is one new file. Callbacks run during parsing and may throw icub::Error;
 // main() turns errors into one line and an exit code.

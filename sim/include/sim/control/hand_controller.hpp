@@ -6,7 +6,7 @@
 // collision geoms and any geom of the object's body), and then holds a target `squeeze` beyond
 // the contact posture, so the position servo presses with about kp × squeeze; a finger that
 // reaches its limit without contact stops there. The object stays in the hand by friction (the
-// robot's collision geoms have condim 4, robot_mjcf.hpp).
+// robot's collision geoms have condim 4, sim/model/robot_fragment.hpp).
 //
 // Fallback (explicit, off unless asked): a weld equality between the hand and the object,
 // declared inactive in the scene (grasp_weld_fragment) and switched on at run time with

@@ -8,7 +8,7 @@
 // paper §2.1: 3-DoF neck, common eye tilt + independent pans, 7-DoF arms, hands) exists, moves
 // (revolute) and has limits lower < upper; anything else is an icub::Error naming the file and
 // the joint or field. Values only: no urdfdom types leak out, and the description never changes
-// once loaded (the MJCF generator reads it, robot_mjcf.hpp).
+// once loaded (the MJCF generator reads it, sim/model/robot_fragment.hpp).
 //
 //   auto description = icub::sim::load_robot_description(icub::sim::default_robot_urdf_path());
 //   const JointSpec& elbow = description.joint("r_elbow");  // limits in radians

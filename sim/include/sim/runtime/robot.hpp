@@ -1,10 +1,10 @@
 // Robot — the robot's joints, eyes and hands in a compiled MuJoCo model, by official iCub names.
 //
-// A view over an mjModel built from robot_fragment (robot_mjcf.hpp): it resolves names to ids
-// once, then reads and writes an mjData passed to each call (model vs state: one Robot serves
-// any number of mjData). Joint groups are those of required_joint_groups(): torso, head, eyes,
-// left_arm, right_arm, left_hand, right_hand. Targets are the position actuators' ctrl, clipped
-// to the joint limits; followers of a coupling (the little fingers) have no actuator.
+// A view over an mjModel built from robot_fragment (sim/model/robot_fragment.hpp): it resolves
+// names to ids once, then reads and writes an mjData passed to each call (model vs state: one Robot
+// serves any number of mjData). Joint groups are those of required_joint_groups(): torso, head,
+// eyes, left_arm, right_arm, left_hand, right_hand. Targets are the position actuators' ctrl,
+// clipped to the joint limits; followers of a coupling (the little fingers) have no actuator.
 //
 // Eyes (docs/robot.md#head-and-eyes): the real robot drives them as version, vergence and tilt,
 // with

@@ -1,13 +1,13 @@
-// Writing a synthetic iCubWorld dataset sequence by sequence (issue 6): the JSON-lines manifest,
+// Writing a synthetic iCubWorld dataset sequence by sequence: the JSON-lines manifest,
 // the per-sequence writer with its completion marker, and resume.
 //
-// Manifest lines (the contract of issue 6), one JSON object per frame:
+// Manifest lines (a stable format: docs/datasets.md lists the fields), one JSON object per frame:
 //   {"image": path, "crop": path|null, "t": s, "mode": "human|robot", "split": ..., "set": ...,
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
 //    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null}
-// ("object_centre_px", the projection of the object's centre, is an addition to the contract for
-// the robot-mode quality check; lines without it parse as null.) Paths are relative to the dataset
+// ("object_centre_px", the projection of the object's centre, serves the robot-mode quality
+// check; lines without it parse as null.) Paths are relative to the dataset
 // root; "iou" is 0 when either box is missing; camera_pose is the world-from-camera pose (position
 // in m, unit quaternion), camera axes as OpenCV's.
 //

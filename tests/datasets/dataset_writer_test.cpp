@@ -51,7 +51,7 @@ ManifestRecord sample_record() {
   r.image = "frames/train/mug/mug1/00003.png";
   r.crop = "crops/train/mug/mug1_00003.png";
   r.t = 0.1 / 3.0;
-  r.mode = "human";
+  r.mode = sim::ExplorationMode::human;
   r.split = "train";
   r.set = "train";
   r.category = "mug";
@@ -93,7 +93,7 @@ void write_sequence(const fs::path& root, const SequenceKey& key, int frames, bo
 
 TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
   SequenceKey hello;
-  hello.mode = "robot";
+  hello.mode = sim::ExplorationMode::robot;
   hello.split = "test";
   hello.category = "sodabottle";
   hello.instance = "sodabottle";
@@ -189,9 +189,10 @@ TEST(Manifest, LinesRoundTripExactlyWithTheContractFields) {
   const std::string line = manifest_line(record);
   EXPECT_EQ(line.find('\n'), std::string::npos);
   for (const char* field :
-       {"\"image\"", "\"crop\"", "\"t\"", "\"mode\"", "\"split\"", "\"set\"", "\"category\"",
-        "\"instance\"", "\"day\"", "\"box_detected\"", "\"box_true\":null", "\"iou\"",
-        "\"visible_fraction\"", "\"joints\"", "\"camera_pose\"", "\"seed\":18446744073709551557"})
+       {"\"image\"", "\"crop\"", "\"t\"", "\"mode\":\"human\"", "\"split\"", "\"set\"",
+        "\"category\"", "\"instance\"", "\"day\"", "\"box_detected\"", "\"box_true\":null",
+        "\"iou\"", "\"visible_fraction\"", "\"joints\"", "\"camera_pose\"",
+        "\"seed\":18446744073709551557"})
     EXPECT_NE(line.find(field), std::string::npos) << field << " in " << line;
   EXPECT_EQ(parse_manifest_line(line), record);
   ManifestRecord no_crop = record;
@@ -217,6 +218,16 @@ TEST(Manifest, MalformedLinesNameTheField) {
     FAIL() << bad_box;
   } catch (const Error& e) {
     EXPECT_EQ(e.field().value_or(""), "manifest.box_detected");
+  }
+  std::string bad_mode = manifest_line(sample_record());
+  bad_mode.replace(bad_mode.find("\"human\""), 7, "\"alien\"");
+  try {
+    parse_manifest_line(bad_mode);
+    FAIL() << bad_mode;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "manifest.mode");
+    EXPECT_EQ(e.kind(), Error::Kind::failure);
+    EXPECT_NE(e.message().find("'alien'"), std::string::npos) << e.message();
   }
 }
 

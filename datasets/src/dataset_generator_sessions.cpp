@@ -19,9 +19,9 @@ SessionFactory exploration_session_factory(const std::string& scene_path) {
     };
     switch (s.key.mode) {
       case sim::ExplorationMode::human:
-        return make_human_session({.common = common, .transformation = s.transformation});
+        return sim::make_human_session({.common = common, .transformation = s.transformation});
       case sim::ExplorationMode::robot:
-        return make_robot_session({.common = common});
+        return sim::make_robot_session({.common = common});
     }
     throw Error("unknown mode " + std::to_string(static_cast<int>(s.key.mode)))
         .field("SequenceKey.mode");

@@ -201,34 +201,28 @@ TEST(Manifest, LinesRoundTripExactlyWithTheContractFields) {
   EXPECT_EQ(parse_manifest_line(manifest_line(no_crop)), no_crop);
 }
 
+// The error parse_manifest_line gives for `line` with `what` replaced by `by`.
+Error error_of_line_with(const std::string& what, const std::string& by) {
+  std::string line = manifest_line(sample_record());
+  line.replace(line.find(what), what.size(), by);
+  try {
+    parse_manifest_line(line);
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << line;
+  return Error("no error");
+}
+
 TEST(Manifest, MalformedLinesNameTheField) {
   EXPECT_THROW(parse_manifest_line("not json"), Error);
-  std::string line = manifest_line(sample_record());
-  const std::string without_day = line.replace(line.find("\"day\":2,"), 8, "");
-  try {
-    parse_manifest_line(without_day);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "manifest.day");
-  }
-  std::string bad_box = manifest_line(sample_record());
-  bad_box.replace(bad_box.find("[10.5,20.0,40.0,30.25]"), 22, "[1,2]");
-  try {
-    parse_manifest_line(bad_box);
-    FAIL() << bad_box;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "manifest.box_detected");
-  }
-  std::string bad_mode = manifest_line(sample_record());
-  bad_mode.replace(bad_mode.find("\"human\""), 7, "\"alien\"");
-  try {
-    parse_manifest_line(bad_mode);
-    FAIL() << bad_mode;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "manifest.mode");
-    EXPECT_EQ(e.kind(), Error::Kind::failure);
-    EXPECT_NE(e.message().find("'alien'"), std::string::npos) << e.message();
-  }
+  EXPECT_EQ(error_of_line_with("\"day\":2,", "").field().value_or(""), "manifest.day");
+  EXPECT_EQ(error_of_line_with("[10.5,20.0,40.0,30.25]", "[1,2]").field().value_or(""),
+            "manifest.box_detected");
+  const Error bad_mode = error_of_line_with("\"mode\":\"human\"", "\"mode\":\"alien\"");
+  EXPECT_EQ(bad_mode.field().value_or(""), "manifest.mode");
+  EXPECT_EQ(bad_mode.kind(), Error::Kind::failure);  // a bad file, not a bad request
+  EXPECT_NE(bad_mode.message().find("'alien'"), std::string::npos) << bad_mode.message();
 }
 
 TEST_F(TempDir, SequenceWriterWritesImagesManifestAndImgInfo) {

@@ -63,17 +63,15 @@ struct Fixture {
 
   Fixture() {
     const DenseSift sift(DenseSiftOptions{});
-    std::vector<cv::Mat> images;
     for (int c = 0; c < kClasses; ++c)
       for (int i = 0; i < 3; ++i) {
-        images.push_back(textured_image(c, i));
-        descriptors.push_back(sift.compute(images.back()));
+        descriptors.push_back(sift.compute(textured_image(c, i)));
         labels.push_back(c);
       }
     DictionaryOptions random_dictionary;
     random_dictionary.method = DictionaryOptions::Method::random;
     random_dictionary.size = kAtoms;
-    sample = sample_descriptors(images, sift, random_dictionary, {.spread_over_images = false});
+    sample = sample_descriptors(descriptors, random_dictionary, /*spread_over_images=*/false);
     const auto dictionary =
         std::make_shared<const Dictionary>(learn_dictionary(sample, random_dictionary));
     coder = make_coder(CoderOptions{.type = CoderType::llc}, dictionary);

@@ -56,9 +56,9 @@ struct DescriptorSampling {
   // false: every non-zero descriptor of every image.
   bool spread_over_images = true;
   int threads = 1;  // images described in parallel (≤ 0: one per core); the sample is the same
-  std::span<const std::string> image_names;  // when given, an image's error names it as its file
+  std::span<const std::string> image_names{};  // when given, an image's error names it as its file
   // Called after each image, from the thread that described it.
-  std::function<void(std::size_t done, std::size_t total)> on_image_described;
+  std::function<void(std::size_t done, std::size_t total)> on_image_described{};
 };
 
 // Dense SIFT of each image, sampled as `sampling` says and stacked in image order: d × N.
@@ -66,6 +66,12 @@ struct DescriptorSampling {
 Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const DenseSift& sift,
                                    const DictionaryOptions& options,
                                    const DescriptorSampling& sampling = {});
+
+// The same sample from descriptors already computed, one Descriptors per image (an empty one
+// adds nothing but still counts as an image for the spread).
+Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described,
+                                   const DictionaryOptions& options,
+                                   bool spread_over_images = true);
 
 // learn_dictionary(sample_descriptors(images, sift, options, sampling), options).
 Dictionary learn_dictionary(const std::vector<cv::Mat>& images, const DenseSift& sift,

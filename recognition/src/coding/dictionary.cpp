@@ -73,6 +73,29 @@ Eigen::MatrixXf sample_columns(const Eigen::MatrixXf& values, std::size_t quota,
   return sample;
 }
 
+// How many descriptors each of `n` images may give (n ≥ 1).
+std::size_t per_image_quota(std::size_t n, const DictionaryOptions& options, bool spread) {
+  if (!spread) return std::numeric_limits<std::size_t>::max();
+  return (static_cast<std::size_t>(options.max_samples) + n - 1) / n;
+}
+
+// The per-image samples side by side, in image order.
+Eigen::MatrixXf stack_columns(const std::vector<Eigen::MatrixXf>& samples) {
+  Eigen::Index rows = 0, total = 0;
+  for (const auto& s : samples) {
+    rows = std::max(rows, s.rows());
+    total += s.cols();
+  }
+  Eigen::MatrixXf stacked(rows, total);
+  Eigen::Index at = 0;
+  for (const auto& s : samples) {
+    if (s.cols() == 0) continue;
+    stacked.middleCols(at, s.cols()) = s;
+    at += s.cols();
+  }
+  return stacked;
+}
+
 }  // namespace
 
 void DictionaryOptions::check() const {
@@ -130,9 +153,7 @@ Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const Den
   if (n == 0) throw Error("no images to learn a dictionary from").field("images");
   if (!sampling.image_names.empty() && sampling.image_names.size() != n)
     throw Error("one name per image is needed").field("DescriptorSampling.image_names");
-  const std::size_t quota = sampling.spread_over_images
-                                ? (static_cast<std::size_t>(options.max_samples) + n - 1) / n
-                                : std::numeric_limits<std::size_t>::max();
+  const std::size_t quota = per_image_quota(n, options, sampling.spread_over_images);
   std::vector<Eigen::MatrixXf> samples(n);
   std::atomic<std::size_t> done{0};
   parallel_for(n, sampling.threads, [&](std::size_t i) {
@@ -146,14 +167,19 @@ Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const Den
     samples[i] = sample_columns(described.values, quota, options.seed * 1000003ULL + i);
     if (sampling.on_image_described) sampling.on_image_described(++done, n);
   });
-  Eigen::Index total = 0;
-  for (const auto& s : samples) total += s.cols();
-  Eigen::MatrixXf stacked(samples.front().rows(), total);
-  for (std::size_t i = 0, at = 0; i < n; ++i) {
-    stacked.middleCols(static_cast<Eigen::Index>(at), samples[i].cols()) = samples[i];
-    at += static_cast<std::size_t>(samples[i].cols());
-  }
-  return stacked;
+  return stack_columns(samples);
+}
+
+Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described,
+                                   const DictionaryOptions& options, bool spread_over_images) {
+  options.check();
+  const std::size_t n = described.size();
+  if (n == 0) throw Error("no images to learn a dictionary from").field("descriptors");
+  const std::size_t quota = per_image_quota(n, options, spread_over_images);
+  std::vector<Eigen::MatrixXf> samples(n);
+  for (std::size_t i = 0; i < n; ++i)
+    samples[i] = sample_columns(described[i].values, quota, options.seed * 1000003ULL + i);
+  return stack_columns(samples);
 }
 
 Dictionary learn_dictionary(const std::vector<cv::Mat>& images, const DenseSift& sift,

@@ -85,8 +85,11 @@ void run_stability(RunContext& c) {
 
   // One dictionary for every coder, from the crops' descriptors.
   const recognition::DenseSift sift(c.spec.pipeline.sift);
+  std::vector<recognition::Descriptors> descriptors(crops.size());  // empty for the separators
+  for (std::size_t i = 0; i < crops.size(); ++i)
+    if (!crops[i].empty()) descriptors[i] = sift.compute(crops[i]);
   const Eigen::MatrixXf all = recognition::sample_descriptors(
-      usable, sift, c.spec.pipeline.dictionary, {.spread_over_images = false});
+      descriptors, c.spec.pipeline.dictionary, /*spread_over_images=*/false);
   const auto start = std::chrono::steady_clock::now();
   const auto dictionary = std::make_shared<const recognition::Dictionary>(
       recognition::learn_dictionary(all, c.spec.pipeline.dictionary));

@@ -214,8 +214,10 @@ TEST(LearnDictionary, SampleSpreadsMaxSamplesOverTheImages) {
   options.size = 4;
   options.max_samples = 52;  // ⌈52 / 5⌉ = 11 per image
   Eigen::Index usable = 0;
+  std::vector<Descriptors> described;
   for (const cv::Mat& image : images) {
-    const Eigen::MatrixXf values = sift.compute(image).values;
+    described.push_back(sift.compute(image));
+    const Eigen::MatrixXf& values = described.back().values;
     ASSERT_GT(non_zero_columns(values), 11);
     ASSERT_LT(non_zero_columns(values), values.cols());  // the flat half gives zeros
     usable += non_zero_columns(values);
@@ -227,6 +229,9 @@ TEST(LearnDictionary, SampleSpreadsMaxSamplesOverTheImages) {
       sample_descriptors(images, sift, options, {.spread_over_images = false});
   EXPECT_EQ(all.cols(), usable);
   EXPECT_EQ(non_zero_columns(all), all.cols());
+  // Descriptors computed beforehand give the same samples.
+  EXPECT_EQ(sample_descriptors(described, options), spread);
+  EXPECT_EQ(sample_descriptors(described, options, /*spread_over_images=*/false), all);
 
   // The same seed gives the same sample on any number of threads; another seed another one.
   EXPECT_EQ(sample_descriptors(images, sift, options, {.threads = 3}), spread);

@@ -42,16 +42,6 @@ SessionRun run(const HumanSessionOptions& options) {
   return result;
 }
 
-std::string field_of(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), Error::Kind::bad_usage) << e.what();
-    return e.field().value_or("");
-  }
-  return "(no error)";
-}
-
 TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred) {
   // Three objects of different shapes and sizes, 6 s each (120 frames at 20 frames/s).
   int seen = 0, good = 0, centred = 0, frames = 0;
@@ -152,36 +142,6 @@ TEST(HumanSession, TransformationSequenceStaysInFrontOfTheLeftEyeWithBothEyes) {
     EXPECT_EQ(f.right_rgb.size(), cv::Size(320, 240));
     EXPECT_GT(cv::norm(f.rgb, f.right_rgb, cv::NORM_L1), 0.0);  // two viewpoints
   }
-}
-
-TEST(HumanSession, BadOptionsAreErrorsNamingTheField) {
-  auto check = [](HumanSessionOptions o) { return field_of([&] { o.check(); }); };
-  HumanSessionOptions good = short_session("mug_1", 1, 1.0);
-  EXPECT_EQ(field_of([&] { good.check(); }), "(no error)");
-  HumanSessionOptions o = good;
-  o.common.object = "";
-  EXPECT_EQ(check(o), "HumanSessionOptions.object");
-  o = good;
-  o.common.object = "mugg_1";
-  EXPECT_EQ(check(o), "HumanSessionOptions.object");
-  o = good;
-  o.common.duration_s = 0.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.duration_s");
-  o = good;
-  o.common.outputs.width = 2;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.width");
-  o = good;
-  o.common.outputs.frame_rate = 0.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.frame_rate");
-  o = good;
-  o.common.outputs.crop_side = 500;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.crop_side");
-  o = good;
-  o.common.day.camera_noise_sigma = -1.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.day.camera_noise_sigma");
-  o = good;
-  o.common.object = "nonexistent_thing";
-  EXPECT_EQ(field_of([&] { make_human_session(o); }), "HumanSessionOptions.object");
 }
 
 }  // namespace

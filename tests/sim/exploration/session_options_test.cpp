@@ -1,23 +1,26 @@
-// Session options without a simulation: the shared SessionCommon check names its owner's field,
-// the robot's own fields are checked after it, and the exploration modes round-trip through
-// their one spelling.
+// Session options without a simulation: the shared SessionCommon check names its owner's field
+// (make_human_session checks before it builds anything), the robot's own fields are checked after
+// it, and the exploration modes round-trip through their one spelling.
 #include "sim/exploration/session_options.hpp"
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+
 #include "common/error.hpp"
 #include "sim/exploration/exploration_mode.hpp"
+#include "sim/exploration/exploration_session.hpp"
 
 namespace icub::sim {
 namespace {
 
-template <typename Function>
-std::string field_of(Function&& function) {
+std::string field_of(const std::function<void()>& call) {
   try {
-    function();
+    call();
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), Error::Kind::bad_usage) << e.what();
-    return e.field().value_or("(no field)");
+    return e.field().value_or("");
   }
   return "(no error)";
 }
@@ -47,6 +50,36 @@ TEST(SessionCommon, BothModesShareItsCheck) {
   EXPECT_EQ(
       field_of([&] { RobotSessionOptions{.common = good, .calibration_error_px = -1.0}.check(); }),
       "RobotSessionOptions.calibration_error_px");
+}
+
+TEST(HumanSession, BadOptionsAreErrorsNamingTheField) {
+  auto check = [](HumanSessionOptions o) { return field_of([&] { o.check(); }); };
+  const HumanSessionOptions good{.common = {.object = "mug_1", .duration_s = 1.0}};
+  EXPECT_EQ(field_of([&] { good.check(); }), "(no error)");
+  HumanSessionOptions o = good;
+  o.common.object = "";
+  EXPECT_EQ(check(o), "HumanSessionOptions.object");
+  o = good;
+  o.common.object = "mugg_1";
+  EXPECT_EQ(check(o), "HumanSessionOptions.object");
+  o = good;
+  o.common.duration_s = 0.0;
+  EXPECT_EQ(check(o), "HumanSessionOptions.duration_s");
+  o = good;
+  o.common.outputs.width = 2;
+  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.width");
+  o = good;
+  o.common.outputs.frame_rate = 0.0;
+  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.frame_rate");
+  o = good;
+  o.common.outputs.crop_side = 500;
+  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.crop_side");
+  o = good;
+  o.common.day.camera_noise_sigma = -1.0;
+  EXPECT_EQ(check(o), "HumanSessionOptions.day.camera_noise_sigma");
+  o = good;
+  o.common.object = "nonexistent_thing";
+  EXPECT_EQ(field_of([&] { make_human_session(o); }), "HumanSessionOptions.object");
 }
 
 TEST(ExplorationMode, RoundTripsThroughItsSpelling) {

@@ -174,22 +174,20 @@ void run_bench(const BenchArguments& a) {
   if (a.train_per_class < 1) throw usage_error("must be at least 1", "--train-per-class");
   cv::setNumThreads(1);
   const DenseSift sift(DenseSiftOptions{});  // step 4, patch 16
-  std::vector<cv::Mat> train_images;
   std::vector<Descriptors> train;
   std::vector<int> labels;
   std::vector<cv::Mat> test;
   for (int c = 0; c < kClasses; ++c) {
     for (int i = 0; i < a.train_per_class; ++i) {
       cv::theRNG().state = 1000u + static_cast<unsigned>(c * 100 + i);
-      train_images.push_back(synthetic_image(c, 1 + i));
-      train.push_back(sift.compute(train_images.back()));
+      train.push_back(sift.compute(synthetic_image(c, 1 + i)));
       labels.push_back(c);
     }
     cv::theRNG().state = 5000u + static_cast<unsigned>(c);
     test.push_back(synthetic_image(c, 1000));
   }
   const Eigen::MatrixXf sample =
-      sample_descriptors(train_images, sift, DictionaryOptions{}, {.spread_over_images = false});
+      sample_descriptors(train, DictionaryOptions{}, /*spread_over_images=*/false);
   const auto dictionary_of = [&](int size) {
     spdlog::info("learning a K = {} dictionary on {} synthetic descriptors", size, sample.cols());
     DictionaryOptions options;

@@ -19,12 +19,12 @@ namespace icub::sim {
 
 // The fields every exploration session has.
 struct SessionCommon {
-  std::string scene_path;  // empty: the default table-top scene (robot mode removes its objects)
-  std::string object;      // catalogue name of the object shown (human) or handed over (robot)
-  std::uint64_t seed = 1;  // the trajectory or waypoints and every other per-session choice
-  AcquisitionDay day;
+  std::string scene_path{};  // empty: the default table-top scene (robot mode removes its objects)
+  std::string object{};      // catalogue name of the object shown (human) or handed over (robot)
+  std::uint64_t seed = 1;    // the trajectory or waypoints and every other per-session choice
+  AcquisitionDay day{};
   double duration_s = 20.0;  // simulated length of the session
-  SessionOutputs outputs;
+  SessionOutputs outputs{};
   // A catalogue object, a duration in (0, 3600] s, the outputs (image size, frame rate, crop
   // side) and the day. Errors are bad_usage and name "<owner>.object", "<owner>.duration_s",
   // "<owner>.outputs.<field>" or "<owner>.day.<field>".
@@ -32,10 +32,10 @@ struct SessionCommon {
 };
 
 struct HumanSessionOptions {
-  SessionCommon common;
+  SessionCommon common{};
   // Transformations preset: the object follows this iCubWorld Transformations sequence in front
   // of the eyes (make_transformation_trajectory) instead of a random human trajectory.
-  std::optional<Transformation> transformation;
+  std::optional<Transformation> transformation{};
   void check() const;  // throws icub::Error (bad_usage) naming the bad field
 };
 
@@ -50,7 +50,7 @@ enum class RobotHold {
 };
 
 struct RobotSessionOptions {
-  SessionCommon common;
+  SessionCommon common{};
   double calibration_error_px = 0.0;  // std-dev of a fixed per-session offset of the FK box
   RobotHold hold = RobotHold::physical_then_weld;
   double slip_tolerance_m = 0.01;  // physical_then_weld: slip of the object centre in the hand

@@ -129,7 +129,11 @@ std::vector<unsigned char> encode_image(const cv::Mat& image, ImageFormat format
 
 void write_image_atomically(const std::filesystem::path& path, const cv::Mat& image,
                             const ImageWriteOptions& options) {
-  const ImageFormat format = image_format_for(path);
+  write_image_atomically(path, image, image_format_for(path), options);
+}
+
+void write_image_atomically(const std::filesystem::path& path, const cv::Mat& image,
+                            ImageFormat format, const ImageWriteOptions& options) {
   std::vector<unsigned char> bytes;
   try {
     bytes = encode_image(image, format, options);

@@ -86,5 +86,8 @@ std::vector<unsigned char> encode_image(const cv::Mat& image, ImageFormat format
 
 void write_image_atomically(const std::filesystem::path& path, const cv::Mat& image,
                             const ImageWriteOptions& options = {});
+// The same in a given format, whatever the extension (plots and pictures named by the user).
+void write_image_atomically(const std::filesystem::path& path, const cv::Mat& image,
+                            ImageFormat format, const ImageWriteOptions& options = {});
 
 }  // namespace icub

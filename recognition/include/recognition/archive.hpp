@@ -9,8 +9,8 @@
 //   u64 blob count, then per blob: u32 name length, name, i64 rows, i64 cols, rows·cols float32
 //   u64 FNV-1a checksum of every byte before it
 // A reader refuses (icub::Error naming the file) a missing file, a wrong magic or kind, a version
-// other than the one it reads, a truncated file or a checksum mismatch. Writing goes to
-// "<path>.tmp-<pid>" and is renamed into place, so a crash never leaves a half-written model.
+// other than the one it reads, a truncated file or a checksum mismatch. Writing is atomic
+// (common/atomic_file.hpp), so a crash never leaves a half-written model.
 //
 //   ArchiveWriter out("pipeline", 1);
 //   out.header()["classes"] = names;  out.add("dictionary", atoms);  out.write(path);

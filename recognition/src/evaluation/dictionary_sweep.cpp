@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "evaluation/comparison_stages.hpp"
 #include "recognition/comparison.hpp"
@@ -142,16 +143,10 @@ void write_sweep_plot(const SweepReport& report, const std::string& path) {
                 0.5, {0, 0, 0}, 1, cv::LINE_AA);
     legend_x += 90;
   }
-  const std::string temporary = path + ".tmp.png";
-  bool written = false;
   try {
-    written = cv::imwrite(temporary, canvas);
-  } catch (const cv::Exception&) {
-    written = false;
-  }
-  if (!written || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error("cannot write the sweep plot").file(path);
+    write_image_atomically(path, canvas, ImageFormat::png, {.png_compression = kPngFastest});
+  } catch (const Error& e) {
+    throw Error("cannot write the sweep plot: " + e.message()).file(path);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace icub::recognition {
@@ -141,10 +142,10 @@ void write_confusion_png(const Evaluation& e, const std::string& path) {
     rotated.copyTo(
         image(cv::Rect(left + c * kCell, top - rotated.rows - 4, rotated.cols, rotated.rows)));
   }
-  const std::string temporary = path + ".tmp.png";
-  if (!cv::imwrite(temporary, image) || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error("cannot write the confusion-matrix picture").file(path);
+  try {
+    write_image_atomically(path, image, ImageFormat::png, {.png_compression = kPngFastest});
+  } catch (const Error& e) {
+    throw Error("cannot write the confusion-matrix picture: " + e.message()).file(path);
   }
 }
 

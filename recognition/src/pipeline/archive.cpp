@@ -1,7 +1,5 @@
 #include "recognition/archive.hpp"
 
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +7,7 @@
 #include <iterator>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace icub::recognition {
@@ -105,20 +104,10 @@ void ArchiveWriter::write(const std::string& path) const {
   }
   put<std::uint64_t>(bytes, fnv1a(bytes));
 
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot open the model file for writing").file(path);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw Error("cannot write the model file (disk full?)").file(path);
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error("cannot move the model file into place").file(path);
+  try {
+    write_file_atomically(path, bytes);
+  } catch (const Error& e) {
+    throw Error("cannot write the model file: " + e.message()).file(path);
   }
 }
 

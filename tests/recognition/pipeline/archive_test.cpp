@@ -2,9 +2,9 @@
 #include "recognition/archive.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -25,6 +25,14 @@ std::string read_bytes(const std::string& path) {
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// Whether a temporary of an atomic write of `path` (".<name>.tmp-…" beside it) is left behind.
+bool temporary_left_beside(const std::filesystem::path& path) {
+  const std::string prefix = "." + path.filename().string() + ".tmp";
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))
+    if (entry.path().filename().string().starts_with(prefix)) return true;
+  return false;
 }
 
 std::string write_sample(const std::string& name) {
@@ -80,7 +88,7 @@ TEST(Archive, CorruptTruncatedOrForeignFilesAreRefused) {
 
 TEST(Archive, WriteLeavesNoTemporaryFileBehind) {
   const std::string path = write_sample("archive_atomic.bin");
-  EXPECT_FALSE(std::ifstream(path + ".tmp-" + std::to_string(::getpid())).good());
+  EXPECT_FALSE(temporary_left_beside(path));
   std::remove(path.c_str());
   ArchiveWriter out("thing", 1);
   EXPECT_THROW(out.write("/nonexistent-dir/x.bin"), icub::Error);

@@ -51,7 +51,8 @@ TEST_F(RenderCli, WritesColourDepthAndSegmentationPngs) {
   // The listing names the table and the default scene's objects.
   EXPECT_NE(result.out.find("table"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("mug_2"), std::string::npos) << result.out;
-  EXPECT_FALSE(std::filesystem::exists(path(".eye.png.tmp.png")));
+  for (const auto& entry : std::filesystem::directory_iterator(directory_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
 TEST_F(RenderCli, BadFlagsExitWithTwo) {

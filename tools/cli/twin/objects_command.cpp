@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/command_registry.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "sim/objects/catalogue_sheet.hpp"
 #include "sim/objects/object_catalogue.hpp"
@@ -28,15 +29,13 @@ struct ObjectsArguments {
   std::uint64_t variation_seed = 0;
 };
 
+// Atomic, so a failure leaves nothing half-written; PNG whatever the file is called.
 void write_png(const std::string& path, const cv::Mat& image) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp.png");
-  if (!cv::imwrite(temporary.string(), image)) {
-    std::filesystem::remove(temporary);
-    throw Error("cannot write the PNG").file(path).field("--sheet");
+  try {
+    write_image_atomically(path, image, ImageFormat::png, {.png_compression = kPngFastest});
+  } catch (const Error& e) {
+    throw Error("cannot write the PNG: " + e.message()).file(path).field("--sheet");
   }
-  std::filesystem::rename(temporary, target);
 }
 
 void run_objects(const ObjectsArguments& args) {

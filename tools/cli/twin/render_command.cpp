@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "cli/command_registry.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "sim/model/scene_spec.hpp"
 #include "sim/objects/object_catalogue.hpp"
@@ -67,16 +68,13 @@ cv::Vec3b id_colour(int id) {
   return bgr.at<cv::Vec3b>(0, 0);
 }
 
-// Writes through a temporary file in the same folder, so a failure leaves nothing half-written.
+// Atomic, so a failure leaves nothing half-written; PNG whatever the file is called.
 void write_png(const std::string& path, const cv::Mat& image, const std::string& flag) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp.png");
-  if (!cv::imwrite(temporary.string(), image)) {
-    std::filesystem::remove(temporary);
-    throw Error("cannot write the PNG").file(path).field(flag);
+  try {
+    write_image_atomically(path, image, ImageFormat::png, {.png_compression = kPngFastest});
+  } catch (const Error& e) {
+    throw Error("cannot write the PNG: " + e.message()).file(path).field(flag);
   }
-  std::filesystem::rename(temporary, target);
 }
 
 void run_render(const RenderArguments& args) {

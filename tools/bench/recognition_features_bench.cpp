@@ -104,15 +104,14 @@ struct GroceryData {
   std::shared_ptr<const Dictionary> dictionary;
 };
 
-// Every 10th image of a split, resized to 160×160, described by dense SIFT.
-std::vector<Eigen::MatrixXf> grocery_descriptors(const std::string& split) {
+// Every 10th image of a split, resized to 160×160.
+std::vector<cv::Mat> grocery_images(const std::string& split) {
   const ImageFolder folder = scan_image_folder(split);
-  const DenseSift sift(DenseSiftOptions{});
-  std::vector<Eigen::MatrixXf> out;
+  std::vector<cv::Mat> out;
   for (std::size_t i = 0; i < folder.items.size(); i += 10) {
     cv::Mat image;
     cv::resize(read_image(folder.items[i].path), image, cv::Size(160, 160), 0, 0, cv::INTER_AREA);
-    out.push_back(sift.compute(image).values);
+    out.push_back(image);
   }
   return out;
 }
@@ -121,18 +120,16 @@ const GroceryData* grocery() {
   static const std::optional<GroceryData> data = []() -> std::optional<GroceryData> {
     const char* root = std::getenv("ICUB_TWIN_GROCERY");
     if (!root) return std::nullopt;
-    const auto train = grocery_descriptors(std::string(root) + "/train");
-    Eigen::Index total = 0;
-    for (const auto& d : train) total += d.cols();
-    Eigen::MatrixXf sample(128, total);
-    for (Eigen::Index i = 0, at = 0; i < static_cast<Eigen::Index>(train.size()); ++i) {
-      sample.middleCols(at, train[i].cols()) = train[i];
-      at += train[i].cols();
-    }
+    const DenseSift sift(DenseSiftOptions{});
     DictionaryOptions options;
     options.max_iterations = 10;
-    return GroceryData{grocery_descriptors(std::string(root) + "/test"),
-                       std::make_shared<const Dictionary>(learn_dictionary(sample, options))};
+    GroceryData data;
+    data.dictionary = std::make_shared<const Dictionary>(
+        learn_dictionary(grocery_images(std::string(root) + "/train"), sift, options,
+                         {.spread_over_images = false}));
+    for (const cv::Mat& image : grocery_images(std::string(root) + "/test"))
+      data.images.push_back(sift.compute(image).values);
+    return data;
   }();
   return data ? &*data : nullptr;
 }

@@ -68,17 +68,10 @@ struct Fixture {
         descriptors.push_back(sift.compute(textured_image(c, i)));
         labels.push_back(c);
       }
-    Eigen::Index total = 0;
-    for (const auto& d : descriptors) total += d.count();
-    sample.resize(128, total);
-    Eigen::Index at = 0;
-    for (const auto& d : descriptors) {
-      sample.middleCols(at, d.count()) = d.values;
-      at += d.count();
-    }
     DictionaryOptions random_dictionary;
     random_dictionary.method = DictionaryOptions::Method::random;
     random_dictionary.size = kAtoms;
+    sample = sample_descriptors(descriptors, random_dictionary, /*spread_over_images=*/false);
     const auto dictionary =
         std::make_shared<const Dictionary>(learn_dictionary(sample, random_dictionary));
     coder = make_coder(CoderOptions{.type = CoderType::llc}, dictionary);

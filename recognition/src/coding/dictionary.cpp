@@ -11,14 +11,19 @@ extern "C" {
 #include <vl/random.h>
 }
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <random>
+#include <span>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "recognition/parallel.hpp"
 
 namespace icub::recognition {
 namespace {
@@ -49,6 +54,46 @@ std::vector<Eigen::Index> sample_usable(const Eigen::MatrixXf& descriptors, int 
     usable.resize(cap);
   }
   return usable;
+}
+
+// The non-zero descriptors of one image, at most `quota` of them chosen with `seed`, in grid order.
+Eigen::MatrixXf sample_columns(const Eigen::MatrixXf& values, std::size_t quota,
+                               std::uint64_t seed) {
+  std::vector<Eigen::Index> usable;
+  for (Eigen::Index i = 0; i < values.cols(); ++i)
+    if (values.col(i).squaredNorm() > 0.0f) usable.push_back(i);
+  if (usable.size() > quota) {
+    std::mt19937_64 random(seed);
+    for (std::size_t i = usable.size(); i > 1; --i) std::swap(usable[i - 1], usable[random() % i]);
+    usable.resize(quota);
+    std::sort(usable.begin(), usable.end());
+  }
+  Eigen::MatrixXf sample(values.rows(), static_cast<Eigen::Index>(usable.size()));
+  for (std::size_t i = 0; i < usable.size(); ++i) sample.col(i) = values.col(usable[i]);
+  return sample;
+}
+
+// How many descriptors each of `n` images may give (n ≥ 1).
+std::size_t per_image_quota(std::size_t n, const DictionaryOptions& options, bool spread) {
+  if (!spread) return std::numeric_limits<std::size_t>::max();
+  return (static_cast<std::size_t>(options.max_samples) + n - 1) / n;
+}
+
+// The per-image samples side by side, in image order.
+Eigen::MatrixXf stack_columns(const std::vector<Eigen::MatrixXf>& samples) {
+  Eigen::Index rows = 0, total = 0;
+  for (const auto& s : samples) {
+    rows = std::max(rows, s.rows());
+    total += s.cols();
+  }
+  Eigen::MatrixXf stacked(rows, total);
+  Eigen::Index at = 0;
+  for (const auto& s : samples) {
+    if (s.cols() == 0) continue;
+    stacked.middleCols(at, s.cols()) = s;
+    at += s.cols();
+  }
+  return stacked;
 }
 
 }  // namespace
@@ -100,31 +145,65 @@ Dictionary learn_dictionary(const Eigen::MatrixXf& descriptors, const Dictionary
   return dictionary;
 }
 
-void Dictionary::save(const std::string& path) const {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot open for writing").file(temporary);
-    const std::uint32_t header[3] = {kVersion, static_cast<std::uint32_t>(dimension()),
-                                     static_cast<std::uint32_t>(size())};
-    const size_t bytes = static_cast<size_t>(atoms.size()) * sizeof(float);
-    const std::uint64_t checksum = fnv1a(atoms.data(), bytes);
-    out.write(kMagic, sizeof kMagic);
-    out.write(reinterpret_cast<const char*>(header), sizeof header);
-    out.write(reinterpret_cast<const char*>(atoms.data()), static_cast<std::streamsize>(bytes));
-    out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw Error("cannot write the dictionary").file(path);
+Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const DenseSift& sift,
+                                   const DictionaryOptions& options,
+                                   const DescriptorSampling& sampling) {
+  options.check();
+  const std::size_t n = images.size();
+  if (n == 0) throw Error("no images to learn a dictionary from").field("images");
+  if (!sampling.image_names.empty() && sampling.image_names.size() != n)
+    throw Error("one name per image is needed").field("DescriptorSampling.image_names");
+  const std::size_t quota = per_image_quota(n, options, sampling.spread_over_images);
+  std::vector<Eigen::MatrixXf> samples(n);
+  std::atomic<std::size_t> done{0};
+  parallel_for(n, sampling.threads, [&](std::size_t i) {
+    Descriptors described;
+    try {
+      described = sift.compute(images[i]);
+    } catch (Error& e) {
+      if (!sampling.image_names.empty()) e.file(sampling.image_names[i]);
+      throw;
     }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw Error("cannot move the dictionary into place").file(path);
+    samples[i] = sample_columns(described.values, quota, options.seed * 1000003ULL + i);
+    if (sampling.on_image_described) sampling.on_image_described(++done, n);
+  });
+  return stack_columns(samples);
+}
+
+Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described,
+                                   const DictionaryOptions& options, bool spread_over_images) {
+  options.check();
+  const std::size_t n = described.size();
+  if (n == 0) throw Error("no images to learn a dictionary from").field("descriptors");
+  const std::size_t quota = per_image_quota(n, options, spread_over_images);
+  std::vector<Eigen::MatrixXf> samples(n);
+  for (std::size_t i = 0; i < n; ++i)
+    samples[i] = sample_columns(described[i].values, quota, options.seed * 1000003ULL + i);
+  return stack_columns(samples);
+}
+
+Dictionary learn_dictionary(const std::vector<cv::Mat>& images, const DenseSift& sift,
+                            const DictionaryOptions& options, const DescriptorSampling& sampling) {
+  return learn_dictionary(sample_descriptors(images, sift, options, sampling), options);
+}
+
+void Dictionary::save(const std::string& path) const {
+  const std::uint32_t header[3] = {kVersion, static_cast<std::uint32_t>(dimension()),
+                                   static_cast<std::uint32_t>(size())};
+  const size_t bytes = static_cast<size_t>(atoms.size()) * sizeof(float);
+  const std::uint64_t checksum = fnv1a(atoms.data(), bytes);
+  const auto as_bytes = [](const void* data, size_t size) {
+    return std::span(static_cast<const unsigned char*>(data), size);
+  };
+  try {
+    AtomicFileWriter out(path);
+    out.write(as_bytes(kMagic, sizeof kMagic));
+    out.write(as_bytes(header, sizeof header));
+    out.write(as_bytes(atoms.data(), bytes));
+    out.write(as_bytes(&checksum, sizeof checksum));
+    out.commit();
+  } catch (const Error& e) {
+    throw Error("cannot write the dictionary: " + e.message()).file(path);
   }
 }
 

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <numeric>
 #include <opencv2/core.hpp>
-#include <random>
 
 #include "common/error.hpp"
 #include "recognition/parallel.hpp"
@@ -16,21 +15,6 @@ using Clock = std::chrono::steady_clock;
 
 double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
-
-// Up to `quota` non-zero descriptors of one image, chosen with a per-image seed.
-Eigen::MatrixXf sample_columns(const Eigen::MatrixXf& values, std::size_t quota,
-                               std::uint64_t seed) {
-  std::vector<Eigen::Index> usable;
-  for (Eigen::Index i = 0; i < values.cols(); ++i)
-    if (values.col(i).squaredNorm() > 0.0f) usable.push_back(i);
-  std::mt19937_64 random(seed);
-  for (std::size_t i = usable.size(); i > 1; --i) std::swap(usable[i - 1], usable[random() % i]);
-  usable.resize(std::min(usable.size(), quota));
-  std::sort(usable.begin(), usable.end());
-  Eigen::MatrixXf sample(values.rows(), usable.size());
-  for (std::size_t i = 0; i < usable.size(); ++i) sample.col(i) = values.col(usable[i]);
-  return sample;
 }
 
 void report(const Progress& progress, const std::string& what, std::size_t done,
@@ -84,25 +68,17 @@ void Pipeline::fit(const std::vector<cv::Mat>& input_images, const std::vector<i
   const std::size_t n = images.size();
 
   // 1. Dictionary on a sample of the training descriptors, spread evenly over the images.
-  const std::size_t quota = (static_cast<std::size_t>(options_.dictionary.max_samples) + n - 1) / n;
-  std::vector<Eigen::MatrixXf> samples(n);
-  std::atomic<std::size_t> done{0};
-  parallel_for(n, options_.threads, [&](std::size_t i) {
-    samples[i] = sample_columns(sift_->compute(images[i]).values, quota,
-                                options_.dictionary.seed * 1000003ULL + i);
-    const std::size_t finished = ++done;
-    if (finished % 50 == 0 || finished == n)
-      report(progress, "describing train images for the dictionary", finished, n);
-  });
-  Eigen::Index total = 0;
-  for (const auto& s : samples) total += s.cols();
-  Eigen::MatrixXf descriptor_sample(samples.front().rows(), total);
-  for (Eigen::Index i = 0, at = 0; i < static_cast<Eigen::Index>(n); ++i) {
-    descriptor_sample.middleCols(at, samples[i].cols()) = samples[i];
-    at += samples[i].cols();
-  }
-  samples.clear();
-  report(progress, "learning the dictionary from " + std::to_string(total) + " descriptors", 0, 1);
+  DescriptorSampling sampling{.threads = options_.threads};
+  sampling.on_image_described = [&](std::size_t finished, std::size_t total) {
+    if (finished % 50 == 0 || finished == total)
+      report(progress, "describing train images for the dictionary", finished, total);
+  };
+  Eigen::MatrixXf descriptor_sample =
+      sample_descriptors(images, *sift_, options_.dictionary, sampling);
+  report(
+      progress,
+      "learning the dictionary from " + std::to_string(descriptor_sample.cols()) + " descriptors",
+      0, 1);
   dictionary_ =
       std::make_shared<const Dictionary>(learn_dictionary(descriptor_sample, options_.dictionary));
   coder_ = make_coder(options_.coder, dictionary_);
@@ -112,7 +88,7 @@ void Pipeline::fit(const std::vector<cv::Mat>& input_images, const std::vector<i
   // 2. A trainable pooler is fitted on the training encodings first.
   if (pooler_->needs_fit()) {
     std::vector<EncodedImage> encoded(n);
-    done = 0;
+    std::atomic<std::size_t> done{0};
     parallel_for(n, options_.threads, [&](std::size_t i) {
       const Descriptors d = sift_->compute(images[i]);
       encoded[i] = {coder_->encode(d.values), d.keypoints, d.image_width, d.image_height};

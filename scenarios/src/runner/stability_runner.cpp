@@ -41,14 +41,14 @@ void run_stability(RunContext& c) {
   for (std::size_t i = 0; i < experiment.objects.size(); ++i) {
     c.event(c.clock, "command", "show " + experiment.objects[i]);
     c.log("stability: showing " + experiment.objects[i]);
-    sim::HumanSessionOptions options;
-    options.scene_path = c.spec.world.scene;
-    options.object = experiment.objects[i];
-    options.seed = session_seed(c.spec.seed, i);
-    options.day = c.spec.world.day;
-    options.duration_s = experiment.seconds;
-    options.outputs.frame_rate = c.spec.world.frame_rate;
-    auto session = sim::make_human_session(options);
+    auto session = sim::make_human_session({.common = {
+                                                .scene_path = c.spec.world.scene,
+                                                .object = experiment.objects[i],
+                                                .seed = session_seed(c.spec.seed, i),
+                                                .day = c.spec.world.day,
+                                                .duration_s = experiment.seconds,
+                                                .outputs = {.frame_rate = c.spec.world.frame_rate},
+                                            }});
     int index = 0;
     std::vector<cv::Mat> object_crops;
     while (!session->done()) {
@@ -85,19 +85,11 @@ void run_stability(RunContext& c) {
 
   // One dictionary for every coder, from the crops' descriptors.
   const recognition::DenseSift sift(c.spec.pipeline.sift);
-  std::vector<recognition::Descriptors> descriptors(crops.size());
-  Eigen::Index columns = 0;
-  for (std::size_t i = 0; i < crops.size(); ++i) {
-    if (crops[i].empty()) continue;
-    descriptors[i] = sift.compute(crops[i]);
-    columns += descriptors[i].count();
-  }
-  Eigen::MatrixXf all(128, columns);
-  for (Eigen::Index i = 0, at = 0; i < static_cast<Eigen::Index>(crops.size()); ++i) {
-    if (crops[i].empty()) continue;
-    all.middleCols(at, descriptors[i].count()) = descriptors[i].values;
-    at += descriptors[i].count();
-  }
+  std::vector<recognition::Descriptors> descriptors(crops.size());  // empty for the separators
+  for (std::size_t i = 0; i < crops.size(); ++i)
+    if (!crops[i].empty()) descriptors[i] = sift.compute(crops[i]);
+  const Eigen::MatrixXf all = recognition::sample_descriptors(
+      descriptors, c.spec.pipeline.dictionary, /*spread_over_images=*/false);
   const auto start = std::chrono::steady_clock::now();
   const auto dictionary = std::make_shared<const recognition::Dictionary>(
       recognition::learn_dictionary(all, c.spec.pipeline.dictionary));

@@ -6,7 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "common/error.hpp"
 
@@ -42,6 +45,14 @@ float worst_match(const Eigen::MatrixXf& centres, const Eigen::MatrixXf& atoms) 
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("icub-dict-test-" + name)).string();
+}
+
+// Whether a temporary of an atomic write of `path` (".<name>.tmp-…" beside it) is left behind.
+bool temporary_left_beside(const std::filesystem::path& path) {
+  const std::string prefix = "." + path.filename().string() + ".tmp";
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))
+    if (entry.path().filename().string().starts_with(prefix)) return true;
+  return false;
 }
 
 TEST(Dictionary, KmeansElkanRecoversPlantedClusters) {
@@ -112,7 +123,7 @@ TEST(Dictionary, SaveLoadRoundTrip) {
   d.atoms = Eigen::MatrixXf::Random(128, 33);
   const std::string path = temp_path("roundtrip.bin");
   d.save(path);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_FALSE(temporary_left_beside(path));
   const Dictionary e = Dictionary::load(path);
   EXPECT_EQ(e.atoms, d.atoms);
   std::filesystem::remove(path);
@@ -177,6 +188,90 @@ TEST(Dictionary, SaveToMissingDirectoryIsAnError) {
   Dictionary d;
   d.atoms = Eigen::MatrixXf::Random(4, 2);
   EXPECT_THROW(d.save("/nonexistent-dir-icub/dict.bin"), Error);
+}
+
+// Grey noise images, the left half flat (its patches give zero descriptors).
+std::vector<cv::Mat> noise_images(int count, int seed) {
+  cv::RNG random(static_cast<std::uint64_t>(seed));
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < count; ++i) {
+    cv::Mat image(48, 48, CV_8UC1);
+    random.fill(image, cv::RNG::UNIFORM, 0, 256);
+    image.colRange(0, 24).setTo(128);
+    images.push_back(image);
+  }
+  return images;
+}
+
+Eigen::Index non_zero_columns(const Eigen::MatrixXf& values) {
+  return (values.colwise().squaredNorm().array() > 0.0f).count();
+}
+
+TEST(LearnDictionary, SampleSpreadsMaxSamplesOverTheImages) {
+  const std::vector<cv::Mat> images = noise_images(5, 7);
+  const DenseSift sift(DenseSiftOptions{});
+  DictionaryOptions options;
+  options.size = 4;
+  options.max_samples = 52;  // ⌈52 / 5⌉ = 11 per image
+  Eigen::Index usable = 0;
+  std::vector<Descriptors> described;
+  for (const cv::Mat& image : images) {
+    described.push_back(sift.compute(image));
+    const Eigen::MatrixXf& values = described.back().values;
+    ASSERT_GT(non_zero_columns(values), 11);
+    ASSERT_LT(non_zero_columns(values), values.cols());  // the flat half gives zeros
+    usable += non_zero_columns(values);
+  }
+  const Eigen::MatrixXf spread = sample_descriptors(images, sift, options);
+  EXPECT_EQ(spread.cols(), 5 * 11);
+  EXPECT_EQ(non_zero_columns(spread), spread.cols());
+  const Eigen::MatrixXf all =
+      sample_descriptors(images, sift, options, {.spread_over_images = false});
+  EXPECT_EQ(all.cols(), usable);
+  EXPECT_EQ(non_zero_columns(all), all.cols());
+  // Descriptors computed beforehand give the same samples.
+  EXPECT_EQ(sample_descriptors(described, options), spread);
+  EXPECT_EQ(sample_descriptors(described, options, /*spread_over_images=*/false), all);
+
+  // The same seed gives the same sample on any number of threads; another seed another one.
+  EXPECT_EQ(sample_descriptors(images, sift, options, {.threads = 3}), spread);
+  options.seed = 2;
+  EXPECT_NE(sample_descriptors(images, sift, options), spread);
+}
+
+TEST(LearnDictionary, IsDeterministicForASeed) {
+  const std::vector<cv::Mat> images = noise_images(4, 3);
+  const DenseSift sift(DenseSiftOptions{});
+  DictionaryOptions options;
+  options.size = 6;
+  options.max_samples = 200;
+  options.max_iterations = 10;
+  const Dictionary first = learn_dictionary(images, sift, options);
+  EXPECT_EQ(first.size(), 6);
+  EXPECT_EQ(first.dimension(), 128);
+  EXPECT_EQ(learn_dictionary(images, sift, options).atoms, first.atoms);
+  EXPECT_EQ(learn_dictionary(sample_descriptors(images, sift, options), options).atoms,
+            first.atoms);
+  options.seed = 9;
+  EXPECT_NE(learn_dictionary(images, sift, options).atoms, first.atoms);
+}
+
+TEST(LearnDictionary, AnImageErrorNamesItsFile) {
+  std::vector<cv::Mat> images = noise_images(2, 1);
+  images.push_back(cv::Mat(8, 8, CV_8UC1, cv::Scalar(0)));  // smaller than one patch
+  const std::vector<std::string> names = {"a.png", "b.png", "tiny.png"};
+  try {
+    sample_descriptors(images, DenseSift(DenseSiftOptions{}), DictionaryOptions{},
+                       {.image_names = names});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file().value_or(""), "tiny.png");
+    EXPECT_NE(e.message().find("smaller than one 16-pixel patch"), std::string::npos)
+        << e.message();
+  }
+  EXPECT_THROW(
+      learn_dictionary(std::vector<cv::Mat>{}, DenseSift(DenseSiftOptions{}), DictionaryOptions{}),
+      Error);
 }
 
 }  // namespace

@@ -161,6 +161,13 @@ TEST_F(PipelineTest, LearnsTheSyntheticPatterns) {
   EXPECT_EQ(trained_->represent(test_->images[0]).size(), 32 * 21);
 }
 
+TEST_F(PipelineTest, DictionaryIsLearnDictionaryOfTheTrainingImages) {
+  const PipelineOptions options = small_options();  // two threads; learn_dictionary: one
+  const Dictionary learned =
+      learn_dictionary(train_->images, DenseSift(options.sift), options.dictionary);
+  EXPECT_EQ(learned.atoms, trained_->dictionary().atoms);
+}
+
 TEST_F(PipelineTest, ResultsDoNotDependOnTheThreadCount) {
   PipelineOptions one = small_options();
   one.threads = 1;

@@ -186,15 +186,10 @@ void run_bench(const BenchArguments& a) {
     cv::theRNG().state = 5000u + static_cast<unsigned>(c);
     test.push_back(synthetic_image(c, 1000));
   }
-  Eigen::Index total = 0;
-  for (const auto& d : train) total += d.count();
-  Eigen::MatrixXf sample(train.front().dimension(), total);
-  for (Eigen::Index i = 0, at = 0; i < static_cast<Eigen::Index>(train.size()); ++i) {
-    sample.middleCols(at, train[i].count()) = train[i].values;
-    at += train[i].count();
-  }
+  const Eigen::MatrixXf sample =
+      sample_descriptors(train, DictionaryOptions{}, /*spread_over_images=*/false);
   const auto dictionary_of = [&](int size) {
-    spdlog::info("learning a K = {} dictionary on {} synthetic descriptors", size, total);
+    spdlog::info("learning a K = {} dictionary on {} synthetic descriptors", size, sample.cols());
     DictionaryOptions options;
     options.size = size;
     options.max_iterations = 8;

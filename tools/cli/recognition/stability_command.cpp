@@ -107,11 +107,11 @@ void draw_plot(const std::vector<std::string>& names, const StabilityResult& res
                   {0, 0, 0}, 1, cv::LINE_AA);
     }
   }
-  const std::string temporary = path + ".tmp.png";
-  if (!cv::imwrite(temporary, canvas)) throw Error("cannot write the plot").file(path);
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) throw Error("cannot move the plot into place: " + error.message()).file(path);
+  try {
+    write_image_atomically(path, canvas, ImageFormat::png, {.png_compression = kPngFastest});
+  } catch (const Error& e) {
+    throw Error("cannot write the plot: " + e.message()).file(path);
+  }
 }
 
 void run_stability(const StabilityArguments& arguments) {
@@ -131,29 +131,14 @@ void run_stability(const StabilityArguments& arguments) {
 
   // The dictionary: k-means on the images' own (non-zero) descriptors.
   const DenseSift sift(options.sift);
-  std::vector<Descriptors> all;
-  Eigen::Index total = 0;
-  for (size_t i = 0; i < images.size(); ++i) {
-    try {
-      all.push_back(sift.compute(images[i]));
-    } catch (Error& e) {
-      throw e.file(files[i]);
-    }
-    total += all.back().count();
-  }
-  Eigen::MatrixXf descriptors(all.front().dimension(), total);
-  Eigen::Index at = 0;
-  for (const auto& d : all) {
-    descriptors.middleCols(at, d.count()) = d.values;
-    at += d.count();
-  }
-  all.clear();
   DictionaryOptions dictionary_options;
   dictionary_options.size = arguments.dict_size;
   dictionary_options.max_samples = std::max(arguments.dict_samples, arguments.dict_size);
   dictionary_options.seed = arguments.seed;
+  const Eigen::MatrixXf descriptors = sample_descriptors(
+      images, sift, dictionary_options, {.spread_over_images = false, .image_names = files});
   spdlog::info("stability: k-means dictionary of {} atoms from {} descriptors (≤ {} sampled)",
-               arguments.dict_size, total, dictionary_options.max_samples);
+               arguments.dict_size, descriptors.cols(), dictionary_options.max_samples);
   const auto dictionary =
       std::make_shared<const Dictionary>(learn_dictionary(descriptors, dictionary_options));
 

@@ -85,7 +85,9 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
   const Eigen::Quaterniond q(frame.world_from_camera.rotation());
   r.camera_pose = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
   r.seed = sequence.seed;
-  if (frame.object_centre_px.x >= 0.0 && frame.object_centre_px.y >= 0.0)
+  // A centre left of or above the image is not recorded.
+  if (frame.object_centre_px && frame.object_centre_px->x >= 0.0 &&
+      frame.object_centre_px->y >= 0.0)
     r.object_centre_px = frame.object_centre_px;
   return out;
 }

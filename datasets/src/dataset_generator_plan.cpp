@@ -91,10 +91,10 @@ class PlanBuilder {
   std::vector<PlannedSequence> sequences_;
 };
 
-SequenceKey make_key(std::string mode, std::string split, std::string set, const sim::ObjectSpec& o,
-                     std::string instance, int day) {
+SequenceKey make_key(sim::ExplorationMode mode, std::string split, std::string set,
+                     const sim::ObjectSpec& o, std::string instance, int day) {
   SequenceKey key;
-  key.mode = std::move(mode);
+  key.mode = mode;
   key.split = std::move(split);
   key.set = std::move(set);
   key.category = o.category;
@@ -114,7 +114,7 @@ void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, PlanBuilder& pl
     throw Error("the catalogue's icubworld1 set has " + std::to_string(objects.size()) +
                 " objects, iCubWorld 1.0 has 7")
         .file(sim::ObjectCatalogue::builtin_path());
-  for (const char* mode : {"human", "robot"})
+  for (sim::ExplorationMode mode : {sim::ExplorationMode::human, sim::ExplorationMode::robot})
     for (const char* split : {"train", "test"})
       for (const sim::ObjectSpec* o : objects)  // each object is its own class: folder = name
         plan.add(make_key(mode, split, split, *o, o->name, std::string(split) == "train" ? 1 : 2),
@@ -125,15 +125,16 @@ void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& pla
   const auto categories = catalogue.categories("categorization");
   struct Set {
     const char* name;
-    const char* mode;
+    sim::ExplorationMode mode;
     int day;
     bool new_instances;  // the categorization test: the instance never seen in training
   };
-  const Set sets[] = {{"train", "human", 1, false},
-                      {"demonstrator", "human", 2, false},
-                      {"categorization", "human", 2, true},
-                      {"robot", "robot", 2, false},
-                      {"background", "human", 3, false}};
+  using sim::ExplorationMode;
+  const Set sets[] = {{"train", ExplorationMode::human, 1, false},
+                      {"demonstrator", ExplorationMode::human, 2, false},
+                      {"categorization", ExplorationMode::human, 2, true},
+                      {"robot", ExplorationMode::robot, 2, false},
+                      {"background", ExplorationMode::human, 3, false}};
   for (const Set& set : sets) {
     for (const std::string& category : categories) {
       const auto instances = catalogue.in_category(category, "categorization");
@@ -156,8 +157,8 @@ void plan_transformations(const sim::ObjectCatalogue& catalogue, PlanBuilder& pl
   for (sim::Transformation t : sim::all_transformations)
     for (int day : {1, 2})
       for (const sim::ObjectSpec* o : objects)
-        plan.add(make_key("human", day == 1 ? "train" : "test", std::string(transformation_name(t)),
-                          *o, instance_name(*o), day),
+        plan.add(make_key(sim::ExplorationMode::human, day == 1 ? "train" : "test",
+                          std::string(transformation_name(t)), *o, instance_name(*o), day),
                  *o, t);
 }
 
@@ -239,8 +240,9 @@ std::uint64_t estimate_disk_bytes(const DatasetPlan& plan) {
     const bool jpeg = plan.preset == DatasetPreset::transformations;
     const double frame = pixels * (jpeg ? jpeg_bytes_per_pixel : png_bytes_per_pixel) *
                          (s.outputs.right_eye ? 2.0 : 1.0);
-    const perception::CropMode mode =
-        s.key.mode == "robot" ? perception::CropMode::robot : perception::CropMode::human;
+    const perception::CropMode mode = s.key.mode == sim::ExplorationMode::robot
+                                          ? perception::CropMode::robot
+                                          : perception::CropMode::human;
     const int side = s.outputs.crop_side > 0
                          ? s.outputs.crop_side
                          : default_crop_side(mode, cv::Size(s.outputs.width, s.outputs.height));

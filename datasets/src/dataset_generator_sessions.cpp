@@ -8,30 +8,23 @@ namespace icub::datasets {
 
 SessionFactory exploration_session_factory(const std::string& scene_path) {
   return [scene_path](const PlannedSequence& s) -> std::unique_ptr<sim::ExplorationSession> {
-    // Half a frame more than the frames asked for, so rounding never loses the last one.
-    const double duration_s = (double(s.frames) + 0.5) / s.outputs.frame_rate;
-    if (s.key.mode == "human") {
-      sim::HumanSessionOptions o;
-      o.scene_path = scene_path;
-      o.object = s.object;
-      o.seed = s.seed;
-      o.day = s.day;
-      o.duration_s = duration_s;
-      o.transformation = s.transformation;
-      o.outputs = s.outputs;
-      return make_human_session(o);
+    const sim::SessionCommon common{
+        .scene_path = scene_path,
+        .object = s.object,
+        .seed = s.seed,
+        .day = s.day,
+        // Half a frame more than the frames asked for, so rounding never loses the last one.
+        .duration_s = (double(s.frames) + 0.5) / s.outputs.frame_rate,
+        .outputs = s.outputs,
+    };
+    switch (s.key.mode) {
+      case sim::ExplorationMode::human:
+        return sim::make_human_session({.common = common, .transformation = s.transformation});
+      case sim::ExplorationMode::robot:
+        return sim::make_robot_session({.common = common});
     }
-    if (s.key.mode == "robot") {
-      sim::RobotSessionOptions o;
-      o.scene_path = scene_path;
-      o.object = s.object;
-      o.seed = s.seed;
-      o.day = s.day;
-      o.duration_s = duration_s;
-      o.outputs = s.outputs;
-      return make_robot_session(o);
-    }
-    throw Error("unknown mode '" + s.key.mode + "'").field("SequenceKey.mode");
+    throw Error("unknown mode " + std::to_string(static_cast<int>(s.key.mode)))
+        .field("SequenceKey.mode");
   };
 }
 

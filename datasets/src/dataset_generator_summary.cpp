@@ -22,14 +22,14 @@ std::optional<double> DatasetQuality::robot_box_contains_centre_fraction() const
 
 void DatasetQuality::add(const ManifestRecord& r, int image_width, int image_height) {
   ++frames;
-  if (r.mode == "human" && r.box_true) {
+  if (r.mode == sim::ExplorationMode::human && r.box_true) {
     // "Frames where the object is visible": it has a true box. No detection counts as IoU 0.
     ++human_frames_visible;
     const double value = r.box_detected ? r.iou : 0.0;
     if (value >= 0.5) ++human_iou_ge_0_5;
     const auto bins = human_iou_histogram.size();
     human_iou_histogram[std::min(bins - 1, std::size_t(std::max(0.0, value) * double(bins)))]++;
-  } else if (r.mode == "robot" && r.object_centre_px) {
+  } else if (r.mode == sim::ExplorationMode::robot && r.object_centre_px) {
     const cv::Point2d c = *r.object_centre_px;
     if (c.x < 0 || c.y < 0 || c.x >= image_width || c.y >= image_height) return;
     ++robot_frames_centre_in_image;

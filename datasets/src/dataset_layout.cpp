@@ -52,9 +52,8 @@ std::string SequenceKey::id() const {
   check_component(instance, "instance");
   switch (preset) {
     case DatasetPreset::hello_icubworld:
-      check_component(mode, "mode");
       check_component(split, "split");
-      return mode + "/" + split + "/" + instance;
+      return to_string(mode) + "/" + split + "/" + instance;
     case DatasetPreset::categorization:
       check_component(set, "set");
       return set + "/" + category + "/" + instance;
@@ -79,8 +78,8 @@ SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKe
   paths.frame_extension = ".png";
   switch (key.preset) {
     case DatasetPreset::hello_icubworld:
-      paths.frames_dir = root / "frames" / key.mode / key.split / key.instance;
-      paths.crops_dir = root / "crops" / key.mode / key.split / key.instance;
+      paths.frames_dir = root / "frames" / to_string(key.mode) / key.split / key.instance;
+      paths.crops_dir = root / "crops" / to_string(key.mode) / key.split / key.instance;
       break;
     case DatasetPreset::categorization:
       paths.frames_dir = root / "frames" / key.set / key.category / key.instance;

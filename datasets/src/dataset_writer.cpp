@@ -83,7 +83,7 @@ std::string manifest_line(const ManifestRecord& r) {
   j["image"] = r.image;
   j["crop"] = r.crop.empty() ? json(nullptr) : json(r.crop);
   j["t"] = r.t;
-  j["mode"] = r.mode;
+  j["mode"] = to_string(r.mode);
   j["split"] = r.split;
   j["set"] = r.set;
   j["category"] = r.category;
@@ -115,7 +115,11 @@ ManifestRecord parse_manifest_line(std::string_view line) {
   const json& crop = member(j, "crop");
   r.crop = crop.is_null() ? std::string() : value<std::string>(j, "crop");
   r.t = value<double>(j, "t");
-  r.mode = value<std::string>(j, "mode");
+  try {
+    r.mode = sim::parse_exploration_mode(value<std::string>(j, "mode"), "manifest.mode");
+  } catch (Error& e) {
+    throw e.kind(Error::Kind::failure);  // a bad file, not a bad request
+  }
   r.split = value<std::string>(j, "split");
   r.set = value<std::string>(j, "set");
   r.category = value<std::string>(j, "category");
@@ -259,9 +263,8 @@ void SequenceWriter::write_frame(FrameOutput frame) {
   record.iou =
       record.box_detected && record.box_true ? iou(*record.box_detected, *record.box_true) : 0.0;
   manifest_.append(record);
-  img_info_.push_back(
-      format_img_info_line({name, record.t, frame.box_time < 0.0 ? record.t : frame.box_time,
-                            record.box_detected, frame.blob_pixels}));
+  img_info_.push_back(format_img_info_line(
+      {name, record.t, frame.box_time.value_or(record.t), record.box_detected, frame.blob_pixels}));
 }
 
 void SequenceWriter::commit() {

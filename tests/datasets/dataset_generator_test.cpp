@@ -65,8 +65,8 @@ class FakeSession : public sim::ExplorationSession {
     const perception::ImageBox truth{4.0 + index_, 6.0, 16.0, 16.0};
     f.box_true = truth;
     perception::ImageBox detected = truth;
-    if (s_.key.mode == "human" && index_ % 2 == 1) detected.x += 12.0;
-    if (s_.key.mode == "robot" && index_ % 4 == 3) detected.x += 20.0;
+    if (s_.key.mode == sim::ExplorationMode::human && index_ % 2 == 1) detected.x += 12.0;
+    if (s_.key.mode == sim::ExplorationMode::robot && index_ % 4 == 3) detected.x += 20.0;
     f.box_detected = detected;
     f.object_centre_px = truth.centre();
     f.visible_fraction = 0.9;
@@ -148,7 +148,8 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
     ++per_set[s.key.set];
     instances_per_set[s.key.set].insert(sim::ObjectCatalogue::builtin().get(s.object).instance);
     EXPECT_EQ(s.frames, 200);
-    EXPECT_EQ(s.key.mode, s.key.set == "robot" ? "robot" : "human");
+    EXPECT_EQ(s.key.mode,
+              s.key.set == "robot" ? sim::ExplorationMode::robot : sim::ExplorationMode::human);
     EXPECT_EQ(s.outputs.crop_side, 160);
   }
   EXPECT_EQ(per_set, (std::map<std::string, int>{{"train", 30},
@@ -278,7 +279,9 @@ TEST_F(GeneratorTest, SelectedSequencesOnlyWithStageTimesAndLosslessFastPng) {
   o.record_stage_times = true;
   o.jobs = 2;
   EXPECT_EQ(o.images.png_compression, kPngFastest);
-  o.select = [](const PlannedSequence& s) { return s.key.mode == "robot" && s.position % 2 == 0; };
+  o.select = [](const PlannedSequence& s) {
+    return s.key.mode == sim::ExplorationMode::robot && s.position % 2 == 0;
+  };
   const DatasetPlan plan = plan_dataset(o);
   std::set<std::string> wanted;
   for (const PlannedSequence& s : plan.sequences)
@@ -289,7 +292,8 @@ TEST_F(GeneratorTest, SelectedSequencesOnlyWithStageTimesAndLosslessFastPng) {
   EXPECT_EQ(r.summary.frames_generated, 7u * 4u);
   EXPECT_EQ(r.summary.frames, 7u * 4u);
   EXPECT_EQ(r.summary.sequences_missing.size(), plan.sequences.size() - 7u);
-  for (const ManifestRecord& record : read_manifest(r.manifest)) EXPECT_EQ(record.mode, "robot");
+  for (const ManifestRecord& record : read_manifest(r.manifest))
+    EXPECT_EQ(record.mode, sim::ExplorationMode::robot);
   const FrameStageTimes& t = r.summary.stage_times;
   for (FrameStage stage :
        {FrameStage::setup, FrameStage::simulate, FrameStage::encode_write, FrameStage::commit})

@@ -51,7 +51,7 @@ ManifestRecord sample_record() {
   r.image = "frames/train/mug/mug1/00003.png";
   r.crop = "crops/train/mug/mug1_00003.png";
   r.t = 0.1 / 3.0;
-  r.mode = "human";
+  r.mode = sim::ExplorationMode::human;
   r.split = "train";
   r.set = "train";
   r.category = "mug";
@@ -93,7 +93,7 @@ void write_sequence(const fs::path& root, const SequenceKey& key, int frames, bo
 
 TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
   SequenceKey hello;
-  hello.mode = "robot";
+  hello.mode = sim::ExplorationMode::robot;
   hello.split = "test";
   hello.category = "sodabottle";
   hello.instance = "sodabottle";
@@ -189,9 +189,10 @@ TEST(Manifest, LinesRoundTripExactlyWithTheContractFields) {
   const std::string line = manifest_line(record);
   EXPECT_EQ(line.find('\n'), std::string::npos);
   for (const char* field :
-       {"\"image\"", "\"crop\"", "\"t\"", "\"mode\"", "\"split\"", "\"set\"", "\"category\"",
-        "\"instance\"", "\"day\"", "\"box_detected\"", "\"box_true\":null", "\"iou\"",
-        "\"visible_fraction\"", "\"joints\"", "\"camera_pose\"", "\"seed\":18446744073709551557"})
+       {"\"image\"", "\"crop\"", "\"t\"", "\"mode\":\"human\"", "\"split\"", "\"set\"",
+        "\"category\"", "\"instance\"", "\"day\"", "\"box_detected\"", "\"box_true\":null",
+        "\"iou\"", "\"visible_fraction\"", "\"joints\"", "\"camera_pose\"",
+        "\"seed\":18446744073709551557"})
     EXPECT_NE(line.find(field), std::string::npos) << field << " in " << line;
   EXPECT_EQ(parse_manifest_line(line), record);
   ManifestRecord no_crop = record;
@@ -200,24 +201,28 @@ TEST(Manifest, LinesRoundTripExactlyWithTheContractFields) {
   EXPECT_EQ(parse_manifest_line(manifest_line(no_crop)), no_crop);
 }
 
+// The error parse_manifest_line gives for `line` with `what` replaced by `by`.
+Error error_of_line_with(const std::string& what, const std::string& by) {
+  std::string line = manifest_line(sample_record());
+  line.replace(line.find(what), what.size(), by);
+  try {
+    parse_manifest_line(line);
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << line;
+  return Error("no error");
+}
+
 TEST(Manifest, MalformedLinesNameTheField) {
   EXPECT_THROW(parse_manifest_line("not json"), Error);
-  std::string line = manifest_line(sample_record());
-  const std::string without_day = line.replace(line.find("\"day\":2,"), 8, "");
-  try {
-    parse_manifest_line(without_day);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "manifest.day");
-  }
-  std::string bad_box = manifest_line(sample_record());
-  bad_box.replace(bad_box.find("[10.5,20.0,40.0,30.25]"), 22, "[1,2]");
-  try {
-    parse_manifest_line(bad_box);
-    FAIL() << bad_box;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "manifest.box_detected");
-  }
+  EXPECT_EQ(error_of_line_with("\"day\":2,", "").field().value_or(""), "manifest.day");
+  EXPECT_EQ(error_of_line_with("[10.5,20.0,40.0,30.25]", "[1,2]").field().value_or(""),
+            "manifest.box_detected");
+  const Error bad_mode = error_of_line_with("\"mode\":\"human\"", "\"mode\":\"alien\"");
+  EXPECT_EQ(bad_mode.field().value_or(""), "manifest.mode");
+  EXPECT_EQ(bad_mode.kind(), Error::Kind::failure);  // a bad file, not a bad request
+  EXPECT_NE(bad_mode.message().find("'alien'"), std::string::npos) << bad_mode.message();
 }
 
 TEST_F(TempDir, SequenceWriterWritesImagesManifestAndImgInfo) {

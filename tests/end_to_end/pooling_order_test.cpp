@@ -33,10 +33,10 @@ struct Crops {
 void collect(const std::string& object, int label, std::uint64_t seed, double seconds, int stride,
              Crops& crops) {
   sim::HumanSessionOptions options;
-  options.object = object;
-  options.seed = seed;
-  options.day.seed = 11;
-  options.duration_s = seconds;
+  options.common.object = object;
+  options.common.seed = seed;
+  options.common.day.seed = 11;
+  options.common.duration_s = seconds;
   auto session = sim::make_human_session(options);
   int kept = 0;
   while (!session->done()) {

@@ -18,11 +18,8 @@ namespace {
 using namespace icub::sim;
 
 std::unique_ptr<RobotSession> new_session(const char* object, std::uint64_t seed) {
-  RobotSessionOptions options;
-  options.object = object;
-  options.seed = seed;
-  options.duration_s = 10.0;
-  return std::make_unique<RobotSession>(options);
+  return std::make_unique<RobotSession>(
+      RobotSessionOptions{.common = {.object = object, .seed = seed, .duration_s = 10.0}});
 }
 
 void BM_RobotSessionFrame(benchmark::State& state, const char* object) {

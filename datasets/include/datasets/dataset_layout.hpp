@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "perception/image_box.hpp"
+#include "sim/exploration/exploration_mode.hpp"
 
 namespace icub::datasets {
 
@@ -45,7 +46,7 @@ DatasetPreset parse_preset(std::string_view name);   // usage error (field "--pr
 
 struct SequenceKey {
   DatasetPreset preset = DatasetPreset::hello_icubworld;
-  std::string mode = "human";   // "human" | "robot"
+  sim::ExplorationMode mode = sim::ExplorationMode::human;
   std::string split = "train";  // "train" | "test"
   std::string set = "train";    // see above; hello-icubworld uses split as set
   std::string category;

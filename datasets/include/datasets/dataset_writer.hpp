@@ -49,7 +49,8 @@ struct ManifestRecord {
   std::string image;  // relative to the dataset root
   std::string crop;   // relative; "" → null (no crop written)
   double t = 0.0;     // s since the start of the sequence
-  std::string mode, split, set, category, instance;
+  sim::ExplorationMode mode = sim::ExplorationMode::human;
+  std::string split, set, category, instance;
   int day = 1;
   std::optional<perception::ImageBox> box_detected;
   std::optional<perception::ImageBox> box_true;
@@ -93,12 +94,12 @@ SequenceState sequence_state(const std::filesystem::path& root, const SequenceKe
 
 struct FrameOutput {
   int index = 0;
-  cv::Mat frame;           // left (or only) eye, 8-bit BGR
-  cv::Mat right_frame;     // transformations: the right eye; else empty
-  cv::Mat crop;            // empty → no crop written, "crop": null
-  ManifestRecord record;   // the writer fills in image, crop, iou and the key's fields
-  int blob_pixels = 0;     // for img_info.txt
-  double box_time = -1.0;  // for img_info.txt; < 0 → record.t
+  cv::Mat frame;                   // left (or only) eye, 8-bit BGR
+  cv::Mat right_frame;             // transformations: the right eye; else empty
+  cv::Mat crop;                    // empty → no crop written, "crop": null
+  ManifestRecord record;           // the writer fills in image, crop, iou and the key's fields
+  int blob_pixels = 0;             // for img_info.txt
+  std::optional<double> box_time;  // for img_info.txt; none → record.t
 };
 
 class SequenceWriter {

@@ -14,7 +14,7 @@
 //   realtime: false               # true: drop the frames the pipeline is too slow for
 //   world:
 //     scene: ""                   # scene YAML, relative to the scenario file; "" = default
-//     day: {index: 1, seed: 1}    # acquisition day (sim/exploration/exploration_session.hpp)
+//     day: {index: 1, seed: 1}    # acquisition day (sim/exploration/acquisition_day.hpp)
 //     test_day: {index: 2, seed: 5}  # optional other day for `what` (default: the same day)
 //     frame_rate: 20
 //     objects: {mug: mug_2}       # label → catalogue object, so `train mug` knows what to show
@@ -45,7 +45,7 @@
 #include <vector>
 
 #include "recognition/pipeline.hpp"
-#include "sim/exploration/exploration_session.hpp"
+#include "sim/exploration/acquisition_day.hpp"
 
 namespace icub::scenarios {
 

@@ -56,26 +56,17 @@ class ExplorationRunner {
 
   std::unique_ptr<sim::ExplorationSession> session(const ScenarioCommand& command,
                                                    std::size_t index, bool training) const {
-    sim::SessionOutputs outputs;
-    outputs.frame_rate = c_.spec.world.frame_rate;
-    // Human and robot options share these fields (sim/exploration/exploration_session.hpp).
-    const auto common = [&](auto& options) {
-      options.scene_path = c_.spec.world.scene;
-      options.object = command.object;
-      options.seed = session_seed(c_.spec.seed, index);
-      options.day = day_for(command, training);
-      options.duration_s = command.seconds;
-      options.outputs = outputs;
+    const sim::SessionCommon common{
+        .scene_path = c_.spec.world.scene,
+        .object = command.object,
+        .seed = session_seed(c_.spec.seed, index),
+        .day = day_for(command, training),
+        .duration_s = command.seconds,
+        .outputs = {.frame_rate = c_.spec.world.frame_rate},
     };
-    if (c_.spec.mode == ScenarioMode::human) {
-      sim::HumanSessionOptions options;
-      common(options);
-      return sim::make_human_session(options);
-    }
-    sim::RobotSessionOptions options;
-    common(options);
-    options.calibration_error_px = c_.spec.world.calibration_error_px;
-    return sim::make_robot_session(options);
+    if (c_.spec.mode == ScenarioMode::human) return sim::make_human_session({.common = common});
+    return sim::make_robot_session(
+        {.common = common, .calibration_error_px = c_.spec.world.calibration_error_px});
   }
 
   // Bookkeeping common to every frame: IoU, the frame record, the video.

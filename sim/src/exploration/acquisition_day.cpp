@@ -1,13 +1,14 @@
-// Acquisition days (sim/exploration/exploration_session.hpp): the variation setting of one
+// Acquisition days (sim/exploration/acquisition_day.hpp): the variation setting of one
 // iCubWorld-style acquisition day, applied to the scene spec (lights, background colours and
 // textures, clutter, object look) and to each captured image (exposure, blur, sensor noise).
+#include "sim/exploration/acquisition_day.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "common/error.hpp"
-#include "sim/exploration/exploration_session.hpp"
 
 namespace icub::sim {
 namespace {

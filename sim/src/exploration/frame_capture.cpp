@@ -123,7 +123,7 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   const Eigen::Vector3d centre =
       pose.position + pose.rotation * Eigen::Vector3d(0.0, 0.0, spec.size.z() / 2.0);
   const Eigen::Vector2d uv = left.project(centre);
-  frame.object_centre_px = {uv.x(), uv.y()};
+  frame.object_centre_px = cv::Point2d(uv.x(), uv.y());
 
   if (out.right_eye) {
     RenderRequest right_request;

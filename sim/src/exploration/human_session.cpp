@@ -91,13 +91,13 @@ CameraFrame left_eye_frame(const World& world) {
 }
 
 SceneSpec session_scene(const HumanSessionOptions& options) {
-  SceneSpec spec =
-      load_scene_spec(options.scene_path.empty() ? default_scene_path() : options.scene_path);
+  SceneSpec spec = load_scene_spec(options.common.scene_path.empty() ? default_scene_path()
+                                                                     : options.common.scene_path);
   if (!spec.robot.enabled) {
     throw usage_error("human mode needs a scene with the robot", "HumanSessionOptions.scene_path");
   }
-  spec.robot.camera_width = options.outputs.width;
-  spec.robot.camera_height = options.outputs.height;
+  spec.robot.camera_width = options.common.outputs.width;
+  spec.robot.camera_height = options.common.outputs.height;
   // The demonstration area is lit from above and behind the robot (as the lab's lamps light a
   // person facing the robot): the table scene's lights point down at the table and leave an
   // object held at eye height dim, against a dim wall.
@@ -107,7 +107,7 @@ SceneSpec session_scene(const HumanSessionOptions& options) {
   front.intensity = 0.5;
   front.cast_shadow = false;
   spec.lights.push_back(front);
-  return apply_day(spec, options.day);
+  return apply_day(spec, options.common.day);
 }
 
 class HumanSession final : public ExplorationSession {
@@ -115,14 +115,14 @@ class HumanSession final : public ExplorationSession {
   explicit HumanSession(const HumanSessionOptions& options)
       : options_(options), detector_(detector_options()) {
     options_.check();
-    const ObjectSpec& object = ObjectCatalogue::builtin().get(options_.object);
+    const ObjectSpec& object = ObjectCatalogue::builtin().get(options_.common.object);
     SceneBuildOptions build;
-    build.offscreen_width = std::max(640, options_.outputs.width);
-    build.offscreen_height = std::max(480, options_.outputs.height);
+    build.offscreen_width = std::max(640, options_.common.outputs.width);
+    build.offscreen_height = std::max(480, options_.common.outputs.height);
     BuiltScene built = build_scene(session_scene(options_), build);
     DemonstratorOptions demo_options;
     demo_options.object_variation_seed =
-        options_.day.object_day_look ? mix_seed(options_.day.seed, 0x0b7ec7) : 0;
+        options_.common.day.object_day_look ? mix_seed(options_.common.day.seed, 0x0b7ec7) : 0;
     demonstrator_ = add_demonstrator(built, object, demo_options);
     world_ = std::make_unique<World>(std::move(built));
     renderer_ = std::make_unique<CameraRenderer>(*world_);
@@ -147,26 +147,28 @@ class HumanSession final : public ExplorationSession {
         0.5 * (eye.position + Eigen::Vector3d(world_->data().cam_xpos + 3 * right));
     if (options_.transformation) {
       TransformationOptions t;
-      t.duration_s = options_.duration_s;
+      t.duration_s = options_.common.duration_s;
       t.limits = demonstration_limits();
       trajectory_ = std::make_unique<SmoothTrajectory>(make_transformation_trajectory(
-          *options_.transformation, eye, t, mix_seed(options_.seed, 0x7a5f)));
+          *options_.transformation, eye, t, mix_seed(options_.common.seed, 0x7a5f)));
       depth_estimate_ = t.distance;
     } else {
       HumanTrajectoryOptions h;
       h.volume = volume;
-      h.duration_s = options_.duration_s;
+      h.duration_s = options_.common.duration_s;
       h.limits = demonstration_limits();
       trajectory_ = std::make_unique<SmoothTrajectory>(
-          make_human_trajectory(h, mix_seed(options_.seed, 0x4a11)));
+          make_human_trajectory(h, mix_seed(options_.common.seed, 0x4a11)));
       depth_estimate_ = (middle - eye.position).dot(eye.world_from_camera.col(2));
     }
     steps_per_frame_ = std::max(
-        1, static_cast<int>(std::lround(1.0 / (options_.outputs.frame_rate * world_->timestep()))));
+        1, static_cast<int>(
+               std::lround(1.0 / (options_.common.outputs.frame_rate * world_->timestep()))));
     gaze_steps_ = std::max(1, static_cast<int>(std::lround(kGazePeriodS / world_->timestep())));
     frames_total_ = std::max(
-        1, static_cast<int>(std::floor(options_.duration_s * options_.outputs.frame_rate + 1e-9)));
-    crop_side_ = crop_side_for(options_.outputs, perception::CropMode::human);
+        1, static_cast<int>(
+               std::floor(options_.common.duration_s * options_.common.outputs.frame_rate + 1e-9)));
+    crop_side_ = crop_side_for(options_.common.outputs, perception::CropMode::human);
     place_object();
     world_->forward();
   }
@@ -179,14 +181,15 @@ class HumanSession final : public ExplorationSession {
     if (index_ > 0) advance();
     FrameCaptureRequest request;
     request.object = demonstrator_.object_scene_name;
-    request.outputs = options_.outputs;
-    request.day = &options_.day;
-    request.frame_seed = mix_seed(options_.seed ^ mix_seed(options_.day.seed, 0xda7), index_);
+    request.outputs = options_.common.outputs;
+    request.day = &options_.common.day;
+    request.frame_seed =
+        mix_seed(options_.common.seed ^ mix_seed(options_.common.day.seed, 0xda7), index_);
     request.occluder_ids = {segmentation_id::demonstrator};
     request.segmentation_without_occluders = [this] { return segmentation_without_hand(); };
     Frame frame = capture_frame(*world_, *renderer_, request);
     frame.index = index_++;
-    frame.mode = "human";
+    frame.mode = ExplorationMode::human;
     const std::optional<perception::MotionDetection> detection =
         detector_.update(frame.rgb, frame.K, frame.world_from_camera.linear());
     set_detected_box(frame,
@@ -229,8 +232,8 @@ class HumanSession final : public ExplorationSession {
     hide_demonstrator_hand(*world_, demonstrator_, true);
     mj_kinematics(&world_->model(), &world_->data());
     RenderRequest request;
-    request.width = options_.outputs.width;
-    request.height = options_.outputs.height;
+    request.width = options_.common.outputs.width;
+    request.height = options_.common.outputs.height;
     request.segmentation = true;
     request.rgb = false;
     cv::Mat segmentation = renderer_->render("left_eye", request).segmentation;
@@ -252,11 +255,6 @@ class HumanSession final : public ExplorationSession {
 };
 
 }  // namespace
-
-void HumanSessionOptions::check() const {
-  check_session_object_and_duration(object, duration_s, "HumanSessionOptions");
-  check_session_outputs_and_day(outputs, day, "HumanSessionOptions");
-}
 
 std::unique_ptr<ExplorationSession> make_human_session(const HumanSessionOptions& options) {
   return std::make_unique<HumanSession>(options);

@@ -109,23 +109,23 @@ struct RobotSession::State {
   }
 
   void build() {
-    SceneSpec spec =
-        load_scene_spec(options.scene_path.empty() ? default_scene_path() : options.scene_path);
+    SceneSpec spec = load_scene_spec(options.common.scene_path.empty() ? default_scene_path()
+                                                                       : options.common.scene_path);
     if (!spec.robot.enabled)
       throw usage_error("robot mode needs a scene with the robot",
                         "RobotSessionOptions.scene_path");
-    spec.robot.camera_width = options.outputs.width;
-    spec.robot.camera_height = options.outputs.height;
+    spec.robot.camera_width = options.common.outputs.width;
+    spec.robot.camera_height = options.common.outputs.height;
     spec.objects.clear();  // the hand's workspace is kept free; the day adds clutter on the table
     SceneObjectSpec held;
     held.name = held_object_name;
-    held.catalogue_name = options.object;
+    held.catalogue_name = options.common.object;
     held.position = Eigen::Vector3d(0.0, -1.5, 0.5);  // out of the way until the hand-over
     spec.objects.push_back(held);
     SceneBuildOptions build;
-    build.offscreen_width = std::max(640, options.outputs.width);
-    build.offscreen_height = std::max(480, options.outputs.height);
-    BuiltScene built = build_scene(apply_day(spec, options.day), build);
+    build.offscreen_width = std::max(640, options.common.outputs.width);
+    build.offscreen_height = std::max(480, options.common.outputs.height);
+    BuiltScene built = build_scene(apply_day(spec, options.common.day), build);
     const auto placed =
         std::find_if(built.objects.begin(), built.objects.end(),
                      [](const PlacedObject& o) { return o.name == held_object_name; });
@@ -226,8 +226,8 @@ struct RobotSession::State {
   // The left-eye segmentation without the robot: the object as it would be seen unoccluded.
   cv::Mat segmentation_without_robot() {
     RenderRequest request;
-    request.width = options.outputs.width;
-    request.height = options.outputs.height;
+    request.width = options.common.outputs.width;
+    request.height = options.common.outputs.height;
     request.rgb = false;
     request.segmentation = true;
     request.hide_robot = true;
@@ -239,7 +239,7 @@ RobotSession::RobotSession(const RobotSessionOptions& options) : state_(std::mak
   options.check();
   State& s = *state_;
   s.options = options;
-  s.object = &ObjectCatalogue::builtin().get(options.object);
+  s.object = &ObjectCatalogue::builtin().get(options.common.object);
   s.build();
   ExplorationOptions exploration;
   exploration.workspace = world_box(*s.world, kRootWorkspace);
@@ -247,9 +247,10 @@ RobotSession::RobotSession(const RobotSessionOptions& options) : state_(std::mak
   // down and the fingers curl around a vertical axis.
   exploration.base_orientation = Eigen::AngleAxisd(-kPi / 2.0, Eigen::Vector3d::UnitX());
   exploration.waypoints =
-      static_cast<int>(std::ceil(options.duration_s / exploration.min_move_s)) + 1;
-  s.waypoints = make_exploration_targets(exploration, mix_seed(options.seed, 0xe7a1));
-  s.calibration = calibration_offset(options.calibration_error_px, mix_seed(options.seed, 0xca1b));
+      static_cast<int>(std::ceil(options.common.duration_s / exploration.min_move_s)) + 1;
+  s.waypoints = make_exploration_targets(exploration, mix_seed(options.common.seed, 0xe7a1));
+  s.calibration =
+      calibration_offset(options.calibration_error_px, mix_seed(options.common.seed, 0xca1b));
   detail::clear_table_under(*s.world, exploration.workspace, held_object_name);
   s.hand_over(exploration);
   s.t0 = s.world->time();
@@ -257,11 +258,12 @@ RobotSession::RobotSession(const RobotSessionOptions& options) : state_(std::mak
   s.world->forward();
   const double dt = s.world->timestep();
   s.steps_per_frame =
-      std::max(1, static_cast<int>(std::lround(1.0 / (options.outputs.frame_rate * dt))));
+      std::max(1, static_cast<int>(std::lround(1.0 / (options.common.outputs.frame_rate * dt))));
   s.gaze_steps = std::max(1, static_cast<int>(std::lround(kGazePeriodS / dt)));
   s.frames_total = std::max(
-      1, static_cast<int>(std::floor(options.duration_s * options.outputs.frame_rate + 1e-9)));
-  s.crop_side = crop_side_for(options.outputs, perception::CropMode::robot);
+      1, static_cast<int>(
+             std::floor(options.common.duration_s * options.common.outputs.frame_rate + 1e-9)));
+  s.crop_side = crop_side_for(options.common.outputs, perception::CropMode::robot);
 }
 
 RobotSession::~RobotSession() = default;
@@ -292,36 +294,22 @@ Frame RobotSession::next_frame() {
 
   FrameCaptureRequest request;
   request.object = held_object_name;
-  request.outputs = s.options.outputs;
-  request.day = &s.options.day;
-  request.frame_seed = mix_seed(s.options.seed ^ mix_seed(s.options.day.seed, 0xda7), s.index);
+  request.outputs = s.options.common.outputs;
+  request.day = &s.options.common.day;
+  request.frame_seed =
+      mix_seed(s.options.common.seed ^ mix_seed(s.options.common.day.seed, 0xda7), s.index);
   request.occluder_ids = {segmentation_id::robot};
   request.segmentation_without_occluders = [&s] { return s.segmentation_without_robot(); };
   Frame frame = capture_frame(*s.world, *s.renderer, request);
   frame.index = s.index++;
   frame.t = s.session_time();
-  frame.mode = "robot";
-  const cv::Size size(s.options.outputs.width, s.options.outputs.height);
+  frame.mode = ExplorationMode::robot;
+  const cv::Size size(s.options.common.outputs.width, s.options.common.outputs.height);
   set_detected_box(frame,
                    held_object_box(s.object_by_kinematics(), s.object->size, frame.K,
                                    frame.world_from_camera, size, s.calibration),
                    s.crop_side);
   return frame;
-}
-
-void RobotSessionOptions::check() const {
-  auto bad = [](const std::string& message, const std::string& field) {
-    return usage_error(message, "RobotSessionOptions." + field);
-  };
-  check_session_object_and_duration(object, duration_s, "RobotSessionOptions");
-  if (!(calibration_error_px >= 0.0 && calibration_error_px <= 100.0))
-    throw bad("must lie in [0, 100] px", "calibration_error_px");
-  if (hold != RobotHold::physical && hold != RobotHold::weld &&
-      hold != RobotHold::physical_then_weld)
-    throw bad("unknown hold mode", "hold");
-  if (!(slip_tolerance_m > 0.0 && slip_tolerance_m <= 0.2))
-    throw bad("must lie in (0, 0.2] m", "slip_tolerance_m");
-  check_session_outputs_and_day(outputs, day, "RobotSessionOptions");
 }
 
 std::unique_ptr<ExplorationSession> make_robot_session(const RobotSessionOptions& options) {

@@ -1,11 +1,12 @@
 // Acquisition days: one seeded variation setting (lights, background, clutter, object look,
 // camera exposure/blur/noise). Same day → same look (spec and pixels); another day → another look.
+#include "sim/exploration/acquisition_day.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.hpp"
-#include "sim/exploration/exploration_session.hpp"
 #include "sim/runtime/camera_renderer.hpp"
 #include "sim/runtime/world.hpp"
 

@@ -20,10 +20,11 @@ namespace {
 
 HumanSessionOptions short_session(const std::string& object, std::uint64_t seed, double seconds) {
   HumanSessionOptions options;
-  options.object = object;
-  options.seed = seed;
-  options.duration_s = seconds;
-  options.day.clutter_objects = 0;  // keeps the scene build short; clutter is tested elsewhere
+  options.common.object = object;
+  options.common.seed = seed;
+  options.common.duration_s = seconds;
+  options.common.day.clutter_objects =
+      0;  // keeps the scene build short; clutter is tested elsewhere
   return options;
 }
 
@@ -39,16 +40,6 @@ SessionRun run(const HumanSessionOptions& options) {
   while (!session->done()) result.frames.push_back(session->next_frame());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
-}
-
-std::string field_of(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), Error::Kind::bad_usage) << e.what();
-    return e.field().value_or("");
-  }
-  return "(no error)";
 }
 
 TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred) {
@@ -89,8 +80,8 @@ TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred)
 
 TEST(HumanSession, SameOptionsGiveIdenticalFramesAndFramesAreComplete) {
   HumanSessionOptions options = short_session("banana_1", 9, 0.5);
-  options.outputs.segmentation_image = true;
-  options.outputs.depth = true;
+  options.common.outputs.segmentation_image = true;
+  options.common.outputs.depth = true;
   const SessionRun a = run(options), b = run(options);
   ASSERT_EQ(a.frames.size(), 10u);
   ASSERT_EQ(b.frames.size(), a.frames.size());
@@ -104,7 +95,7 @@ TEST(HumanSession, SameOptionsGiveIdenticalFramesAndFramesAreComplete) {
     EXPECT_EQ(f.box_true, g.box_true) << "frame " << i;
     EXPECT_EQ(f.index, static_cast<int>(i));
     EXPECT_NEAR(f.t, i / 20.0, 1e-9);
-    EXPECT_EQ(f.mode, "human");
+    EXPECT_EQ(f.mode, ExplorationMode::human);
     EXPECT_EQ(f.object, "banana_1");
     EXPECT_EQ(f.category, spec.category);
     EXPECT_EQ(f.instance, std::to_string(spec.instance));
@@ -139,47 +130,18 @@ TEST(HumanSession, SameOptionsGiveIdenticalFramesAndFramesAreComplete) {
 TEST(HumanSession, TransformationSequenceStaysInFrontOfTheLeftEyeWithBothEyes) {
   HumanSessionOptions options = short_session("duck_1", 4, 1.0);
   options.transformation = Transformation::rot2d;
-  options.outputs.right_eye = true;
+  options.common.outputs.right_eye = true;
   const SessionRun r = run(options);
   ASSERT_EQ(r.frames.size(), 20u);
   for (const Frame& f : r.frames) {
     ASSERT_TRUE(f.box_true.has_value()) << "frame " << f.index;
     // ROT2D keeps the object's centre on the optical axis of the left eye at the start.
-    EXPECT_NEAR(f.object_centre_px.x, 160.0, 40.0) << "frame " << f.index;
-    EXPECT_NEAR(f.object_centre_px.y, 120.0, 40.0) << "frame " << f.index;
+    ASSERT_TRUE(f.object_centre_px) << "frame " << f.index;
+    EXPECT_NEAR(f.object_centre_px->x, 160.0, 40.0) << "frame " << f.index;
+    EXPECT_NEAR(f.object_centre_px->y, 120.0, 40.0) << "frame " << f.index;
     EXPECT_EQ(f.right_rgb.size(), cv::Size(320, 240));
     EXPECT_GT(cv::norm(f.rgb, f.right_rgb, cv::NORM_L1), 0.0);  // two viewpoints
   }
-}
-
-TEST(HumanSession, BadOptionsAreErrorsNamingTheField) {
-  auto check = [](HumanSessionOptions o) { return field_of([&] { o.check(); }); };
-  HumanSessionOptions good = short_session("mug_1", 1, 1.0);
-  EXPECT_EQ(field_of([&] { good.check(); }), "(no error)");
-  HumanSessionOptions o = good;
-  o.object = "";
-  EXPECT_EQ(check(o), "HumanSessionOptions.object");
-  o = good;
-  o.object = "mugg_1";
-  EXPECT_EQ(check(o), "HumanSessionOptions.object");
-  o = good;
-  o.duration_s = 0.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.duration_s");
-  o = good;
-  o.outputs.width = 2;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.width");
-  o = good;
-  o.outputs.frame_rate = 0.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.frame_rate");
-  o = good;
-  o.outputs.crop_side = 500;
-  EXPECT_EQ(check(o), "HumanSessionOptions.outputs.crop_side");
-  o = good;
-  o.day.camera_noise_sigma = -1.0;
-  EXPECT_EQ(check(o), "HumanSessionOptions.day.camera_noise_sigma");
-  o = good;
-  o.object = "nonexistent_thing";
-  EXPECT_EQ(field_of([&] { make_human_session(o); }), "HumanSessionOptions.object");
 }
 
 }  // namespace

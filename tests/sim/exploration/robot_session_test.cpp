@@ -22,10 +22,10 @@ namespace {
 
 RobotSessionOptions short_session(const std::string& object, double seconds) {
   RobotSessionOptions options;
-  options.object = object;
-  options.seed = 5;
-  options.duration_s = seconds;
-  options.outputs.frame_rate = 10.0;  // fewer renders; the physics runs the same 2 ms steps
+  options.common.object = object;
+  options.common.seed = 5;
+  options.common.duration_s = seconds;
+  options.common.outputs.frame_rate = 10.0;  // fewer renders; the physics runs the same 2 ms steps
   return options;
 }
 
@@ -38,7 +38,7 @@ struct SessionRun {
 
 SessionRun run(const RobotSessionOptions& options) {
   RobotSession session(options);
-  const ObjectSpec& spec = ObjectCatalogue::builtin().get(options.object);
+  const ObjectSpec& spec = ObjectCatalogue::builtin().get(options.common.object);
   SessionRun result;
   const auto start = std::chrono::steady_clock::now();
   while (!session.done()) {
@@ -60,7 +60,7 @@ SessionRun run(const RobotSessionOptions& options) {
 double contains_centre_fraction(const std::vector<Frame>& frames) {
   int hits = 0;
   for (const Frame& f : frames)
-    hits += f.box_detected && f.box_detected->contains(f.object_centre_px);
+    hits += f.box_detected && f.object_centre_px && f.box_detected->contains(*f.object_centre_px);
   return static_cast<double>(hits) / frames.size();
 }
 
@@ -86,11 +86,12 @@ TEST(RobotSession, PhysicalGraspKeepsTheBottleInTheHandAndTheBoxOnIt) {
   EXPECT_GE(contains, 0.95);
 
   int occluded = 0, seen = 0;
-  Eigen::Vector2d first_centre(r.frames.front().object_centre_px.x,
-                               r.frames.front().object_centre_px.y);
+  ASSERT_TRUE(r.frames.front().object_centre_px);
+  Eigen::Vector2d first_centre(r.frames.front().object_centre_px->x,
+                               r.frames.front().object_centre_px->y);
   double moved_px = 0.0;
   for (const Frame& f : r.frames) {
-    EXPECT_EQ(f.mode, "robot");
+    EXPECT_EQ(f.mode, ExplorationMode::robot);
     EXPECT_EQ(f.object, "bottle_1");
     EXPECT_EQ(f.category, "bottle");
     EXPECT_NEAR(f.t, 0.1 * f.index, 1e-9);
@@ -107,7 +108,7 @@ TEST(RobotSession, PhysicalGraspKeepsTheBottleInTheHandAndTheBoxOnIt) {
     }
     moved_px = std::max(
         moved_px,
-        (Eigen::Vector2d(f.object_centre_px.x, f.object_centre_px.y) - first_centre).norm());
+        (Eigen::Vector2d(f.object_centre_px->x, f.object_centre_px->y) - first_centre).norm());
   }
   EXPECT_EQ(seen, 40);
   EXPECT_GT(occluded, 0) << "the fingers never hid any of the bottle";
@@ -126,7 +127,7 @@ TEST(RobotSession, WeldCatchesAnObjectTheFingersCannotHold) {
   const SessionRun r = run(short_session("mug_1", 2.0));
   EXPECT_FALSE(r.report.fingers_held_at_handover);
   EXPECT_TRUE(r.report.weld_engaged);
-  EXPECT_EQ(r.report.weld_engaged_t, 0.0);
+  EXPECT_EQ(r.report.weld_engaged_t, std::optional(0.0));
   EXPECT_LT(r.report.max_slip_m, 0.02);
   for (double d : r.centre_to_palm) EXPECT_LT(d, 0.1);
   EXPECT_GE(contains_centre_fraction(r.frames), 0.95);
@@ -163,8 +164,8 @@ TEST(RobotSession, SameOptionsSamePixelsAndTheCalibrationErrorIsOneOffset) {
 
 TEST(RobotSession, ClutterUnderTheHandIsMovedAway) {
   RobotSessionOptions options = short_session("can_1", 0.1);
-  options.day.clutter_objects = 8;  // some land under the hand's exploration box
-  options.day.seed = 11;
+  options.common.day.clutter_objects = 8;  // some land under the hand's exploration box
+  options.common.day.seed = 11;
   RobotSession session(options);
   const World& world = session.world();
   const Eigen::Vector2d palm =
@@ -193,31 +194,31 @@ std::string field_of(const RobotSessionOptions& options) {
 
 TEST(RobotSessionOptions, BadOptionsNameTheirField) {
   RobotSessionOptions good;
-  good.object = "mug_1";
+  good.common.object = "mug_1";
   EXPECT_EQ(field_of(good), "(accepted)");
   auto with = [&](auto change) {
     RobotSessionOptions o = good;
     change(o);
     return field_of(o);
   };
-  EXPECT_EQ(with([](auto& o) { o.object = ""; }), "RobotSessionOptions.object");
-  EXPECT_EQ(with([](auto& o) { o.object = "mug_9"; }), "RobotSessionOptions.object");
-  EXPECT_EQ(with([](auto& o) { o.duration_s = 0.0; }), "RobotSessionOptions.duration_s");
+  EXPECT_EQ(with([](auto& o) { o.common.object = ""; }), "RobotSessionOptions.object");
+  EXPECT_EQ(with([](auto& o) { o.common.object = "mug_9"; }), "RobotSessionOptions.object");
+  EXPECT_EQ(with([](auto& o) { o.common.duration_s = 0.0; }), "RobotSessionOptions.duration_s");
   EXPECT_EQ(with([](auto& o) { o.calibration_error_px = -1.0; }),
             "RobotSessionOptions.calibration_error_px");
   EXPECT_EQ(with([](auto& o) { o.slip_tolerance_m = 0.0; }),
             "RobotSessionOptions.slip_tolerance_m");
   EXPECT_EQ(with([](auto& o) { o.hold = static_cast<RobotHold>(7); }), "RobotSessionOptions.hold");
-  EXPECT_EQ(with([](auto& o) { o.outputs.width = 8; }), "RobotSessionOptions.outputs.width");
-  EXPECT_EQ(with([](auto& o) { o.outputs.frame_rate = 0.0; }),
+  EXPECT_EQ(with([](auto& o) { o.common.outputs.width = 8; }), "RobotSessionOptions.outputs.width");
+  EXPECT_EQ(with([](auto& o) { o.common.outputs.frame_rate = 0.0; }),
             "RobotSessionOptions.outputs.frame_rate");
-  EXPECT_EQ(with([](auto& o) { o.outputs.crop_side = 500; }),
+  EXPECT_EQ(with([](auto& o) { o.common.outputs.crop_side = 500; }),
             "RobotSessionOptions.outputs.crop_side");
-  EXPECT_EQ(with([](auto& o) { o.day.camera_noise_sigma = -1.0; }),
+  EXPECT_EQ(with([](auto& o) { o.common.day.camera_noise_sigma = -1.0; }),
             "RobotSessionOptions.day.camera_noise_sigma");
   // The factory checks too.
   RobotSessionOptions bad = good;
-  bad.object = "mug_9";
+  bad.common.object = "mug_9";
   EXPECT_THROW(make_robot_session(bad), Error);
 }
 

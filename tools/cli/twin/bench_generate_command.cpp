@@ -77,13 +77,13 @@ double peak_rss_mb() {
   return -1.0;
 }
 
-std::vector<std::string> modes_of(datasets::DatasetPreset preset) {
-  if (preset == datasets::DatasetPreset::transformations) return {"human"};
-  return {"human", "robot"};
+std::vector<sim::ExplorationMode> modes_of(datasets::DatasetPreset preset) {
+  if (preset == datasets::DatasetPreset::transformations) return {sim::ExplorationMode::human};
+  return {sim::ExplorationMode::human, sim::ExplorationMode::robot};
 }
 
 // `count` positions of the plan's sequences of `mode`, spread evenly over them (0: all).
-std::set<std::size_t> pick_sequences(const datasets::DatasetPlan& plan, const std::string& mode,
+std::set<std::size_t> pick_sequences(const datasets::DatasetPlan& plan, sim::ExplorationMode mode,
                                      int count) {
   std::vector<std::size_t> of_mode;
   for (const datasets::PlannedSequence& s : plan.sequences)
@@ -107,7 +107,7 @@ fs::path make_run_directory(const BenchGenerateArguments& args, const std::strin
 }
 
 nlohmann::json run_one(const BenchGenerateArguments& args, datasets::DatasetPreset preset,
-                       const std::string& mode) {
+                       sim::ExplorationMode mode) {
   datasets::GeneratorOptions options;
   options.preset = preset;
   options.seed = args.seed;
@@ -115,7 +115,7 @@ nlohmann::json run_one(const BenchGenerateArguments& args, datasets::DatasetPres
   options.jobs = args.jobs;
   options.images.png_compression = args.png_compression;
   options.record_stage_times = true;
-  const std::string name = std::string(datasets::preset_name(preset)) + "-" + mode;
+  const std::string name = std::string(datasets::preset_name(preset)) + "-" + to_string(mode);
   options.out = name;  // the plan does not depend on where it goes
   const datasets::DatasetPlan plan = datasets::plan_dataset(options);
   const std::set<std::size_t> picked = pick_sequences(plan, mode, args.sequences);
@@ -161,7 +161,7 @@ nlohmann::json run_one(const BenchGenerateArguments& args, datasets::DatasetPres
   const double frame_s = working_s / frames;  // one worker's wall seconds per frame
   nlohmann::json run;
   run["preset"] = std::string(datasets::preset_name(preset));
-  run["mode"] = mode;
+  run["mode"] = to_string(mode);
   run["jobs"] = jobs;
   run["sequences"] = picked.size();
   run["frames_per_sequence"] = args.frames;
@@ -231,8 +231,8 @@ void run_bench_generate(const BenchGenerateArguments& args) {
   result["machine"]["load_average"] = load_average();
   result["runs"] = nlohmann::json::array();
   for (datasets::DatasetPreset preset : presets) {
-    for (const std::string& mode : modes_of(preset)) {
-      if (args.mode != "all" && args.mode != mode) continue;
+    for (sim::ExplorationMode mode : modes_of(preset)) {
+      if (args.mode != "all" && args.mode != to_string(mode)) continue;
       nlohmann::json run = run_one(args, preset, mode);
       print_run(run);
       result["runs"].push_back(std::move(run));

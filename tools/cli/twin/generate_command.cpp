@@ -82,7 +82,7 @@ void print_plan(const datasets::GeneratorOptions& options, const datasets::Datas
   for (std::size_t p : plan.shard) {
     const datasets::PlannedSequence& s = plan.sequences[p];
     std::printf("%5zu  %-36s %-10s %-5s %3d %6d  %llu\n", p, s.key.id().c_str(), s.object.c_str(),
-                s.key.mode.c_str(), s.key.day, s.frames, (unsigned long long)s.seed);
+                to_string(s.key.mode).c_str(), s.key.day, s.frames, (unsigned long long)s.seed);
   }
   std::printf("total: %llu frames in %zu sequences, about %s on disk (estimate); nothing written\n",
               (unsigned long long)plan.shard_frames(), plan.shard.size(),

@@ -1,4 +1,4 @@
-// Frame capture — one exploration Frame (sim/exploration/exploration_session.hpp) from a World and
+// Frame capture — one exploration Frame (sim/exploration/frame.hpp) from a World and
 // its CameraRenderer, shared by the human-mode and robot-mode sessions.
 //
 // capture_frame renders the left eye (RGB + the segmentation pass, which the true box needs; depth
@@ -30,7 +30,8 @@
 #include <vector>
 
 #include "perception/image_crop.hpp"
-#include "sim/exploration/exploration_session.hpp"
+#include "sim/exploration/acquisition_day.hpp"
+#include "sim/exploration/frame.hpp"
 #include "sim/runtime/camera_renderer.hpp"
 #include "sim/runtime/world.hpp"
 

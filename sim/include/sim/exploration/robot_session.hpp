@@ -30,6 +30,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "sim/exploration/exploration_session.hpp"
 #include "sim/runtime/world.hpp"
@@ -39,7 +40,7 @@ namespace icub::sim {
 struct RobotGraspReport {
   bool fingers_held_at_handover = false;  // the hand held the object once the person let go
   bool weld_engaged = false;              // a weld holds the object (RobotHold)
-  double weld_engaged_t = -1.0;           // session time it took over (0: at the hand-over)
+  std::optional<double> weld_engaged_t;   // session time it took over (0: at the hand-over)
   double max_slip_m = 0.0;  // largest distance of the object centre from its grasp place in
                             // the hand, over the frames so far
 };

@@ -25,7 +25,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/model/robot_description.hpp"  // Pose
+#include "sim/model/pose.hpp"
 #include "sim/model/scene_builder.hpp"
 #include "sim/objects/object_catalogue.hpp"
 

@@ -20,12 +20,9 @@
 #include <utility>
 #include <vector>
 
-namespace icub::sim {
+#include "sim/model/pose.hpp"
 
-struct Pose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
-};
+namespace icub::sim {
 
 struct GeometrySpec {
   enum class Kind { box, cylinder, sphere, mesh };

@@ -26,7 +26,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sim/model/robot_description.hpp"  // Pose (position + rotation)
+#include "sim/model/pose.hpp"
 #include "sim/model/scene_builder.hpp"
 #include "sim/model/scene_spec.hpp"
 #include "sim/runtime/mujoco_model.hpp"

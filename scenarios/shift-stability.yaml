@@ -8,7 +8,7 @@ mode: stability
 seed: 5
 world:
   day: {index: 1, seed: 12}
-pipeline: {coder: bce, dictionary_size: 128}
+pipeline: {coder.type: bce, dictionary.size: 128}
 stability:
   coders: [vq, sc, llc, bce]
   shift: 2

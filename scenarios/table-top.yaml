@@ -13,7 +13,7 @@ mode: table-top
 seed: 1
 world:
   scene: ../models/scenes/tabletop-actions.yaml
-pipeline: {coder: bce, pooling: max, dictionary_size: 64, classifier: rls}
+pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 64, classifier.type: rls}
 script:
   - name bottle
   - name can

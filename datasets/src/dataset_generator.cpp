@@ -43,8 +43,8 @@ void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan&
     if (existing != wanted)
       throw usage_error(options.out.string() + " holds a dataset generated with " +
                             existing.dump() + ", not " + wanted.dump() +
-                            "; use another --out or delete it",
-                        "--out");
+                            "; use another output directory or delete it",
+                        "out");
     return;
   }
   write_file_atomically(path, wanted.dump(2) + "\n");
@@ -208,7 +208,7 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
     throw Error("cannot create the output directory: " +
                 (error ? error.message() : std::string("not a directory")))
         .file(options.out.string())
-        .field("--out");
+        .field("out");
   // Every run (fresh or resumed) may reuse the directory of the same dataset (its other
   // shards, a killed run), never one generated with other options.
   check_or_write_identity(options, plan);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/error.hpp"
+#include "common/option_table.hpp"
 #include "datasets/dataset_generator.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/objects/object_catalogue.hpp"
@@ -164,17 +165,83 @@ void plan_transformations(const sim::ObjectCatalogue& catalogue, PlanBuilder& pl
 
 }  // namespace
 
+namespace {
+
+OptionCodec<std::filesystem::path> path_codec() {
+  OptionCodec<std::filesystem::path> codec;
+  codec.kind = "text";
+  codec.to_json = [](const std::filesystem::path& p) { return nlohmann::json(p.string()); };
+  codec.from_json = [](const nlohmann::json& j) {
+    return std::filesystem::path(j.get<std::string>());
+  };
+  codec.parse = [](std::string_view text) { return std::filesystem::path(text); };
+  codec.print = [](const std::filesystem::path& p) { return p.string(); };
+  codec.from_yaml = [](const YAML::Node& node, const std::string& field,
+                       const yaml::YamlContext& context) {
+    return std::filesystem::path(yaml::as_string(node, field, context));
+  };
+  return codec;
+}
+
+// "I/N", as ShardSpec::parse reads it.
+OptionCodec<ShardSpec> shard_codec() {
+  OptionCodec<ShardSpec> codec;
+  codec.kind = "text";
+  const auto print = [](const ShardSpec& s) {
+    return std::to_string(s.index) + "/" + std::to_string(s.count);
+  };
+  codec.to_json = [print](const ShardSpec& s) { return nlohmann::json(print(s)); };
+  codec.from_json = [](const nlohmann::json& j) { return ShardSpec::parse(j.get<std::string>()); };
+  codec.parse = [](std::string_view text) { return ShardSpec::parse(text); };
+  codec.print = print;
+  codec.from_yaml = [](const YAML::Node& node, const std::string& field,
+                       const yaml::YamlContext& context) {
+    try {
+      return ShardSpec::parse(yaml::as_string(node, field, context));
+    } catch (const Error& e) {
+      if (e.file()) throw;
+      context.fail(node, field, e.message());
+    }
+  };
+  return codec;
+}
+
+}  // namespace
+
+const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
+  using O = GeneratorOptions;
+  namespace checks = option_checks;
+  static const auto table =
+      OptionTable<O>()
+          .add_enum("preset", &O::preset, "Dataset preset", kDatasetPresetNames)
+          .add("out", &O::out, "Dataset directory (created)",
+               checks::require<std::filesystem::path>(
+                   [](const std::filesystem::path& p) { return !p.empty(); },
+                   "an output directory is required"),
+               path_codec())
+          .add("seed", &O::seed, "Dataset seed; every sequence's seed derives from it")
+          .add("frames", &O::frames, "Frames per sequence (0: the preset's 500 / 200 / 150)",
+               checks::in_range(0, 100000))
+          .add("width", &O::width, "Eye image width in pixels (0: the preset's)")
+          .add("height", &O::height, "Eye image height in pixels (0: the preset's)")
+          .add("shard", &O::shard, "Generate only shard I of N (I/N, 0-based)", {}, shard_codec())
+          .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
+          .add("resume", &O::resume, "Keep the complete sequences of the directory, redo partial ones")
+          .rule([](const O& o) {
+            if ((o.width == 0) != (o.height == 0))
+              throw usage_error("give both width and height", o.width == 0 ? "width" : "height");
+            if (o.width != 0 && (o.width < 64 || o.width > 1920))
+              throw usage_error("must lie within 64 .. 1920 (with height 48 .. 1440)", "width");
+            if (o.height != 0 && (o.height < 48 || o.height > 1440))
+              throw usage_error("must lie within 48 .. 1440 (with width 64 .. 1920)", "height");
+            if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
+              throw usage_error("I/N needs 0 <= I < N", "shard");
+          });
+  return table;
+}
+
 void GeneratorOptions::check() const {
-  if (out.empty()) throw usage_error("an output directory is required", "--out");
-  if (frames < 0 || frames > 100000)
-    throw usage_error("must lie in [1, 100000] (0 = the preset's default)", "--frames");
-  if ((width == 0) != (height == 0))
-    throw usage_error("give both width and height (WxH)", "--resolution");
-  if (width != 0 && (width < 64 || width > 1920 || height < 48 || height > 1440))
-    throw usage_error("must lie within 64x48 .. 1920x1440", "--resolution");
-  if (jobs < 1 || jobs > 64) throw usage_error("must lie in [1, 64]", "--jobs");
-  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
-    throw usage_error("I/N needs 0 <= I < N", "--shard");
+  table().check(*this);
   images.check();
 }
 

@@ -26,25 +26,14 @@ std::string numbered(int index, const std::string& extension) {
 
 }  // namespace
 
-std::string_view preset_name(DatasetPreset preset) {
-  switch (preset) {
-    case DatasetPreset::hello_icubworld:
-      return "hello-icubworld";
-    case DatasetPreset::categorization:
-      return "categorization";
-    case DatasetPreset::transformations:
-      return "transformations";
-  }
-  return "?";
-}
+std::string_view preset_name(DatasetPreset preset) { return kDatasetPresetNames.name_of(preset); }
 
 DatasetPreset parse_preset(std::string_view name) {
-  for (DatasetPreset p : {DatasetPreset::hello_icubworld, DatasetPreset::categorization,
-                          DatasetPreset::transformations})
-    if (preset_name(p) == name) return p;
-  throw usage_error("unknown preset '" + std::string(name) +
-                        "' (expected hello-icubworld, categorization or transformations)",
-                    "--preset");
+  try {
+    return kDatasetPresetNames.parse(name);
+  } catch (Error& e) {
+    throw e.field("preset");
+  }
 }
 
 std::string SequenceKey::id() const {
@@ -104,7 +93,7 @@ SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKe
 
 ShardSpec ShardSpec::parse(std::string_view text) {
   const auto bad = [&](const std::string& why) {
-    return usage_error("bad shard '" + std::string(text) + "': " + why, "--shard");
+    return usage_error("bad shard '" + std::string(text) + "': " + why, "shard");
   };
   const auto slash = text.find('/');
   if (slash == std::string_view::npos) throw bad("expected I/N, e.g. 0/4");

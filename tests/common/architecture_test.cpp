@@ -1,6 +1,7 @@
 // The house rules of the source tree (docs/architecture.md): the libraries' include arrows point
 // one way, every folder stays small enough to find one's way in, and every header outside a
-// library's private src/ is included by its path from the library's include/ folder.
+// library's private src/ is included by its path from the library's include/ folder; no library
+// names a command-line flag.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -102,6 +103,24 @@ TEST(Architecture, PrivateHeadersStayInTheirLibrary) {
       while (std::getline(in, line)) {
         if (std::regex_search(line, relative_include))
           violations.push_back(fs::relative(file, source_root).string() + ": " + line);
+      }
+    }
+  }
+  EXPECT_TRUE(violations.empty()) << violations.front();
+}
+
+TEST(Architecture, LibrariesNeverNameCommandLineFlags) {
+  // Errors name an option's dotted field ("dictionary.size"); tools/ maps fields to its flags.
+  std::vector<std::string> violations;
+  static const std::regex flag_literal(R"re("--[A-Za-z])re");
+  for (const auto& [library, allowed] : allowed_includes) {
+    for (const auto& file : sources_under(source_root / library)) {
+      std::ifstream in(file);
+      std::string line;
+      for (int number = 1; std::getline(in, line); ++number) {
+        if (std::regex_search(line, flag_literal))
+          violations.push_back(fs::relative(file, source_root).string() + ":" +
+                               std::to_string(number) + ": " + line);
       }
     }
   }

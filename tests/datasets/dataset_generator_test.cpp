@@ -394,7 +394,7 @@ TEST_F(GeneratorTest, ErrorsNameTheFlagOrThePath) {
     plan_dataset(o);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "--frames");
+    EXPECT_EQ(e.field().value_or(""), "frames");
   }
   o = small("x");
   o.width = 10;

@@ -130,7 +130,7 @@ TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
     parse_preset("imagenet");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "--preset");
+    EXPECT_EQ(e.field().value_or(""), "preset");
     EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
   }
 }
@@ -161,7 +161,7 @@ TEST(ShardSpec, BadSpecsAreUsageErrorsOnTheShardFlag) {
       ShardSpec::parse(text);
       ADD_FAILURE() << "accepted '" << text << "'";
     } catch (const Error& e) {
-      EXPECT_EQ(e.field().value_or(""), "--shard") << text;
+      EXPECT_EQ(e.field().value_or(""), "shard") << text;
       EXPECT_EQ(e.kind(), Error::Kind::bad_usage);
       EXPECT_NE(e.message().find(text), std::string::npos) << e.message();
     }

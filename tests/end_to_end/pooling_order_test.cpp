@@ -48,7 +48,7 @@ void collect(const std::string& object, int label, std::uint64_t seed, double se
   }
 }
 
-double accuracy(const std::string& pooling, const Crops& train, const Crops& test,
+double accuracy(recognition::PoolingType pooling, const Crops& train, const Crops& test,
                 const std::vector<std::string>& names) {
   recognition::PipelineOptions options;
   options.coder.type = recognition::CoderType::llc;
@@ -80,8 +80,8 @@ TEST(PoolingOrderScenario, MlcwAtLeastMaxPoolingOnTwinCrops) {
   }
   ASSERT_GE(train.images.size(), 300u);
   ASSERT_GE(test.images.size(), 300u);
-  const double max_accuracy = accuracy("max", train, test, objects);
-  const double mlcw_accuracy = accuracy("mlcw", train, test, objects);
+  const double max_accuracy = accuracy(recognition::PoolingType::max, train, test, objects);
+  const double mlcw_accuracy = accuracy(recognition::PoolingType::mlcw, train, test, objects);
   RecordProperty("max_accuracy", std::to_string(max_accuracy));
   RecordProperty("mlcw_accuracy", std::to_string(mlcw_accuracy));
   std::cout << "train crops " << train.images.size() << ", test crops " << test.images.size()

@@ -94,7 +94,7 @@ BENCHMARK_CAPTURE(BM_Coder, bce, CoderOptions{.type = CoderType::bce})
     ->Arg(1024)
     ->Arg(4096)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Coder, bce_ann, CoderOptions{.type = CoderType::bce, .bce_approximate = true})
+BENCHMARK_CAPTURE(BM_Coder, bce_ann, CoderOptions{.type = CoderType::bce_ann})
     ->Arg(1024)
     ->Arg(4096)
     ->Unit(benchmark::kMillisecond);

@@ -44,7 +44,7 @@ cv::Mat textured_image(int label, int index) {
 }
 
 struct Fixture {
-  std::unique_ptr<Pooler> fitted(const std::string& type) const {
+  std::unique_ptr<Pooler> fitted(PoolingType type) const {
     PoolingOptions options;
     options.type = type;
     auto pooler = make_pooler(options);
@@ -77,9 +77,9 @@ struct Fixture {
     coder = make_coder(CoderOptions{.type = CoderType::llc}, dictionary);
     for (const auto& d : descriptors)
       encoded.push_back({coder->encode(d.values), d.keypoints, d.image_width, d.image_height});
-    max = fitted("max");
-    mwl = fitted("mwl");
-    mlcw = fitted("mlcw");
+    max = fitted(PoolingType::max);
+    mwl = fitted(PoolingType::mwl);
+    mlcw = fitted(PoolingType::mlcw);
     test_descriptors = sift.compute(textured_image(4, 17));
     test_encoded = {coder->encode(test_descriptors.values), test_descriptors.keypoints,
                     test_descriptors.image_width, test_descriptors.image_height};

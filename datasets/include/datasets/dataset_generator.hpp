@@ -49,6 +49,11 @@
 #include "sim/control/trajectory.hpp"
 #include "sim/exploration/exploration_session.hpp"
 
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::datasets {
 
 struct PlannedSequence;
@@ -69,8 +74,10 @@ struct GeneratorOptions {
   // returns true (empty: all); the others count as missing in the assembled manifest.
   std::function<bool(const PlannedSequence&)> select;
   bool record_stage_times = false;  // fill GeneratorSummary::stage_times (frame_stage_timer.hpp)
-  // Throws icub::usage_error naming the flag ("--frames", "--resolution", "--jobs", "--out").
+  // Throws icub::usage_error naming the field ("frames", "width", "jobs", "out", ...).
   void check() const;
+  // preset, out, seed, frames, width, height, shard, jobs, resume.
+  static const OptionTable<GeneratorOptions>& table();
 };
 
 // One sequence of the plan: what to produce and where (sequence_paths(out, key)).

@@ -35,14 +35,19 @@
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "perception/image_box.hpp"
 #include "sim/exploration/exploration_mode.hpp"
 
 namespace icub::datasets {
 
 enum class DatasetPreset { hello_icubworld, categorization, transformations };
+inline constexpr auto kDatasetPresetNames =
+    enum_names<DatasetPreset>("preset", {{DatasetPreset::hello_icubworld, "hello-icubworld"},
+                                         {DatasetPreset::categorization, "categorization"},
+                                         {DatasetPreset::transformations, "transformations"}});
 std::string_view preset_name(DatasetPreset preset);  // "hello-icubworld", ...
-DatasetPreset parse_preset(std::string_view name);   // usage error (field "--preset") if unknown
+DatasetPreset parse_preset(std::string_view name);   // usage error (field "preset") if unknown
 
 struct SequenceKey {
   DatasetPreset preset = DatasetPreset::hello_icubworld;
@@ -77,7 +82,7 @@ SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKe
 struct ShardSpec {
   int index = 0;  // I, 0-based
   int count = 1;  // N ≥ 1
-  // Parses "I/N"; anything else (non-digits, N = 0, I ≥ N) is a usage error on field "--shard".
+  // Parses "I/N"; anything else (non-digits, N = 0, I ≥ N) is a usage error on field "shard".
   static ShardSpec parse(std::string_view text);
   bool owns(std::size_t position) const {
     return position % std::size_t(count) == std::size_t(index);

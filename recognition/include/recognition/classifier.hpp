@@ -34,16 +34,29 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "recognition/archive.hpp"
 #include "recognition/types.hpp"
 
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::recognition {
 
+enum class ClassifierType { svm, rls };
+inline constexpr auto kClassifierTypeNames = enum_names<ClassifierType>(
+    "classifier", {{ClassifierType::svm, "svm"}, {ClassifierType::rls, "rls"}});
+inline std::string to_string(ClassifierType type) {
+  return kClassifierTypeNames.print(type);
+}
+
 struct ClassifierOptions {
-  std::string type = "svm";     // "svm" (liblinear) | "rls"
-  double c = 1.0;               // SVM cost C (the iCub's classifier module uses C = 1)
-  bool dual = true;             // SVM: dual solver (liblinear default); false: primal
-  bool bias = true;             // SVM: append liblinear's bias feature (value 1)
+  ClassifierType type = ClassifierType::svm;  // liblinear SVM | regularised least squares
+  double c = 1.0;                             // SVM cost C (the iCub's classifier module uses C = 1)
+  bool dual = true;                           // SVM: dual solver (liblinear default); false: primal
+  bool bias = true;                           // SVM: append liblinear's bias feature (value 1)
   double epsilon = 0;           // SVM stopping tolerance; 0: liblinear's default for the solver
   bool weighted = false;        // SVM: eq. 17, positive C scaled by N_neg / N_pos
   bool cross_validate = false;  // SVM: pick C by k-fold CV over c_grid (paper §4)
@@ -51,7 +64,8 @@ struct ClassifierOptions {
   int folds = 5;                                      // k of the k-fold cross-validation
   std::uint64_t seed = 1;                             // fold assignment of the cross-validation
   double lambda = 1.0;                                // RLS ridge λ
-  void check() const;                                 // throws icub::Error naming the bad field
+  void check() const;  // throws icub::Error naming the dotted field ("classifier.c")
+  static const OptionTable<ClassifierOptions>& table();
 };
 
 // s = Wᵀz + b.

@@ -32,8 +32,8 @@ namespace icub::recognition {
 struct MethodSpec {
   std::string group;  // "coding" | "pooling" | "combined" | "no pyramid" (the table section)
   CoderType coder = CoderType::llc;
-  std::string pooling = "max";       // a pooler registry name
-  std::vector<int> levels{0, 1, 2};  // spatial pyramid levels (empty for "mlcw-fsr")
+  PoolingType pooling = PoolingType::max;
+  std::vector<int> levels{0, 1, 2};  // spatial pyramid levels (empty for mlcw-fsr)
 };
 
 // The paper's comparison (Tables 1–4 + §4.2 ablation): vq/sc/llc/bce + max; llc + max/mwl/mlcw;

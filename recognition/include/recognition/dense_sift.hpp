@@ -29,6 +29,11 @@
 
 #include "recognition/types.hpp"
 
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::recognition {
 
 struct DenseSiftOptions {
@@ -36,7 +41,8 @@ struct DenseSiftOptions {
   std::vector<int> patch_sizes{16};   // patch sides in pixels; multi-scale: {8, 16, 24, 32}
   bool gaussian_window = false;       // false: VLFeat flat window (fast); true: Gaussian window
   float contrast_threshold = 0.005f;  // patches with gradient norm below this become zero vectors
-  void check() const;                 // throws icub::Error naming the bad field
+  void check() const;                 // throws icub::Error naming the dotted field ("sift.step")
+  static const OptionTable<DenseSiftOptions>& table();  // "sift.step", "sift.patch_sizes", ...
 };
 
 class DenseSift {

@@ -21,19 +21,40 @@
 
 #include "recognition/dense_sift.hpp"
 
+#include "common/enum_names.hpp"
+
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::recognition {
 
 struct DictionaryOptions {
   enum class Method { kmeans, random };
   enum class KmeansAlgorithm { elkan, ann };
-  Method method = Method::kmeans;  // --dict kmeans|random
+  Method method = Method::kmeans;  // k-means, or atoms sampled at random from the descriptors
   int size = 1024;                 // K, number of atoms (paper §4: 1024 for iCubWorld)
   int max_samples = 1'000'000;     // cap on descriptors sampled for learning (paper: 1 M)
   KmeansAlgorithm algorithm = KmeansAlgorithm::elkan;
   int max_iterations = 100;
   std::uint64_t seed = 1;  // sampling and k-means++ initialisation
-  void check() const;
+  void check() const;      // throws icub::Error naming the dotted field ("dictionary.size")
+  static const OptionTable<DictionaryOptions>& table();  // "dictionary.size", ...
 };
+
+inline constexpr auto kDictionaryMethodNames = enum_names<DictionaryOptions::Method>(
+    "dictionary method",
+    {{DictionaryOptions::Method::kmeans, "kmeans"}, {DictionaryOptions::Method::random, "random"}});
+inline constexpr auto kKmeansAlgorithmNames = enum_names<DictionaryOptions::KmeansAlgorithm>(
+    "k-means algorithm", {{DictionaryOptions::KmeansAlgorithm::elkan, "elkan"},
+                          {DictionaryOptions::KmeansAlgorithm::ann, "ann"}});
+inline std::string to_string(DictionaryOptions::Method method) {
+  return kDictionaryMethodNames.print(method);
+}
+inline std::string to_string(DictionaryOptions::KmeansAlgorithm algorithm) {
+  return kKmeansAlgorithmNames.print(algorithm);
+}
 
 struct Dictionary {
   Eigen::MatrixXf atoms;  // d × K, one atom per column

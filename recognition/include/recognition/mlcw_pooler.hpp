@@ -38,7 +38,7 @@
 // Cost per image: O(M·k·L) for Φ, O(M·k + p·K·N) for the weights, O(M·k·N) for Ψ (M
 // descriptors, k non-zeros per code, p = 4^l cells) — linear in M, no distance to P centres.
 //
-//   MlcwPooler mlcw(PoolingOptions{.type = "mlcw"}, /*with_spatial_pyramid=*/true);
+//   MlcwPooler mlcw(PoolingOptions{.type = PoolingType::mlcw}, /*with_spatial_pyramid=*/true);
 //   mlcw.fit({encodings, labels, n_classes, descriptor_sample});
 //   Representation z = mlcw.pool(encoded);                     // K·(21 + N) entries
 #pragma once
@@ -49,10 +49,6 @@
 #include "recognition/pooling.hpp"
 
 namespace icub::recognition {
-
-// Validates the supervised-pooling fields of PoolingOptions (mwl_clusters, mlcw_*, combine);
-// called by PoolingOptions::check().
-void check_supervised_pooling_options(const PoolingOptions& options);
 
 // The confidence map of the mid-level scores (see the top of this file).
 inline float mlcw_confidence(float score) {

@@ -17,7 +17,7 @@
 // pool(encoded) alone throws. Cost per image O(M·P·d) for the assignment + O(M·k·L) for pooling
 // (M descriptors, k non-zeros per code, L pyramid levels).
 //
-//   MwlPooler mwl(PoolingOptions{.type = "mwl"});            // P = 16, levels 0,1,2
+//   MwlPooler mwl(PoolingOptions{.type = PoolingType::mwl});            // P = 16, levels 0,1,2
 //   mwl.fit({encodings, labels, n_classes, descriptor_sample});
 //   Representation z = mwl.pool(encoded, descriptors);        // K·21·16 entries
 #pragma once

@@ -12,12 +12,18 @@
 
 #include "recognition/types.hpp"
 
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::recognition {
 
 struct NormalizationOptions {
   float power = 1.0f;  // α of eq. 16; 1 disables it (paper's experiments: l2 only by default)
   bool l2 = true;      // divide by the global Euclidean norm afterwards
-  void check() const;  // throws icub::Error naming the bad field
+  void check() const;  // throws icub::Error naming the dotted field ("normalization.power")
+  static const OptionTable<NormalizationOptions>& table();
 };
 
 void power_normalize(Representation& z, float alpha);  // eq. 16, element-wise

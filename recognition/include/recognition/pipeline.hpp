@@ -47,13 +47,18 @@ struct PipelineOptions {
   ClassifierOptions classifier;        // liblinear SVM, C = 1
   bool augment_flip = false;           // also train on horizontally flipped copies (paper §5.5)
   int threads = 0;                     // worker threads over images; ≤ 0: one per core
-  // Throws icub::Error (bad_usage) naming the bad field as "<stage>.<field>", e.g.
+  // Throws icub::Error (bad_usage) naming the bad field by its dotted name, e.g.
   // "coder.neighbours".
   void check() const;
+  // Every stage's fields ("sift.step", ..., "classifier.lambda"), then "augment_flip" and
+  // "threads": the names of the JSON keys, the scenario files' keys and the CLI's flags.
+  static const OptionTable<PipelineOptions>& table();
 };
 
+// The dotted names nested: {"sift": {"step": 4, ...}, ..., "threads": 0}.
 nlohmann::json to_json(const PipelineOptions& options);
-// Throws icub::Error (field = the JSON key) on a missing or ill-typed key.
+// Throws icub::Error (field = the dotted name) on a missing or ill-typed key. Also reads the
+// files written before approximate BCE was a coder type ("coder.bce_approximate": true).
 PipelineOptions pipeline_options_from_json(const nlohmann::json& json);
 
 // Wall time per stage, milliseconds.

@@ -21,7 +21,7 @@
 // `pool(encoded, descriptors)`, which is the form the pipeline always calls. Learned state goes
 // into the model file through `save`/`load`.
 //
-//   auto pooler = make_pooler(PoolingOptions{.type = "max"});   // levels 0,1,2
+//   auto pooler = make_pooler(PoolingOptions{.type = PoolingType::max});   // levels 0,1,2
 //   Representation z = pooler->pool(encoded);                   // K · 21 entries
 #pragma once
 
@@ -30,10 +30,40 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "recognition/archive.hpp"
 #include "recognition/types.hpp"
 
+namespace icub {
+template <typename Options>
+class OptionTable;
+}  // namespace icub
+
 namespace icub::recognition {
+
+// The registry's poolers: spatial-pyramid max and average, MWL, MLCW and MLCW without the
+// spatial pyramid (feature-space regions only).
+enum class PoolingType { max, avg, mwl, mlcw, mlcw_fsr };
+inline constexpr auto kPoolingTypeNames =
+    enum_names<PoolingType>("pooling", {{PoolingType::max, "max"},
+                                        {PoolingType::avg, "avg"},
+                                        {PoolingType::mwl, "mwl"},
+                                        {PoolingType::mlcw, "mlcw"},
+                                        {PoolingType::mlcw_fsr, "mlcw-fsr"}});
+inline std::string to_string(PoolingType type) {
+  return kPoolingTypeNames.print(type);
+}
+
+// MLCW's block weights: fixed halves, or d_S validated on held-out training data.
+enum class PoolingCombine { concat, mkl };
+inline constexpr auto kPoolingCombineNames = enum_names<PoolingCombine>(
+    "combine", {{PoolingCombine::concat, "concat"}, {PoolingCombine::mkl, "mkl"}});
+inline std::string to_string(PoolingCombine combine) {
+  return kPoolingCombineNames.print(combine);
+}
+
+// Pyramid levels 0..6 (64 × 64 cells at most; more would be finer than the descriptor grid).
+constexpr int kMaxPyramidLevel = 6;
 
 struct PyramidGrid {
   int cols = 1;  // cells along x
@@ -41,17 +71,18 @@ struct PyramidGrid {
 };
 
 struct PoolingOptions {
-  std::string type = "max";          // registry name: "max" | "avg" | "mwl" | "mlcw" | "mlcw-fsr"
+  PoolingType type = PoolingType::max;
   std::vector<int> levels{0, 1, 2};  // pyramid levels l, each a 2^l × 2^l grid (paper §4: 0,1,2)
   std::vector<PyramidGrid> grids;    // custom layout; when non-empty it replaces `levels`
   // Supervised poolers (mwl_pooler.hpp, mlcw_pooler.hpp):
-  int mwl_clusters = 16;           // MWL: P feature-space clusters (paper §4: 16)
-  int mlcw_level = 4;              // MLCW: level of the mid-level cells, 2^l × 2^l (paper §4: 4)
-  int mlcw_folds = 3;              // MLCW: cross-fitting folds of the mid-level classifiers (≥ 2)
-  double mlcw_c = 1.0;             // MLCW: cost C of the mid-level linear SVMs
-  std::string combine = "concat";  // MLCW: "concat" (d_S = d_P = ½) | "mkl" (validated d_S)
-  std::uint64_t seed = 1;          // MWL k-means initialisation, MLCW fold assignment
-  void check() const;              // throws icub::Error naming the bad field
+  int mwl_clusters = 16;  // MWL: P feature-space clusters (paper §4: 16)
+  int mlcw_level = 4;     // MLCW: level of the mid-level cells, 2^l × 2^l (paper §4: 4)
+  int mlcw_folds = 3;     // MLCW: cross-fitting folds of the mid-level classifiers (≥ 2)
+  double mlcw_c = 1.0;    // MLCW: cost C of the mid-level linear SVMs
+  PoolingCombine combine = PoolingCombine::concat;  // MLCW: concat (d_S = d_P = ½) | mkl
+  std::uint64_t seed = 1;  // MWL k-means initialisation, MLCW fold assignment
+  void check() const;      // throws icub::Error naming the dotted field ("pooling.levels")
+  static const OptionTable<PoolingOptions>& table();
   std::vector<PyramidGrid> layout() const;  // the grids actually used
   int cell_count() const;                   // S
 };
@@ -82,10 +113,8 @@ class Pooler {
   virtual void load(const ArchiveReader& /*archive*/, const std::string& /*prefix*/) {}
 };
 
-// Builds the pooler named by `options.type`; throws icub::Error (field "pooling.type") for an
-// unknown name. Options are checked first.
+// Builds the pooler of `options.type`. Options are checked first.
 std::unique_ptr<Pooler> make_pooler(const PoolingOptions& options);
-std::vector<std::string> pooler_names();
 
 // Spatial-pyramid max or average pooling (the registry's "max" and "avg").
 class SpatialPyramidPooler : public Pooler {

@@ -8,22 +8,6 @@
 
 namespace icub::recognition {
 
-void ClassifierOptions::check() const {
-  const auto bad = [](const std::string& message, const std::string& field) {
-    return Error(message, Error::Kind::bad_usage).field("classifier." + field);
-  };
-  if (type != "svm" && type != "rls") throw bad("unknown classifier '" + type + "'", "type");
-  if (!(c > 0)) throw bad("C must be positive", "c");
-  if (epsilon < 0) throw bad("stopping tolerance must be ≥ 0", "epsilon");
-  if (cross_validate) {
-    if (c_grid.empty()) throw bad("cross-validation needs at least one candidate C", "c_grid");
-    for (double candidate : c_grid)
-      if (!(candidate > 0)) throw bad("every candidate C must be positive", "c_grid");
-    if (folds < 2) throw bad("cross-validation needs at least 2 folds", "folds");
-  }
-  if (!(lambda > 0)) throw bad("RLS ridge must be positive", "lambda");
-}
-
 Eigen::VectorXf LinearModel::scores(const Representation& z) const {
   if (z.size() != weights.rows())
     throw Error("representation has " + std::to_string(z.size()) + " entries, the model expects " +
@@ -87,7 +71,7 @@ void Classifier::load(const ArchiveReader& archive, const std::string& prefix) {
 
 std::unique_ptr<Classifier> make_classifier(const ClassifierOptions& options) {
   options.check();
-  if (options.type == "rls") return std::make_unique<RlsClassifier>(options);
+  if (options.type == ClassifierType::rls) return std::make_unique<RlsClassifier>(options);
   return std::make_unique<LinearSvmClassifier>(options);
 }
 

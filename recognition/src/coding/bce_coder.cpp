@@ -111,7 +111,7 @@ class ApproximateBceCoder final : public Coder {
 
 std::unique_ptr<Coder> make_bce_coder(const CoderOptions& options,
                                       std::shared_ptr<const Dictionary> dictionary) {
-  if (options.bce_approximate)
+  if (options.type == CoderType::bce_ann)
     return std::make_unique<ApproximateBceCoder>(options, std::move(dictionary));
   return std::make_unique<ExactBceCoder>(options.neighbours, std::move(dictionary));
 }

@@ -98,18 +98,6 @@ Eigen::MatrixXf stack_columns(const std::vector<Eigen::MatrixXf>& samples) {
 
 }  // namespace
 
-void DictionaryOptions::check() const {
-  if (size < 1) throw usage_error("dictionary size K must be ≥ 1", "DictionaryOptions.size");
-  if (max_samples < 1)
-    throw usage_error("max_samples must be ≥ 1", "DictionaryOptions.max_samples");
-  if (max_samples < size)
-    throw usage_error("max_samples (" + std::to_string(max_samples) +
-                          ") must be ≥ the dictionary size (" + std::to_string(size) + ")",
-                      "DictionaryOptions.max_samples");
-  if (max_iterations < 1)
-    throw usage_error("max_iterations must be ≥ 1", "DictionaryOptions.max_iterations");
-}
-
 Dictionary learn_dictionary(const Eigen::MatrixXf& descriptors, const DictionaryOptions& options) {
   options.check();
   const int wanted =

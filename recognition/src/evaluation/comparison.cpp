@@ -27,12 +27,13 @@ std::string levels_text(const std::vector<int>& levels) {
 
 std::vector<MethodSpec> paper_comparison_methods() {
   using enum CoderType;
+  using enum PoolingType;
   return {
-      {"coding", vq, "max", {0, 1, 2}},     {"coding", sc, "max", {0, 1, 2}},
-      {"coding", llc, "max", {0, 1, 2}},    {"coding", bce, "max", {0, 1, 2}},
-      {"pooling", llc, "mwl", {0, 1, 2}},   {"pooling", llc, "mlcw", {0, 1, 2}},
-      {"combined", bce, "mlcw", {0, 1, 2}}, {"no pyramid", llc, "max", {0}},
-      {"no pyramid", llc, "mwl", {0}},      {"no pyramid", llc, "mlcw-fsr", {}},
+      {"coding", vq, max, {0, 1, 2}},     {"coding", sc, max, {0, 1, 2}},
+      {"coding", llc, max, {0, 1, 2}},    {"coding", bce, max, {0, 1, 2}},
+      {"pooling", llc, mwl, {0, 1, 2}},   {"pooling", llc, mlcw, {0, 1, 2}},
+      {"combined", bce, mlcw, {0, 1, 2}}, {"no pyramid", llc, max, {0}},
+      {"no pyramid", llc, mwl, {0}},      {"no pyramid", llc, mlcw_fsr, {}},
   };
 }
 
@@ -103,7 +104,8 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
       pooling.type = method.pooling;
       pooling.grids.clear();
       pooling.levels = method.levels.empty() ? std::vector<int>{0} : method.levels;
-      if (progress) progress("method " + name + " + " + method.pooling, r, options.methods.size());
+      if (progress)
+        progress("method " + name + " + " + to_string(method.pooling), r, options.methods.size());
       const detail::PoolingOutcome outcome = detail::evaluate_pooling(
           pooling, options.normalization, options.classifier, train_set, train_codes, test_set,
           test_codes, sample, report.class_names, options.threads, progress);
@@ -118,7 +120,7 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
       result.representation_dim = outcome.representation_dim;
       result.details = outcome.details;
       if (progress)
-        progress("method " + name + " + " + method.pooling + ": accuracy " +
+        progress("method " + name + " + " + to_string(method.pooling) + ": accuracy " +
                      std::to_string(result.accuracy),
                  r + 1, options.methods.size());
     }
@@ -140,7 +142,7 @@ nlohmann::json to_json(const ComparisonReport& report, bool with_map) {
     nlohmann::json row = {
         {"group", r.method.group},
         {"coder", to_string(r.method.coder)},
-        {"pooling", r.method.pooling},
+        {"pooling", to_string(r.method.pooling)},
         {"levels", r.method.levels},
         {"accuracy", r.accuracy},
         {"timing_ms",
@@ -175,9 +177,9 @@ std::string to_markdown(const ComparisonReport& report, bool with_map) {
       << " features | coding | pooling | classify | dim |\n";
   out << "|---|---|---|---|---|" << (with_map ? "---|" : "") << "---|---|---|---|---|\n";
   for (const auto& r : report.rows) {
-    out << "| " << r.method.group << " | " << to_string(r.method.coder) << " | " << r.method.pooling
-        << " | " << levels_text(r.method.levels) << " | " << std::setprecision(1)
-        << 100 * r.accuracy << " |";
+    out << "| " << r.method.group << " | " << to_string(r.method.coder) << " | "
+        << to_string(r.method.pooling) << " | " << levels_text(r.method.levels) << " | "
+        << std::setprecision(1) << 100 * r.accuracy << " |";
     if (with_map) out << " " << 100 * r.mean_average_precision << " |";
     out << std::setprecision(2) << " " << r.times.features_ms << " | " << r.times.coding_ms << " | "
         << r.times.pooling_ms << " | " << r.times.classify_ms << " | " << r.representation_dim

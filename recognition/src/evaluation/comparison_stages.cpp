@@ -153,7 +153,7 @@ PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
       static_cast<std::size_t>(outcome.representation_dim) * sizeof(float);
   if (const auto* mlcw = dynamic_cast<const MlcwPooler*>(pooler.get())) {
     outcome.details["spatial_weight_dS"] = mlcw->spatial_weight();
-    outcome.details["combine"] = pooling.combine;
+    outcome.details["combine"] = to_string(pooling.combine);
     nlohmann::json grid = nlohmann::json::array();
     for (const auto& [d, accuracy] : mlcw->mkl_validation()) grid.push_back({d, accuracy});
     if (!grid.empty()) outcome.details["mkl_validation"] = grid;

@@ -36,7 +36,7 @@ SweepReport run_dictionary_sweep(const ImageFolder& train, const ImageFolder& te
   report.n_train = static_cast<int>(train_set.descriptors.size());
   report.n_test = static_cast<int>(test_set.descriptors.size());
   PoolingOptions pooling = options.pooling;
-  pooling.type = "max";
+  pooling.type = PoolingType::max;
   for (int K : dictionary_sizes) {
     DictionaryOptions dictionary_options = options.dictionary;
     dictionary_options.size = K;

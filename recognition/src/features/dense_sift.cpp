@@ -21,19 +21,6 @@ extern "C" {
 
 namespace icub::recognition {
 
-void DenseSiftOptions::check() const {
-  if (step < 1) throw usage_error("grid step must be ≥ 1 pixel", "DenseSiftOptions.step");
-  if (patch_sizes.empty())
-    throw usage_error("at least one patch size is needed", "DenseSiftOptions.patch_sizes");
-  for (int p : patch_sizes)
-    if (p < 4 || p % 4 != 0)
-      throw usage_error("patch size " + std::to_string(p) +
-                            " must be a positive multiple of 4 (4×4 spatial bins)",
-                        "DenseSiftOptions.patch_sizes");
-  if (!(contrast_threshold >= 0.0f))
-    throw usage_error("contrast threshold must be ≥ 0", "DenseSiftOptions.contrast_threshold");
-}
-
 DenseSift::DenseSift(DenseSiftOptions options) : options_(std::move(options)) {
   options_.check();
 }

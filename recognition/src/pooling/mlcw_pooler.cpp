@@ -13,7 +13,6 @@
 namespace icub::recognition {
 namespace {
 
-constexpr int kMaxLevel = 6;
 constexpr double kSpatialWeightGrid[] = {0.1, 0.3, 0.5, 0.7, 0.9};
 
 Eigen::MatrixXf pooled_cells(const EncodedImage& encoded, const PyramidGrid& grid) {
@@ -116,19 +115,6 @@ LinearModel read_model(const ArchiveReader& archive, const std::string& name) {
 }
 
 }  // namespace
-
-void check_supervised_pooling_options(const PoolingOptions& o) {
-  if (o.mwl_clusters < 1 || o.mwl_clusters > 256)
-    throw usage_error("MWL clusters P must be in 1..256", "pooling.mwl_clusters");
-  if (o.mlcw_level < 0 || o.mlcw_level > kMaxLevel)
-    throw usage_error("MLCW level must be in 0.." + std::to_string(kMaxLevel),
-                      "pooling.mlcw_level");
-  if (o.mlcw_folds < 2)
-    throw usage_error("MLCW cross-fitting needs at least 2 folds", "pooling.mlcw_folds");
-  if (!(o.mlcw_c > 0)) throw usage_error("MLCW SVM cost C must be > 0", "pooling.mlcw_c");
-  if (o.combine != "concat" && o.combine != "mkl")
-    throw usage_error("combine must be concat or mkl, got '" + o.combine + "'", "pooling.combine");
-}
 
 std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
                                   std::uint64_t seed) {
@@ -288,7 +274,7 @@ void MlcwPooler::fit(const PoolerTrainingSet& training) {
     fold_by_fingerprint_[encoding_fingerprint(training.encoded[i])] = training_folds_[i];
   validation_.clear();
   spatial_weight_ = with_pyramid_ ? 0.5 : 0.0;
-  if (with_pyramid_ && options_.combine == "mkl") learn_spatial_weight(training);
+  if (with_pyramid_ && options_.combine == PoolingCombine::mkl) learn_spatial_weight(training);
 }
 
 // Validated grid over d_S (the MKL approximation described at the top of mlcw_pooler.hpp).

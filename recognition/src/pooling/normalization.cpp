@@ -6,12 +6,6 @@
 
 namespace icub::recognition {
 
-void NormalizationOptions::check() const {
-  if (!(power >= 0.0f && power <= 1.0f))
-    throw Error("power-normalisation exponent must be in [0, 1]", Error::Kind::bad_usage)
-        .field("normalization.power");
-}
-
 void power_normalize(Representation& z, float alpha) {
   if (alpha == 1.0f) return;
   for (auto& v : z) {

@@ -1,8 +1,6 @@
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <map>
 
 #include "common/error.hpp"
 #include "recognition/mlcw_pooler.hpp"
@@ -10,55 +8,6 @@
 #include "recognition/pooling.hpp"
 
 namespace icub::recognition {
-namespace {
-
-constexpr int kMaxLevel = 6;  // 64 × 64 cells; more would be finer than the descriptor grid
-
-using PoolerFactory = std::function<std::unique_ptr<Pooler>(const PoolingOptions&)>;
-
-const std::map<std::string, PoolerFactory>& registry() {
-  static const std::map<std::string, PoolerFactory> factories{
-      {"max",
-       [](const PoolingOptions& o) {
-         return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::max,
-                                                       o.layout());
-       }},
-      {"avg",
-       [](const PoolingOptions& o) {
-         return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::average,
-                                                       o.layout());
-       }},
-      {"mwl", [](const PoolingOptions& o) { return std::make_unique<MwlPooler>(o); }},
-      {"mlcw", [](const PoolingOptions& o) { return std::make_unique<MlcwPooler>(o, true); }},
-      {"mlcw-fsr", [](const PoolingOptions& o) { return std::make_unique<MlcwPooler>(o, false); }},
-  };
-  return factories;
-}
-
-}  // namespace
-
-void PoolingOptions::check() const {
-  if (registry().count(type) == 0) {
-    std::string known;
-    for (const auto& name : pooler_names()) known += (known.empty() ? "" : ", ") + name;
-    throw Error("unknown pooling '" + type + "' (known: " + known + ")", Error::Kind::bad_usage)
-        .field("pooling.type");
-  }
-  if (grids.empty() && levels.empty())
-    throw Error("the pyramid needs at least one level or grid", Error::Kind::bad_usage)
-        .field("pooling.levels");
-  for (int level : levels)
-    if (level < 0 || level > kMaxLevel)
-      throw Error(
-          "pyramid level " + std::to_string(level) + " outside 0.." + std::to_string(kMaxLevel),
-          Error::Kind::bad_usage)
-          .field("pooling.levels");
-  for (const auto& grid : grids)
-    if (grid.cols < 1 || grid.rows < 1 || grid.cols > 64 || grid.rows > 64)
-      throw Error("grid cells per side must be in 1..64", Error::Kind::bad_usage)
-          .field("pooling.grids");
-  check_supervised_pooling_options(*this);
-}
 
 std::vector<PyramidGrid> PoolingOptions::layout() const {
   if (!grids.empty()) return grids;
@@ -73,15 +22,24 @@ int PoolingOptions::cell_count() const {
   return cells;
 }
 
+// The pooler registry: one case per PoolingType.
 std::unique_ptr<Pooler> make_pooler(const PoolingOptions& options) {
   options.check();
-  return registry().at(options.type)(options);
-}
-
-std::vector<std::string> pooler_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : registry()) names.push_back(entry.first);
-  return names;
+  switch (options.type) {
+    case PoolingType::max:
+      return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::max,
+                                                    options.layout());
+    case PoolingType::avg:
+      return std::make_unique<SpatialPyramidPooler>(SpatialPyramidPooler::Operator::average,
+                                                    options.layout());
+    case PoolingType::mwl:
+      return std::make_unique<MwlPooler>(options);
+    case PoolingType::mlcw:
+      return std::make_unique<MlcwPooler>(options, true);
+    case PoolingType::mlcw_fsr:
+      return std::make_unique<MlcwPooler>(options, false);
+  }
+  throw usage_error("unknown pooling type", "pooling.type");
 }
 
 int pyramid_cell(const PyramidGrid& grid, float x, float y, int width, int height) {

@@ -18,7 +18,8 @@
 //     test_day: {index: 2, seed: 5}  # optional other day for `what` (default: the same day)
 //     frame_rate: 20
 //     objects: {mug: mug_2}       # label → catalogue object, so `train mug` knows what to show
-//   pipeline: {coder: bce, pooling: max, dictionary_size: 128, classifier: rls}
+//   pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 128, classifier.type: rls}
+//                                 # the pipeline options' dotted names (docs/scenarios.md)
 //   voting: {buffer: 15, share: 0.75}
 //   defaults: {train_seconds: 8, what_seconds: 4}
 //   script:
@@ -44,16 +45,36 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "recognition/pipeline.hpp"
 #include "sim/exploration/acquisition_day.hpp"
 
 namespace icub::scenarios {
 
 enum class ScenarioMode { human, robot, tabletop, stability };
-std::string to_string(ScenarioMode mode);  // "human" | "robot" | "table-top" | "stability"
+inline constexpr auto kScenarioModeNames =
+    enum_names<ScenarioMode>("mode", {{ScenarioMode::human, "human"},
+                                      {ScenarioMode::robot, "robot"},
+                                      {ScenarioMode::tabletop, "table-top"},
+                                      {ScenarioMode::stability, "stability"}});
+inline std::string to_string(ScenarioMode mode) {
+  return kScenarioModeNames.print(mode);
+}
 
 enum class CommandKind { train, forget, what, name, where, point, touch, push, grasp };
-std::string to_string(CommandKind kind);
+inline constexpr auto kCommandKindNames =
+    enum_names<CommandKind>("command", {{CommandKind::train, "train"},
+                                        {CommandKind::forget, "forget"},
+                                        {CommandKind::what, "what"},
+                                        {CommandKind::name, "name"},
+                                        {CommandKind::where, "where"},
+                                        {CommandKind::point, "point"},
+                                        {CommandKind::touch, "touch"},
+                                        {CommandKind::push, "push"},
+                                        {CommandKind::grasp, "grasp"}});
+inline std::string to_string(CommandKind kind) {
+  return kCommandKindNames.print(kind);
+}
 
 // One teacher command of the script.
 struct ScenarioCommand {
@@ -85,8 +106,9 @@ struct VotingOptions {
 
 // The shift-stability experiment (mode stability): the paper's coder comparison on twin frames.
 struct StabilityExperiment {
-  std::vector<std::string> coders{"sc", "llc", "bce"};  // vq | sc | llc | bce | bce-ann
-  int shift = 2;                                        // grid shift, pixels (paper Fig. 5)
+  std::vector<recognition::CoderType> coders{
+      recognition::CoderType::sc, recognition::CoderType::llc, recognition::CoderType::bce};
+  int shift = 2;                     // grid shift, pixels (paper Fig. 5)
   std::vector<std::string> objects;  // catalogue objects shown one after another (human mode)
   double seconds = 3;                // per object
   int frame_stride = 2;              // use every n-th frame (consecutive pairs: frames n apart)

@@ -189,7 +189,7 @@ Baseline baseline_from_json(const nlohmann::json& json, const std::string& sourc
 
 Baseline read_baseline(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw usage_error("cannot open the baseline file", "--baseline").file(file.string());
+  if (!in) throw usage_error("cannot open the baseline file", "baseline_file").file(file.string());
   std::stringstream text;
   text << in.rdbuf();
   nlohmann::json json;
@@ -203,7 +203,7 @@ Baseline read_baseline(const std::filesystem::path& file) {
 
 void write_baseline(const ScenarioResult& result, const std::filesystem::path& file,
                     const BaselineOptions& options) {
-  if (file.empty()) throw usage_error("the baseline file name is empty", "--write-baseline");
+  if (file.empty()) throw usage_error("the baseline file name is empty", "new_baseline_file");
   icub::write_file_atomically(file, to_json(make_baseline(result, options)).dump(2) + "\n");
 }
 
@@ -211,7 +211,7 @@ std::vector<Regression> find_regressions(const ScenarioResult& result, const Bas
   if (!baseline.scenario.empty() && baseline.scenario != result.name)
     throw usage_error("the baseline is for scenario '" + baseline.scenario + "', the run is '" +
                           result.name + "'",
-                      "--baseline");
+                      "baseline_file");
   using detail::format_number;
   std::vector<Regression> regressions;
   for (const auto& [name, expected] : baseline.metrics) {

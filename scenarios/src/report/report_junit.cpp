@@ -61,7 +61,7 @@ std::string junit_xml(const ScenarioResult& result) {
 }
 
 void write_junit(const ScenarioResult& result, const std::filesystem::path& file) {
-  if (file.empty()) throw usage_error("the JUnit file name is empty", "--junit");
+  if (file.empty()) throw usage_error("the JUnit file name is empty", "junit_file");
   icub::write_file_atomically(file, junit_xml(result));
 }
 

@@ -69,7 +69,7 @@ cv::Mat to_bgr(const cv::Mat& frame, cv::Size size, std::size_t index, const fs:
 }  // namespace
 
 VideoEncoder::VideoEncoder(fs::path file, double fps) : file_(std::move(file)), fps_(fps) {
-  if (file_.empty()) throw usage_error("the video file name is empty", "--video");
+  if (file_.empty()) throw usage_error("the video file name is empty", "video_file");
   if (!(fps_ > 0 && fps_ <= 1000)) throw usage_error("video fps must be in (0, 1000]", "video_fps");
 }
 

@@ -314,7 +314,7 @@ nlohmann::json report_json(const ScenarioResult& result) {
 }
 
 ReportFiles write_report(const ScenarioResult& result, const fs::path& directory) {
-  if (directory.empty()) throw usage_error("the report directory is empty", "--report");
+  if (directory.empty()) throw usage_error("the report directory is empty", "report_directory");
   // Everything that can fail for reasons other than the disk fails here, before any file exists.
   const std::vector<PlannedPicture> pictures = plan_pictures(result, true);
   const std::string json_text = report_json(result, pictures).dump(2) + "\n";

@@ -24,11 +24,10 @@
 namespace icub::scenarios {
 namespace {
 
-recognition::CoderOptions coder_options(const std::string& name,
+recognition::CoderOptions coder_options(recognition::CoderType type,
                                         const recognition::CoderOptions& base) {
   recognition::CoderOptions options = base;
-  options.bce_approximate = name == "bce-ann";
-  options.type = recognition::parse_coder_type(name == "bce-ann" ? "bce" : name);
+  options.type = type;
   return options;
 }
 
@@ -106,9 +105,10 @@ void run_stability(RunContext& c) {
   recognition::PoolingOptions max_pooling;  // cosine of max-pooled representations, levels 0–2
   const auto pooler = recognition::make_pooler(max_pooling);
   const std::string main_coder = recognition::to_string(c.spec.pipeline.coder.type);
-  for (const std::string& name : experiment.coders) {
+  for (const recognition::CoderType type : experiment.coders) {
+    const std::string name = recognition::to_string(type);
     const auto coder =
-        recognition::make_coder(coder_options(name, c.spec.pipeline.coder), dictionary);
+        recognition::make_coder(coder_options(type, c.spec.pipeline.coder), dictionary);
     const auto shifted = recognition::measure_stability(usable, {coder.get()}, shift_options);
     const recognition::CodeStability& s = shifted.per_coder.begin()->second;
     m["shift." + name + ".msd"] = s.msd;
@@ -155,8 +155,9 @@ void run_stability(RunContext& c) {
                 std::to_string(s.normalized_msd));
   }
   if (m.contains("shift.bce.support_overlap")) {
-    for (const std::string& name : experiment.coders) {
-      if (name == "bce") continue;
+    for (const recognition::CoderType type : experiment.coders) {
+      const std::string name = recognition::to_string(type);
+      if (type == recognition::CoderType::bce) continue;
       for (const char* prefix : {"shift.", "consecutive."}) {
         const std::string p = prefix;
         const std::string out = p == "shift." ? "bce_advantage." : "consecutive_bce_advantage.";

@@ -1,7 +1,9 @@
 // Reading a scenario file's pipeline keys, stability experiment and script
 // (scenarios/scenario_spec.hpp), and echoing a spec as JSON.
+#include <map>
 #include <sstream>
 
+#include "common/option_table.hpp"
 #include "recognition/coder.hpp"
 #include "spec/scenario_spec_reader.hpp"
 
@@ -9,45 +11,32 @@ namespace icub::scenarios {
 
 using namespace yaml;
 
-std::string to_string(CommandKind kind) {
-  switch (kind) {
-    case CommandKind::train:
-      return "train";
-    case CommandKind::forget:
-      return "forget";
-    case CommandKind::what:
-      return "what";
-    case CommandKind::name:
-      return "name";
-    case CommandKind::where:
-      return "where";
-    case CommandKind::point:
-      return "point";
-    case CommandKind::touch:
-      return "touch";
-    case CommandKind::push:
-      return "push";
-    case CommandKind::grasp:
-      return "grasp";
-  }
-  return "?";
-}
-
 namespace {
 
-// "bce-ann" is BCE with the approximate (kd-forest) search.
-void set_coder(const std::string& name, recognition::CoderOptions& coder, const YAML::Node& node,
-               const std::string& field, const YamlContext& context) {
-  if (name == "bce-ann") {
-    coder.type = recognition::CoderType::bce;
-    coder.bce_approximate = true;
-    return;
-  }
-  try {
-    coder.type = recognition::parse_coder_type(name);
-  } catch (const Error&) {
-    context.fail(node, field, "unknown coder '" + name + "' (vq, sc, llc, bce, bce-ann)");
-  }
+// The keys scenario files used before the pipeline options had one dotted name each; they keep
+// working (docs/scenarios.md lists them).
+const std::map<std::string, std::string>& pipeline_key_aliases() {
+  static const std::map<std::string, std::string> aliases{
+      {"coder", "coder.type"},
+      {"neighbours", "coder.neighbours"},
+      {"sc_lambda", "coder.lambda"},
+      {"pooling", "pooling.type"},
+      {"levels", "pooling.levels"},
+      {"mwl_clusters", "pooling.mwl_clusters"},
+      {"mlcw_level", "pooling.mlcw_level"},
+      {"mlcw_folds", "pooling.mlcw_folds"},
+      {"dictionary_size", "dictionary.size"},
+      {"dictionary_samples", "dictionary.max_samples"},
+      {"dictionary_iterations", "dictionary.max_iterations"},
+      {"classifier", "classifier.type"},
+      {"c", "classifier.c"},
+      {"rls_lambda", "classifier.lambda"},
+      {"weighted", "classifier.weighted"},
+      {"step", "sift.step"},
+      {"patch", "sift.patch_sizes"},  // one patch side, not a list
+      {"power", "normalization.power"},
+  };
+  return aliases;
 }
 
 }  // namespace
@@ -58,64 +47,39 @@ void read_pipeline(const YAML::Node& node, const YamlContext& context, ScenarioS
   p.dictionary.size = 128;
   p.dictionary.max_samples = 50'000;
   p.dictionary.max_iterations = 30;
-  p.classifier.type = "rls";  // the incremental classifier: learning on the fly is one update
-  p.threads = 1;              // deterministic timing; the machine is shared
-  MapReader map(node, "pipeline", context);
-  auto number = [&](const char* key, auto& target) {
-    if (auto n = map.take(key); n) {
-      using T = std::remove_reference_t<decltype(target)>;
-      if constexpr (std::is_integral_v<T>) {
-        target = static_cast<T>(as_int(n, map.field(key), context));
-      } else {
-        target = static_cast<T>(as_number(n, map.field(key), context));
-      }
-      spec.pipeline_keys[key] = target;
-    }
-  };
-  if (auto n = map.take("coder"); n) {
-    const std::string coder = as_string(n, map.field("coder"), context);
-    set_coder(coder, p.coder, n, map.field("coder"), context);
-    spec.pipeline_keys["coder"] = coder;
+  p.classifier.type = recognition::ClassifierType::rls;  // learning on the fly is one update
+  p.threads = 1;  // deterministic timing; the machine is shared
+  if (!node.IsMap()) context.fail(node, "pipeline", "expected a mapping (key: value ...)");
+  const auto& table = recognition::PipelineOptions::table();
+  std::map<std::string, YAML::Node> value_of;  // dotted name → the value that set it
+  std::map<std::string, std::string> key_of;   // dotted name → the key it was written as
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    const std::string where = "pipeline." + key;
+    const auto alias = pipeline_key_aliases().find(key);
+    const std::string name = alias == pipeline_key_aliases().end() ? key : alias->second;
+    const auto* field = table.find(name);
+    if (field == nullptr) context.fail(entry.first, where, "unknown key (typo?)");
+    if (name.ends_with(".seed"))
+      context.fail(entry.first, where, "derived from the scenario's seed (set seed: instead)");
+    if (key_of.contains(name))
+      context.fail(entry.first, where,
+                   "sets " + name + " again (already set as " + key_of[name] + ")");
+    if (key == "patch")
+      p.sift.patch_sizes = {as_int(entry.second, where, context)};
+    else
+      field->from_yaml(p, entry.second, where, context);
+    value_of[name] = entry.second;
+    key_of[name] = key;
+    spec.pipeline_keys[key] = field->to_json(p);
   }
-  number("neighbours", p.coder.neighbours);
-  number("sc_lambda", p.coder.lambda);
-  if (auto n = map.take("pooling"); n) {
-    p.pooling.type = as_string(n, map.field("pooling"), context);
-    spec.pipeline_keys["pooling"] = p.pooling.type;
-  }
-  if (auto n = map.take("levels"); n) {
-    p.pooling.levels = as_ints(n, map.field("levels"), context);
-    spec.pipeline_keys["levels"] = p.pooling.levels;
-  }
-  number("mwl_clusters", p.pooling.mwl_clusters);
-  number("mlcw_level", p.pooling.mlcw_level);
-  number("mlcw_folds", p.pooling.mlcw_folds);
-  number("dictionary_size", p.dictionary.size);
-  number("dictionary_samples", p.dictionary.max_samples);
-  number("dictionary_iterations", p.dictionary.max_iterations);
-  if (auto n = map.take("classifier"); n) {
-    p.classifier.type = as_string(n, map.field("classifier"), context);
-    spec.pipeline_keys["classifier"] = p.classifier.type;
-  }
-  number("c", p.classifier.c);
-  number("rls_lambda", p.classifier.lambda);
-  if (auto n = map.take("weighted"); n) {
-    p.classifier.weighted = as_bool(n, map.field("weighted"), context);
-    spec.pipeline_keys["weighted"] = p.classifier.weighted;
-  }
-  number("step", p.sift.step);
-  if (auto n = map.take("patch"); n) {
-    p.sift.patch_sizes = {as_int(n, map.field("patch"), context)};
-    spec.pipeline_keys["patch"] = p.sift.patch_sizes.front();
-  }
-  number("power", p.normalization.power);
-  number("threads", p.threads);
-  map.finish();
   set_seed(spec, spec.seed);
   try {
     p.check();
   } catch (const Error& e) {
-    context.fail(node, "pipeline." + e.field().value_or(""), e.message());
+    const std::string name = e.field().value_or("");
+    const auto found = value_of.find(name);
+    context.fail(found == value_of.end() ? node : found->second, "pipeline." + name, e.message());
   }
 }
 
@@ -130,12 +94,15 @@ void read_stability(const YAML::Node& node, const YamlContext& context, Scenario
   StabilityExperiment& s = spec.stability;
   MapReader map(node, "stability", context);
   if (auto n = map.take("coders"); n) {
-    s.coders = as_strings(n, map.field("coders"), context);
-    if (s.coders.empty()) context.fail(n, map.field("coders"), "needs at least one coder");
-    for (size_t i = 0; i < s.coders.size(); ++i) {
-      recognition::CoderOptions check;
-      set_coder(s.coders[i], check, n[i], map.field("coders") + "[" + std::to_string(i) + "]",
-                context);
+    const std::vector<std::string> names = as_strings(n, map.field("coders"), context);
+    if (names.empty()) context.fail(n, map.field("coders"), "needs at least one coder");
+    s.coders.clear();
+    for (size_t i = 0; i < names.size(); ++i) {
+      try {
+        s.coders.push_back(recognition::parse_coder_type(names[i]));
+      } catch (const Error& e) {
+        context.fail(n[i], map.field("coders") + "[" + std::to_string(i) + "]", e.message());
+      }
     }
   }
   if (auto n = map.take("shift"); n) {
@@ -165,18 +132,6 @@ void read_stability(const YAML::Node& node, const YamlContext& context, Scenario
 }
 
 namespace {
-
-bool parse_kind(const std::string& word, CommandKind& kind) {
-  for (CommandKind k : {CommandKind::train, CommandKind::forget, CommandKind::what,
-                        CommandKind::name, CommandKind::where, CommandKind::point,
-                        CommandKind::touch, CommandKind::push, CommandKind::grasp}) {
-    if (to_string(k) == word) {
-      kind = k;
-      return true;
-    }
-  }
-  return false;
-}
 
 bool is_action(CommandKind kind) {
   return kind == CommandKind::point || kind == CommandKind::touch || kind == CommandKind::push ||
@@ -231,10 +186,10 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
   } else {
     context.fail(item, field, "expected '<command> <label>' or '<command>: {key: value ...}'");
   }
-  if (!parse_kind(word, command.kind)) {
-    context.fail(item, field,
-                 "unknown command '" + word +
-                     "' (train, forget, what, name, where, point, touch, push, grasp)");
+  try {
+    command.kind = kCommandKindNames.parse(word);
+  } catch (const Error& e) {
+    context.fail(item, field, e.message());
   }
   const std::string where = field + "." + word;
   std::optional<MapReader> map;
@@ -356,7 +311,9 @@ nlohmann::json to_json(const ScenarioSpec& spec) {
                          {"script", script},
                          {"criteria", criteria}};
   if (spec.mode == ScenarioMode::stability) {
-    json["stability"] = {{"coders", spec.stability.coders},
+    std::vector<std::string> coders;
+    for (const auto type : spec.stability.coders) coders.push_back(recognition::to_string(type));
+    json["stability"] = {{"coders", coders},
                          {"shift", spec.stability.shift},
                          {"objects", spec.stability.objects},
                          {"seconds", spec.stability.seconds},

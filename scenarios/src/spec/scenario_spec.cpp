@@ -14,20 +14,6 @@ namespace icub::scenarios {
 
 using namespace yaml;
 
-std::string to_string(ScenarioMode mode) {
-  switch (mode) {
-    case ScenarioMode::human:
-      return "human";
-    case ScenarioMode::robot:
-      return "robot";
-    case ScenarioMode::tabletop:
-      return "table-top";
-    case ScenarioMode::stability:
-      return "stability";
-  }
-  return "?";
-}
-
 void VotingOptions::check() const {
   if (buffer < 1 || buffer > 1000) throw usage_error("must lie in [1, 1000] frames", "buffer");
   if (!(share > 0 && share <= 1)) throw usage_error("must lie in (0, 1]", "share");
@@ -197,18 +183,12 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   spec.name = as_string(name, "name", context);
   const auto mode = map.take("mode");
   if (!mode) context.fail(root, "mode", "missing (human, robot, table-top or stability)");
-  const std::string mode_name = as_string(mode, "mode", context);
-  if (mode_name == "human")
-    spec.mode = ScenarioMode::human;
-  else if (mode_name == "robot")
-    spec.mode = ScenarioMode::robot;
-  else if (mode_name == "table-top")
-    spec.mode = ScenarioMode::tabletop;
-  else if (mode_name == "stability")
-    spec.mode = ScenarioMode::stability;
-  else
-    context.fail(mode, "mode",
-                 "unknown mode '" + mode_name + "' (human, robot, table-top, stability)");
+  try {
+    spec.mode = kScenarioModeNames.parse(as_string(mode, "mode", context));
+  } catch (const Error& e) {
+    if (e.file()) throw;
+    context.fail(mode, "mode", e.message());
+  }
   if (auto n = map.take("seed"); n) {
     const int seed = as_int(n, "seed", context);
     if (seed < 0) context.fail(n, "seed", "must be ≥ 0");

@@ -155,7 +155,7 @@ LinearModel primal_rls(const Toy& toy, int n_classes, double lambda) {
 TEST(Rls, BatchEqualsThePrimalClosedForm) {
   const Toy train = blobs({15, 15, 15}, 5, 2.0f, 10);
   ClassifierOptions options;
-  options.type = "rls";
+  options.type = ClassifierType::rls;
   options.lambda = 0.5;
   RlsClassifier rls(options);
   rls.fit(train.X, train.labels, 3);
@@ -167,7 +167,7 @@ TEST(Rls, BatchEqualsThePrimalClosedForm) {
 TEST(Rls, IncrementalAdditionsAndANewClassEqualTheBatchSolution) {
   const Toy all = blobs({12, 12, 12}, 7, 2.0f, 11);
   ClassifierOptions options;
-  options.type = "rls";
+  options.type = ClassifierType::rls;
   RlsClassifier incremental(options), batch(options);
   // Start with 6 + 6 examples of classes 0 and 1, add the rest of them, then class 2.
   std::vector<int> first_labels(6, 0);
@@ -200,7 +200,7 @@ TEST(Rls, IncrementalAdditionsAndANewClassEqualTheBatchSolution) {
 TEST(Classifiers, SaveLoadGivesTheSameScores) {
   const Toy train = blobs({10, 10}, 4, 3.0f, 12);
   const std::string path = ::testing::TempDir() + "classifier_roundtrip.icubrec";
-  for (const std::string type : {"svm", "rls"}) {
+  for (const ClassifierType type : kClassifierTypeNames.values()) {
     ClassifierOptions options;
     options.type = type;
     auto trained = make_classifier(options);
@@ -210,7 +210,7 @@ TEST(Classifiers, SaveLoadGivesTheSameScores) {
     out.write(path);
     auto loaded = make_classifier(options);
     loaded->load(ArchiveReader::read(path, "classifier-test", 1), "classifier");
-    EXPECT_EQ(loaded->scores(train.X.col(3)), trained->scores(train.X.col(3))) << type;
+    EXPECT_EQ(loaded->scores(train.X.col(3)), trained->scores(train.X.col(3))) << to_string(type);
     EXPECT_EQ(loaded->labels(), trained->labels());
   }
   std::remove(path.c_str());

@@ -64,7 +64,7 @@ TEST(BceCoder, ZeroDescriptorGetsZeroCodeInBothModes) {
   x.col(1).setZero();
   for (const bool approximate : {false, true}) {
     const Codes codes =
-        make_coder(CoderOptions{.type = CoderType::bce, .bce_approximate = approximate},
+        make_coder(CoderOptions{.type = approximate ? CoderType::bce_ann : CoderType::bce},
                    testing::unit_dictionary(16, 50, 2))
             ->encode(x);
     EXPECT_EQ(testing::dense_column(codes, 1).squaredNorm(), 0.0f);
@@ -87,7 +87,7 @@ TEST(BceCoder, ApproximateAgreesWithExactOnWellSeparatedAtoms) {
   }
   const Codes exact = make_coder(CoderOptions{.type = CoderType::bce}, dictionary)->encode(x);
   const auto approximate =
-      make_coder(CoderOptions{.type = CoderType::bce, .bce_approximate = true}, dictionary);
+      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   EXPECT_EQ(approximate->name(), "bce-ann");
   const Codes codes = approximate->encode(x);
   int agree = 0;
@@ -109,8 +109,7 @@ TEST(BceCoder, ApproximateWithTheWholeDictionaryAsBudgetIsExact) {
   const auto dictionary = testing::unit_dictionary(32, 300, 11);
   const Eigen::MatrixXf x = testing::random_descriptors(32, 200, 12);
   for (const int trees : {1, 4}) {
-    const auto approximate = make_coder(CoderOptions{.type = CoderType::bce,
-                                                     .bce_approximate = true,
+    const auto approximate = make_coder(CoderOptions{.type = CoderType::bce_ann,
                                                      .bce_comparisons = 300,
                                                      .bce_trees = trees},
                                         dictionary);
@@ -137,8 +136,7 @@ TEST(BceCoder, ApproximateRecallGrowsWithTheBudget) {
   }
   x.colwise().normalize();
   const auto recall = [&](int comparisons) {
-    const Codes codes = make_coder(CoderOptions{.type = CoderType::bce,
-                                                .bce_approximate = true,
+    const Codes codes = make_coder(CoderOptions{.type = CoderType::bce_ann,
                                                 .bce_comparisons = comparisons},
                                    dictionary)
                             ->encode(x);
@@ -175,7 +173,7 @@ TEST(BceCoder, ApproximateIsDeterministicAndThreadSafe) {
   const auto dictionary = testing::unit_dictionary(32, 200, 5);
   const Eigen::MatrixXf x = testing::random_descriptors(32, 500, 6);
   const auto coder =
-      make_coder(CoderOptions{.type = CoderType::bce, .bce_approximate = true}, dictionary);
+      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   const Eigen::MatrixXf reference(coder->encode(x));
   std::vector<Eigen::MatrixXf> results(4);
   std::vector<std::thread> threads;
@@ -185,7 +183,7 @@ TEST(BceCoder, ApproximateIsDeterministicAndThreadSafe) {
   for (const auto& r : results) EXPECT_EQ(r, reference);
   // A second coder on the same dictionary builds the same forest.
   const auto again =
-      make_coder(CoderOptions{.type = CoderType::bce, .bce_approximate = true}, dictionary);
+      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   EXPECT_EQ(Eigen::MatrixXf(again->encode(x)), reference);
 }
 

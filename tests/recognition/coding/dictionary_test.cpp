@@ -114,7 +114,7 @@ TEST(Dictionary, OptionsCheckNamesTheField) {
     options.check();
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "DictionaryOptions.size");
+    EXPECT_EQ(e.field().value_or(""), "dictionary.size");
   }
 }
 

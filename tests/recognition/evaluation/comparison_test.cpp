@@ -67,9 +67,9 @@ TEST(ComparisonMethods, FollowThePaperTables) {
   ASSERT_EQ(methods.size(), 10u);
   int coding = 0, pooling = 0, combined = 0, flat = 0;
   for (const auto& m : methods) {
-    coding += m.group == "coding" && m.pooling == "max" ? 1 : 0;
+    coding += m.group == "coding" && m.pooling == PoolingType::max ? 1 : 0;
     pooling += m.group == "pooling" && m.coder == CoderType::llc ? 1 : 0;
-    combined += m.group == "combined" && m.coder == CoderType::bce && m.pooling == "mlcw" ? 1 : 0;
+    combined += m.group == "combined" && m.coder == CoderType::bce && m.pooling == PoolingType::mlcw ? 1 : 0;
     flat +=
         m.group == "no pyramid" && (m.levels == std::vector<int>{0} || m.levels.empty()) ? 1 : 0;
   }
@@ -95,10 +95,10 @@ TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
     EXPECT_GT(row.times.pooling_ms, 0.0);
     const int S = row.method.levels == std::vector<int>{0} ? 1 : 21;
     int expected = 0;
-    if (row.method.pooling == "max") expected = K * S;
-    if (row.method.pooling == "mwl") expected = K * S * 4;
-    if (row.method.pooling == "mlcw") expected = K * (21 + 2);
-    if (row.method.pooling == "mlcw-fsr") expected = K * 2;
+    if (row.method.pooling == PoolingType::max) expected = K * S;
+    if (row.method.pooling == PoolingType::mwl) expected = K * S * 4;
+    if (row.method.pooling == PoolingType::mlcw) expected = K * (21 + 2);
+    if (row.method.pooling == PoolingType::mlcw_fsr) expected = K * 2;
     EXPECT_EQ(row.representation_dim, expected);
   }
   const nlohmann::json json = to_json(report, true);
@@ -145,10 +145,10 @@ TEST_F(ComparisonTest, PipelineWithMlcwCrossFitsItsTrainingImages) {
   PipelineOptions options;
   options.dictionary.size = 16;
   options.dictionary.max_samples = 5000;
-  options.pooling.type = "mlcw";
+  options.pooling.type = PoolingType::mlcw;
   options.pooling.mlcw_level = 2;
   options.pooling.mlcw_folds = 2;
-  options.pooling.combine = "mkl";
+  options.pooling.combine = PoolingCombine::mkl;
   Pipeline pipeline(options);
   pipeline.fit(images, train.labels(), train.class_names);
   EXPECT_EQ(pipeline.representation_dimension(), 16 * (21 + 2));

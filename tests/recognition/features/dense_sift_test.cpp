@@ -179,7 +179,7 @@ TEST(DenseSift, OptionsCheckNamesTheField) {
     options.check();
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(e.field().value_or(""), "DenseSiftOptions.step");
+    EXPECT_EQ(e.field().value_or(""), "sift.step");
   }
   options = {};
   options.patch_sizes = {10};

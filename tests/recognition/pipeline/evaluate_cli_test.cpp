@@ -1,5 +1,6 @@
 // `icub-twin evaluate` / `predict` on a tiny generated image folder: the JSON report's shape, the
-// saved model, and bad flags → exit code 2 naming the flag.
+// saved model, the dotted flags and their short aliases, and bad flags → exit code 2 naming the
+// flag.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -51,9 +52,18 @@ class EvaluateCli : public ::testing::Test {
     fs::remove_all(*root_);
     delete root_;
   }
-  static std::string base() {
+  static std::string folders() {
     return cli + " -q evaluate --train " + (*root_ / "train").string() + " --test " +
-           (*root_ / "test").string() + " --dict-size 16 --threads 2";
+           (*root_ / "test").string();
+  }
+  static std::string base() { return folders() + " --dict-size 16 --threads 2"; }
+  // The "options" of the JSON report of a run with `flags`.
+  static nlohmann::json options_of(const std::string& flags, const std::string& name) {
+    const std::string json_path = (*root_ / (name + ".json")).string();
+    const auto result = run_command(folders() + " " + flags + " --json " + json_path);
+    EXPECT_EQ(result.exit_code, 0) << flags << ": " << result.err;
+    if (result.exit_code != 0) return {};
+    return nlohmann::json::parse(read_text_file(json_path)).at("options");
   }
   static fs::path* root_;
 };
@@ -103,6 +113,58 @@ TEST_F(EvaluateCli, BadFlagValuesAreUsageErrorsNamingTheFlag) {
     EXPECT_EQ(result.exit_code, 2) << flags << ": " << result.err;
     EXPECT_NE(result.err.find(named), std::string::npos) << flags << ": " << result.err;
   }
+}
+
+TEST_F(EvaluateCli, ShortFlagsAndDottedFlagsGiveTheSameOptions) {
+  const nlohmann::json short_flags = options_of(
+      "--dict-size 16 --coder llc --levels 0,1 --weighted --power 0.5 --threads 2", "short");
+  const nlohmann::json dotted = options_of(
+      "--dictionary.size 16 --coder.type llc --pooling.levels 0,1 --classifier.weighted "
+      "--normalization.power 0.5 --threads 2",
+      "dotted");
+  EXPECT_EQ(short_flags, dotted);
+  ASSERT_FALSE(dotted.is_null());
+  EXPECT_EQ(dotted.at("dictionary").at("size"), 16);
+  EXPECT_EQ(dotted.at("coder").at("type"), "llc");
+  EXPECT_EQ(dotted.at("classifier").at("weighted"), true);
+  EXPECT_EQ(dotted.at("dictionary").at("max_samples"), 1'000'000);  // untouched default
+}
+
+TEST_F(EvaluateCli, ApproximateIsTheBceAnnCoder) {
+  const auto result = run_command(base() + " --approximate");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("(bce-ann, max pooling, K 16"), std::string::npos) << result.out;
+  const nlohmann::json flag = options_of("--dict-size 16 --threads 2 --approximate", "ann_flag");
+  const nlohmann::json type = options_of("--dict-size 16 --threads 2 --coder bce-ann", "ann_type");
+  EXPECT_EQ(flag, type);
+  ASSERT_FALSE(type.is_null());
+  EXPECT_EQ(type.at("coder").at("type"), "bce-ann");
+}
+
+TEST_F(EvaluateCli, ErrorsNameTheFlagAsTyped) {
+  for (const auto& [flags, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--dictionary.size 1", "--dictionary.size: must be ≥ 2, got 1"},
+           {"--dict-size 1", "--dict-size: must be ≥ 2, got 1"},
+           {"--coder.neighbours 0", "--coder.neighbours: must lie in [1, 64], got 0"},
+           {"--dict-size 64 --dict-samples 10", "--dict-samples: must be ≥ dictionary.size (64)"},
+           {"--coder.type fisher", "--coder.type: unknown coder 'fisher' (expected vq, sc, llc, "
+                                   "bce or bce-ann)"},
+           {"--coder llc --approximate", "--approximate: applies to the bce coder only"},
+           {"--dict-size 16 --dictionary.size 16", "--dict"}}) {
+    const auto result = run_command(folders() + " " + flags);
+    EXPECT_EQ(result.exit_code, 2) << flags << ": " << result.err;
+    EXPECT_NE(result.err.find(named), std::string::npos) << flags << ": " << result.err;
+  }
+}
+
+TEST_F(EvaluateCli, HelpTeachesTheDottedFlagsTheirAliasesAndDefaults) {
+  const auto help = run_command(cli + " evaluate --help");
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  for (const std::string text :
+       {"--dictionary.size", "Dictionary atoms K (also --dict-size)", "[1024]", "--coder.type",
+        "vq | sc | llc | bce | bce-ann", "--classifier.weighted", "--pooling.grids",
+        "--seed", "--approximate"})
+    EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
 }
 
 TEST_F(EvaluateCli, MissingFolderAndBadModelFileNameThePath) {

@@ -245,7 +245,7 @@ TEST_F(PipelineTest, LearningOnTheFlyKeepsTheOldRepresentations) {
 
 TEST(Pipeline, RlsClassifierAndFlipAugmentationWork) {
   PipelineOptions options = small_options();
-  options.classifier.type = "rls";
+  options.classifier.type = ClassifierType::rls;
   options.augment_flip = true;
   const Set train = make_set({0, 1}, 6, 3), test = make_set({0, 1}, 6, 600);
   Pipeline pipeline(options);

@@ -55,7 +55,7 @@ Training make_training(int per_class) {
   return t;
 }
 
-PoolingOptions mlcw_options(const std::string& type = "mlcw") {
+PoolingOptions mlcw_options(PoolingType type = PoolingType::mlcw) {
   PoolingOptions o;
   o.type = type;
   o.levels = {0, 1};  // S = 5
@@ -123,7 +123,7 @@ TEST(MlcwPooler, SizesAreKTimesCellsPlusClassesAndKTimesClasses) {
   mlcw.fit({t.encoded, t.labels, 2, t.sample});
   EXPECT_EQ(mlcw.output_dimension(1024), 1024 * (5 + 2));
   EXPECT_EQ(mlcw.pool(t.encoded[0]).size(), kAtoms * (5 + 2));
-  MlcwPooler fsr(mlcw_options("mlcw-fsr"), false);
+  MlcwPooler fsr(mlcw_options(PoolingType::mlcw_fsr), false);
   fsr.fit({t.encoded, t.labels, 2, t.sample});
   EXPECT_EQ(fsr.output_dimension(1024), 1024 * 2);
   EXPECT_EQ(fsr.pool(t.encoded[0]).size(), kAtoms * 2);
@@ -188,7 +188,7 @@ TEST(MlcwPooler, ConcatenationWeighsTheUnitBlocksEqually) {
   EXPECT_NEAR(z.head(spatial).squaredNorm(), 0.5f, 1e-5f);
   EXPECT_NEAR(z.tail(kAtoms * 2).squaredNorm(), 0.5f, 1e-5f);
   // Φ is plain max pooling over the levels.
-  PoolingOptions max_options = mlcw_options("max");
+  PoolingOptions max_options = mlcw_options(PoolingType::max);
   Representation phi = make_pooler(max_options)->pool(t.encoded[3]);
   phi.normalize();
   EXPECT_TRUE(Representation(z.head(spatial) / std::sqrt(0.5f)).isApprox(phi));
@@ -197,7 +197,7 @@ TEST(MlcwPooler, ConcatenationWeighsTheUnitBlocksEqually) {
 TEST(MlcwPooler, MklPicksASpatialWeightFromTheGrid) {
   const Training t = make_training(9);
   PoolingOptions options = mlcw_options();
-  options.combine = "mkl";
+  options.combine = PoolingCombine::mkl;
   MlcwPooler mlcw(options, true);
   mlcw.fit({t.encoded, t.labels, 2, t.sample});
   ASSERT_EQ(mlcw.mkl_validation().size(), 5u);
@@ -230,8 +230,13 @@ TEST(MlcwPooler, BadOptionsAreNamed) {
     return std::string("no error");
   };
   PoolingOptions o = mlcw_options();
-  o.combine = "sum";
-  EXPECT_EQ(field_of(o), "pooling.combine");
+  try {
+    PoolingOptions::table().set(o, "pooling.combine", "sum");
+    ADD_FAILURE() << "expected an error";
+  } catch (const icub::Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "pooling.combine");
+    EXPECT_EQ(e.message(), "unknown combine 'sum' (expected concat or mkl)");
+  }
   o = mlcw_options();
   o.mlcw_folds = 1;
   EXPECT_EQ(field_of(o), "pooling.mlcw_folds");
@@ -239,7 +244,7 @@ TEST(MlcwPooler, BadOptionsAreNamed) {
   o.mlcw_level = 9;
   EXPECT_EQ(field_of(o), "pooling.mlcw_level");
   EXPECT_EQ(make_pooler(mlcw_options())->name(), "mlcw");
-  EXPECT_EQ(make_pooler(mlcw_options("mlcw-fsr"))->name(), "mlcw-fsr");
+  EXPECT_EQ(make_pooler(mlcw_options(PoolingType::mlcw_fsr))->name(), "mlcw-fsr");
 }
 
 TEST(MlcwPooler, SaveLoadPoolsAlike) {
@@ -254,7 +259,7 @@ TEST(MlcwPooler, SaveLoadPoolsAlike) {
   out.write(path);
   MlcwPooler again(options, true);
   again.load(ArchiveReader::read(path, "pooler-test", 1), "pooler");
-  MlcwPooler wrong(mlcw_options("mlcw-fsr"), false);
+  MlcwPooler wrong(mlcw_options(PoolingType::mlcw_fsr), false);
   EXPECT_THROW(wrong.load(ArchiveReader::read(path, "pooler-test", 1), "pooler"), icub::Error);
   std::filesystem::remove(path);
   std::mt19937 random(8);

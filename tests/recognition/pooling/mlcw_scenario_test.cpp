@@ -20,9 +20,9 @@ TEST(MlcwScenario, MlcwAndMaxPoolingOnGrocery10) {
   ComparisonOptions options;
   options.dictionary.size = 256;
   options.dictionary.max_samples = 200'000;
-  options.methods = {{"pooling", CoderType::llc, "max", {0, 1, 2}},
-                     {"pooling", CoderType::llc, "mlcw", {0, 1, 2}},
-                     {"no pyramid", CoderType::llc, "mlcw-fsr", {}}};
+  options.methods = {{"pooling", CoderType::llc, PoolingType::max, {0, 1, 2}},
+                     {"pooling", CoderType::llc, PoolingType::mlcw, {0, 1, 2}},
+                     {"no pyramid", CoderType::llc, PoolingType::mlcw_fsr, {}}};
   const ComparisonReport report =
       run_comparison(scan_image_folder((root / "train").string()),
                      scan_image_folder((root / "test").string()), options);

@@ -54,7 +54,7 @@ Image make_image(const std::vector<std::pair<float, float>>& centres,
 }
 
 MwlPooler fitted(PoolingOptions options) {
-  options.type = "mwl";
+  options.type = PoolingType::mwl;
   MwlPooler pooler(options);
   const Eigen::MatrixXf sample = planted_sample(200);
   const std::vector<EncodedImage> none;
@@ -72,7 +72,7 @@ TEST(MwlPooler, SizeIsKTimesCellsTimesClusters) {
   EXPECT_EQ(pooler.centres().cols(), 2);
   // Paper defaults: K = 1024, S = 21, P = 16 → 344 064 entries (1.38 MB).
   PoolingOptions defaults;
-  defaults.type = "mwl";
+  defaults.type = PoolingType::mwl;
   EXPECT_EQ(MwlPooler(defaults).output_dimension(1024), 344064);
 }
 
@@ -141,7 +141,7 @@ TEST(MwlPooler, OneClusterIsSpatialPyramidMaxPooling) {
 
 TEST(MwlPooler, NeedsDescriptorsAndAFit) {
   PoolingOptions options;
-  options.type = "mwl";
+  options.type = PoolingType::mwl;
   const auto pooler = make_pooler(options);
   EXPECT_EQ(pooler->name(), "mwl");
   EXPECT_TRUE(pooler->needs_fit());
@@ -158,7 +158,7 @@ TEST(MwlPooler, NeedsDescriptorsAndAFit) {
 
 TEST(MwlPooler, BadClusterCountIsNamed) {
   PoolingOptions options;
-  options.type = "mwl";
+  options.type = PoolingType::mwl;
   options.mwl_clusters = 0;
   try {
     options.check();
@@ -179,7 +179,7 @@ TEST(MwlPooler, SaveLoadRoundTrip) {
   ArchiveWriter out("pooler-test", 1);
   pooler.save(out, "pooler");
   out.write(path);
-  options.type = "mwl";
+  options.type = PoolingType::mwl;
   MwlPooler again(options);
   again.load(ArchiveReader::read(path, "pooler-test", 1), "pooler");
   std::filesystem::remove(path);

@@ -87,7 +87,7 @@ TEST(Pooling, MaxCountsImplicitZerosForNegativeCodes) {
 
 TEST(Pooling, AverageDividesByTheCellMembers) {
   PoolingOptions options;
-  options.type = "avg";
+  options.type = PoolingType::avg;
   options.levels = {0, 1};
   auto pooler = make_pooler(options);
   const auto e = make_encoded({{10, 10}, {20, 30}, {80, 90}},
@@ -111,13 +111,13 @@ TEST(Pooling, AnImageWithoutDescriptorsPoolsToZero) {
 
 TEST(Pooling, UnknownNameAndBadLevelsNameTheField) {
   PoolingOptions bad;
-  bad.type = "median";
   try {
-    make_pooler(bad);
+    PoolingOptions::table().set(bad, "pooling.type", "median");
     FAIL() << "expected an error";
   } catch (const icub::Error& e) {
     EXPECT_EQ(e.field().value_or(""), "pooling.type");
     EXPECT_NE(std::string(e.what()).find("median"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("max, avg, mwl, mlcw or mlcw-fsr"), std::string::npos);
   }
   PoolingOptions negative;
   negative.levels = {0, -1};
@@ -129,10 +129,17 @@ TEST(Pooling, UnknownNameAndBadLevelsNameTheField) {
   }
 }
 
-TEST(Pooling, RegistryListsMaxAndAvg) {
-  const auto names = pooler_names();
-  EXPECT_NE(std::find(names.begin(), names.end(), "max"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "avg"), names.end());
+TEST(Pooling, EveryTypeRoundTripsAndBuildsThePoolerOfItsName) {
+  for (const PoolingType type : kPoolingTypeNames.values()) {
+    EXPECT_EQ(kPoolingTypeNames.parse(to_string(type)), type);
+    PoolingOptions options;
+    options.type = type;
+    EXPECT_EQ(make_pooler(options)->name(), to_string(type));
+  }
+  for (const PoolingCombine combine : kPoolingCombineNames.values())
+    EXPECT_EQ(kPoolingCombineNames.parse(to_string(combine)), combine);
+  EXPECT_EQ(kPoolingTypeNames.names(),
+            (std::vector<std::string>{"max", "avg", "mwl", "mlcw", "mlcw-fsr"}));
 }
 
 }  // namespace

@@ -50,9 +50,9 @@ TEST(ScenarioSpec, ReadsEveryPart) {
   EXPECT_EQ(spec.mode, ScenarioMode::human);
   EXPECT_EQ(spec.seed, 4u);
   EXPECT_EQ(spec.pipeline.coder.type, recognition::CoderType::llc);
-  EXPECT_EQ(spec.pipeline.pooling.type, "mlcw");
+  EXPECT_EQ(spec.pipeline.pooling.type, recognition::PoolingType::mlcw);
   EXPECT_EQ(spec.pipeline.dictionary.size, 64);
-  EXPECT_EQ(spec.pipeline.classifier.type, "svm");
+  EXPECT_EQ(spec.pipeline.classifier.type, recognition::ClassifierType::svm);
   EXPECT_DOUBLE_EQ(spec.pipeline.classifier.c, 2);
   EXPECT_EQ(spec.pipeline.dictionary.seed, 5u);  // derived from the scenario seed
   EXPECT_EQ(spec.voting.buffer, 10);

@@ -122,10 +122,10 @@ Row bench_row(const std::string& name, const CoderOptions& coder_options,
               std::shared_ptr<const Dictionary> dictionary, const DenseSift& sift,
               const std::vector<Descriptors>& train, const std::vector<int>& labels,
               const std::vector<cv::Mat>& test, int repetitions,
-              const std::string& pooling_type = "max") {
+              PoolingType pooling_type = PoolingType::max) {
   const auto coder = make_coder(coder_options, dictionary);
   PoolingOptions pooling_options;
-  pooling_options.type = pooling_type;  // "mwl" / "mlcw": fitted on the training images
+  pooling_options.type = pooling_type;  // mwl / mlcw: fitted on the training images
   const auto pooler = make_pooler(pooling_options);
   fit_pooler(*pooler, *coder, train, labels, kClasses);
   const NormalizationOptions normalization;
@@ -210,14 +210,13 @@ void run_bench(const BenchArguments& a) {
                                          std::pair{std::string("bce-ann-4096"), d4096}}) {
     spdlog::info("timing {}", name);
     CoderOptions options;
-    options.type = CoderType::bce;
-    options.bce_approximate = true;
+    options.type = CoderType::bce_ann;
     rows.push_back(bench_row(name, options, dictionary, sift, train, labels, test, a.repetitions));
   }
-  for (const std::string pooling : {"mwl", "mlcw"}) {  // LLC coding, supervised pooling
-    spdlog::info("timing llc + {}", pooling);
-    rows.push_back(bench_row(pooling, CoderOptions{.type = CoderType::llc}, d1024, sift, train,
-                             labels, test, a.repetitions, pooling));
+  for (const PoolingType pooling : {PoolingType::mwl, PoolingType::mlcw}) {  // LLC coding
+    spdlog::info("timing llc + {}", to_string(pooling));
+    rows.push_back(bench_row(to_string(pooling), CoderOptions{.type = CoderType::llc}, d1024, sift,
+                             train, labels, test, a.repetitions, pooling));
   }
 
   nlohmann::json report{{"image", std::to_string(kSide) + "x" + std::to_string(kSide)},

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/command_registry.hpp"
+#include "cli/option_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
@@ -20,42 +21,37 @@ using namespace icub::recognition;
 struct CompareArguments {
   std::string train;
   std::string test;
-  int dict_size = 1024;
-  int dict_samples = 1'000'000;
   std::uint64_t seed = 1;
-  int mwl_clusters = 16;
-  int mlcw_level = 4;
-  std::string combine = "concat";
   bool map = false;
-  int threads = 0;
   std::string json;
   std::string table;
+  std::shared_ptr<OptionFlags<PipelineOptions>> flags;
 };
 
+// The pipeline options the comparison takes (the methods fix the coder and pooling types).
+const std::vector<std::string> kFields{"dictionary.size",       "dictionary.max_samples",
+                                       "pooling.mwl_clusters",  "pooling.mlcw_level",
+                                       "pooling.combine",       "threads"};
+const std::vector<FlagAlias> kAliases{{"dictionary.size", "--dict-size"},
+                                      {"dictionary.max_samples", "--dict-samples"},
+                                      {"pooling.mwl_clusters", "--mwl-clusters"},
+                                      {"pooling.mlcw_level", "--mlcw-level"},
+                                      {"pooling.combine", "--combine"}};
+
 void run_compare(const CompareArguments& a) {
+  PipelineOptions given;
+  given.dictionary.seed = given.pooling.seed = a.seed;
+  a.flags->apply(given);
+  given.dictionary.max_samples = std::max(given.dictionary.max_samples, given.dictionary.size);
   ComparisonOptions options;
-  options.dictionary.size = a.dict_size;
-  options.dictionary.max_samples = std::max(a.dict_samples, a.dict_size);
-  options.dictionary.seed = a.seed;
-  options.pooling.seed = a.seed;
-  options.pooling.mwl_clusters = a.mwl_clusters;
-  options.pooling.mlcw_level = a.mlcw_level;
-  options.pooling.combine = a.combine;
-  options.threads = a.threads;
-  try {
-    options.check();
-  } catch (Error& e) {
-    const std::string field = e.field().value_or("");
-    if (field.find("size") != std::string::npos) throw e.field("--dict-size");
-    if (field.find("mwl_clusters") != std::string::npos) throw e.field("--mwl-clusters");
-    if (field.find("mlcw_level") != std::string::npos) throw e.field("--mlcw-level");
-    if (field.find("combine") != std::string::npos) throw e.field("--combine");
-    throw;
-  }
+  options.dictionary = given.dictionary;
+  options.pooling = given.pooling;
+  options.threads = given.threads;
+  a.flags->checked([&] { options.check(); });
   const ImageFolder train = scan_image_folder(a.train);
   const ImageFolder test = scan_image_folder(a.test);
   spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
-               test.items.size(), train.class_names.size(), a.dict_size);
+               test.items.size(), train.class_names.size(), options.dictionary.size);
   const ComparisonReport report = run_comparison(
       train, test, options, [](const std::string& what, std::size_t done, std::size_t total) {
         spdlog::info("compare: {} ({}/{})", what, done, total);
@@ -75,19 +71,10 @@ void register_compare_command(CLI::App& app) {
   auto a = std::make_shared<CompareArguments>();
   command->add_option("--train", a->train, "Training image folder <root>/<class>/*")->required();
   command->add_option("--test", a->test, "Test image folder (same classes)")->required();
-  command->add_option("--dict-size", a->dict_size, "Dictionary atoms K")->capture_default_str();
-  command->add_option("--dict-samples", a->dict_samples, "Descriptors sampled for k-means")
-      ->capture_default_str();
   command->add_option("--seed", a->seed, "Seed of sampling, k-means, folds")->capture_default_str();
-  command->add_option("--mwl-clusters", a->mwl_clusters, "MWL feature-space clusters P")
-      ->capture_default_str();
-  command->add_option("--mlcw-level", a->mlcw_level, "MLCW mid-level pyramid level")
-      ->capture_default_str();
-  command->add_option("--combine", a->combine, "MLCW block weights: concat | mkl")
-      ->capture_default_str();
+  a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
+                                                            PipelineOptions{}, kAliases, kFields);
   command->add_flag("--map", a->map, "Also report the mean average precision");
-  command->add_option("--threads", a->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
   command->add_option("--json", a->json, "Write the rows as JSON here");
   command->add_option("--table", a->table, "Write the Markdown table here");
   command->callback([a] { run_compare(*a); });

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/command_registry.hpp"
+#include "cli/option_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/image.hpp"
@@ -27,12 +28,19 @@ struct StabilityArguments {
   std::string images;
   int shift = 2;
   std::string coders = "vq,sc,llc,bce";
-  int dict_size = 256;
-  int dict_samples = 100'000;
   std::uint64_t seed = 1;
   std::string json;
   std::string plot;
+  std::shared_ptr<OptionFlags<DictionaryOptions>> flags;
 };
+
+// Smaller than the paper's K = 1024, for speed.
+DictionaryOptions default_dictionary() {
+  DictionaryOptions options;
+  options.size = 256;
+  options.max_samples = 100'000;
+  return options;
+}
 
 std::vector<std::string> image_files(const std::string& directory) {
   if (!fs::is_directory(directory)) throw usage_error("not a directory: " + directory, "--images");
@@ -61,16 +69,10 @@ std::vector<std::string> split_list(const std::string& list) {
 
 CoderOptions coder_options(const std::string& name) {
   CoderOptions options;
-  if (name == "bce-ann") {
-    options.type = CoderType::bce;
-    options.bce_approximate = true;
-  } else {
-    try {
-      options.type = parse_coder_type(name);
-    } catch (const Error&) {
-      throw usage_error("unknown coder '" + name + "' (expected vq, sc, llc, bce or bce-ann)",
-                        "--coders");
-    }
+  try {
+    options.type = parse_coder_type(name);
+  } catch (Error& e) {
+    throw e.field("--coders");
   }
   return options;
 }
@@ -122,7 +124,11 @@ void run_stability(const StabilityArguments& arguments) {
   StabilityOptions options;
   options.shift = arguments.shift;
   if (options.shift < 0) throw usage_error("the shift must be ≥ 0 pixels", "--shift");
-  if (arguments.dict_size < 1) throw usage_error("the dictionary size must be ≥ 1", "--dict-size");
+  DictionaryOptions dictionary_options = default_dictionary();
+  dictionary_options.seed = arguments.seed;
+  arguments.flags->apply(dictionary_options);
+  dictionary_options.max_samples = std::max(dictionary_options.max_samples, dictionary_options.size);
+  arguments.flags->checked([&] { dictionary_options.check(); });
 
   const auto files = image_files(arguments.images);
   spdlog::info("stability: reading {} images under {}", files.size(), arguments.images);
@@ -131,14 +137,10 @@ void run_stability(const StabilityArguments& arguments) {
 
   // The dictionary: k-means on the images' own (non-zero) descriptors.
   const DenseSift sift(options.sift);
-  DictionaryOptions dictionary_options;
-  dictionary_options.size = arguments.dict_size;
-  dictionary_options.max_samples = std::max(arguments.dict_samples, arguments.dict_size);
-  dictionary_options.seed = arguments.seed;
   const Eigen::MatrixXf descriptors = sample_descriptors(
       images, sift, dictionary_options, {.spread_over_images = false, .image_names = files});
   spdlog::info("stability: k-means dictionary of {} atoms from {} descriptors (≤ {} sampled)",
-               arguments.dict_size, descriptors.cols(), dictionary_options.max_samples);
+               dictionary_options.size, descriptors.cols(), dictionary_options.max_samples);
   const auto dictionary =
       std::make_shared<const Dictionary>(learn_dictionary(descriptors, dictionary_options));
 
@@ -163,7 +165,7 @@ void run_stability(const StabilityArguments& arguments) {
   json["images"] = result.images;
   json["pairs"] = result.pairs;
   json["shift"] = options.shift;
-  json["dict_size"] = arguments.dict_size;
+  json["dict_size"] = dictionary_options.size;
   json["seed"] = arguments.seed;
 
   std::cout << "code stability over " << result.images << " images, grid shifted by "
@@ -195,16 +197,15 @@ void register_stability_command(CLI::App& app) {
       ->required();
   command->add_option("--shift", arguments->shift, "Grid shift along x in pixels")
       ->capture_default_str();
-  command->add_option("--coders", arguments->coders, "Comma-separated: vq, sc, llc, bce, bce-ann")
-      ->capture_default_str();
   command
-      ->add_option("--dict-size", arguments->dict_size,
-                   "Dictionary atoms K (smaller than the paper's 1024, for speed)")
+      ->add_option("--coders", arguments->coders,
+                   "Comma-separated: " + kCoderTypeNames.list(", ", ", "))
       ->capture_default_str();
-  command
-      ->add_option("--dict-samples", arguments->dict_samples,
-                   "At most this many descriptors sampled for k-means")
-      ->capture_default_str();
+  arguments->flags = std::make_shared<OptionFlags<DictionaryOptions>>(
+      *command, DictionaryOptions::table(), default_dictionary(),
+      std::vector<FlagAlias>{{"dictionary.size", "--dict-size"},
+                             {"dictionary.max_samples", "--dict-samples"}},
+      std::vector<std::string>{"dictionary.size", "dictionary.max_samples"});
   command->add_option("--seed", arguments->seed, "Seed of the sampling and k-means++")
       ->capture_default_str();
   command->add_option("--json", arguments->json, "Write the result as JSON here");

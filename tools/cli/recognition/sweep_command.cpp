@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/command_registry.hpp"
+#include "cli/option_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
@@ -22,12 +23,14 @@ struct SweepArguments {
   std::string test;
   std::string sizes = "256,1024,4096";
   std::string coders = "vq,sc,llc,bce";
-  int dict_samples = 1'000'000;
   std::uint64_t seed = 1;
-  int threads = 0;
   std::string json;
   std::string plot;
+  std::shared_ptr<OptionFlags<PipelineOptions>> flags;
 };
+
+const std::vector<std::string> kFields{"dictionary.max_samples", "threads"};
+const std::vector<FlagAlias> kAliases{{"dictionary.max_samples", "--dict-samples"}};
 
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> items;
@@ -59,10 +62,13 @@ void run_sweep(const SweepArguments& a) {
     }
   }
   if (coders.empty()) throw usage_error("no coder given", "--coders");
+  PipelineOptions given;
+  given.dictionary.seed = a.seed;
+  a.flags->apply(given);
   ComparisonOptions options;
-  options.dictionary.max_samples = a.dict_samples;
-  options.dictionary.seed = a.seed;
-  options.threads = a.threads;
+  options.dictionary = given.dictionary;
+  options.threads = given.threads;
+  a.flags->checked([&] { options.check(); });
   const ImageFolder train = scan_image_folder(a.train);
   const ImageFolder test = scan_image_folder(a.test);
   const SweepReport report =
@@ -88,13 +94,13 @@ void register_sweep_command(CLI::App& app) {
   command->add_option("--test", a->test, "Test image folder (same classes)")->required();
   command->add_option("--dict-sizes", a->sizes, "Comma-separated dictionary sizes K")
       ->capture_default_str();
-  command->add_option("--coders", a->coders, "Comma-separated coders: vq, sc, llc, bce")
-      ->capture_default_str();
-  command->add_option("--dict-samples", a->dict_samples, "Descriptors sampled for k-means")
+  command
+      ->add_option("--coders", a->coders,
+                   "Comma-separated coders: " + kCoderTypeNames.list(", ", ", "))
       ->capture_default_str();
   command->add_option("--seed", a->seed, "Seed of sampling and k-means")->capture_default_str();
-  command->add_option("--threads", a->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
+                                                            PipelineOptions{}, kAliases, kFields);
   command->add_option("--json", a->json, "Write the points as JSON here");
   command->add_option("--plot", a->plot, "Draw accuracy and coding time against K (PNG)");
   command->callback([a] { run_sweep(*a); });

@@ -45,7 +45,8 @@ void run_demo(const DemoArguments& arguments) {
   spdlog::info("demo: a demonstrator shows the iCub twin {} objects; it learns each on the fly",
                spec.world.objects.size());
   spdlog::info("(dense SIFT, {} coding, {} pooling, incremental classifier), then names them",
-               recognition::to_string(spec.pipeline.coder.type), spec.pipeline.pooling.type);
+               recognition::to_string(spec.pipeline.coder.type),
+               recognition::to_string(spec.pipeline.pooling.type));
   scenarios::RunOptions options;
   options.realtime = arguments.realtime;
   options.seed = arguments.seed;
@@ -88,7 +89,7 @@ void register_demo_command(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
   command->add_flag("--realtime", arguments->realtime, "Real-time mode (drops frames)");
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays");
-  command->callback([arguments] { run_demo(*arguments); });
+  command->callback([arguments] { naming_flags(kReportFlags, [&] { run_demo(*arguments); }); });
 }
 
 const CommandRegistration registration{"demo", register_demo_command};

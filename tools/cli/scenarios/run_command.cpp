@@ -87,7 +87,7 @@ void register_run_command(CLI::App& app) {
                     "latency counts in reaction times");
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays");
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
-  command->callback([arguments] { run(*arguments); });
+  command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }
 
 const CommandRegistration registration{"run", register_run_command};

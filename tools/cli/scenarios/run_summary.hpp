@@ -7,12 +7,21 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "cli/option_flags.hpp"
 #include "scenarios/scenario_result.hpp"
 #include "scenarios/scenario_runner.hpp"
 #include "scenarios/scenario_spec.hpp"
 
 namespace icub::cli {
+
+// The file fields the report functions name in their errors, and the flags that set them.
+inline const std::vector<FlagAlias> kReportFlags{{"report_directory", "--report"},
+                                                 {"video_file", "--video"},
+                                                 {"junit_file", "--junit"},
+                                                 {"baseline_file", "--baseline"},
+                                                 {"new_baseline_file", "--write-baseline"}};
 
 // Runs the scenario (progress lines on stderr unless options.progress is set), adds the CLI's
 // version, writes DIR/report.* if `report_dir` is not empty and the video if `video_file` is not

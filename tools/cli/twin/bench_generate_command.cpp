@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "cli/command_registry.hpp"
+#include "cli/option_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
@@ -271,7 +272,10 @@ void register_bench_generate_command(CLI::App& app) {
   command->add_option("--keep", args->keep,
                       "Write the datasets under this directory and keep them (default: a "
                       "temporary directory, removed)");
-  command->callback([args] { run_bench_generate(*args); });
+  // The generator's fields that this command sets from its flags.
+  const std::vector<FlagAlias> flags{
+      {"preset", "--preset"}, {"frames", "--frames"}, {"jobs", "--jobs"}, {"seed", "--seed"}};
+  command->callback([args, flags] { naming_flags(flags, [&] { run_bench_generate(*args); }); });
 }
 
 const CommandRegistration registration{"bench generate", register_bench_generate_command};

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "cli/command_registry.hpp"
+#include "cli/option_flags.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
 
@@ -18,17 +19,15 @@ namespace icub::cli {
 namespace {
 
 struct GenerateArguments {
-  std::string preset;
-  std::string out;
-  std::uint64_t seed = 1;
-  int frames = 0;
   std::string resolution;
-  std::string shard = "0/1";
-  int jobs = 1;
-  bool resume = false;
   bool dry_run = false;
   std::string scene;
+  std::shared_ptr<OptionFlags<datasets::GeneratorOptions>> flags;
 };
+
+// The generator's options that are flags ("width" and "height" come from --resolution).
+const std::vector<std::string> kFields{"preset", "out",  "seed",  "frames",
+                                       "shard",  "jobs", "resume"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -139,25 +138,22 @@ void print_summary(const datasets::GeneratorResult& result) {
 
 void run_generate(const GenerateArguments& args) {
   datasets::GeneratorOptions options;
-  options.preset = datasets::parse_preset(args.preset);
-  options.out = args.out;
-  options.seed = args.seed;
-  if (args.frames < 1 && args.frames != 0) throw usage_error("must be >= 1", "--frames");
-  options.frames = args.frames;
+  args.flags->apply(options);
   if (!args.resolution.empty())
     std::tie(options.width, options.height) = parse_resolution(args.resolution);
-  options.shard = datasets::ShardSpec::parse(args.shard);
-  options.jobs = args.jobs;
-  options.resume = args.resume;
-  const datasets::DatasetPlan plan = datasets::plan_dataset(options);  // checks every option
+  datasets::DatasetPlan plan;
+  args.flags->checked([&] { plan = datasets::plan_dataset(options); });  // checks every option
   if (args.dry_run) {
     print_plan(options, plan);
     return;
   }
   spdlog::info("generating {} frames ({} sequences) into {} with {} job(s)", plan.shard_frames(),
-               plan.shard.size(), args.out, options.jobs);
-  const datasets::GeneratorResult result = datasets::generate_dataset(
-      options, datasets::exploration_session_factory(args.scene), progress_bar());
+               plan.shard.size(), options.out.string(), options.jobs);
+  datasets::GeneratorResult result;
+  args.flags->checked([&] {
+    result = datasets::generate_dataset(options, datasets::exploration_session_factory(args.scene),
+                                        progress_bar());
+  });
   print_summary(result);
 }
 
@@ -202,24 +198,16 @@ void register_generate_command(CLI::App& app) {
       "Generate a synthetic iCubWorld dataset with the twin (human- and robot-mode "
       "exploration): frames, crops, img_info.txt, a JSON-lines manifest and a quality summary.");
   command->footer(kFooter);
-  command
-      ->add_option("--preset", args->preset,
-                   "hello-icubworld, categorization or transformations (see below)")
-      ->required();
-  command->add_option("--out", args->out, "Dataset directory (created)")->required();
-  command->add_option("--seed", args->seed, "Dataset seed; every sequence's seed derives from it")
-      ->capture_default_str();
-  command->add_option("--frames", args->frames,
-                      "Frames per sequence (default: the preset's 500 / 200 / 150)");
+  args->flags = std::make_shared<OptionFlags<datasets::GeneratorOptions>>(
+      *command, datasets::GeneratorOptions::table(), datasets::GeneratorOptions{},
+      std::vector<FlagAlias>{}, kFields);
+  args->flags->option("preset")->required();
+  args->flags->option("out")->required();
+  args->flags->add_rename("width", "--resolution");
+  args->flags->add_rename("height", "--resolution");
   command->add_option("--resolution", args->resolution,
                       "Eye image size WxH (default 320x240, 640x480 for categorization and "
                       "transformations); crops scale with the width");
-  command->add_option("--shard", args->shard, "Generate only shard I of N (I/N, 0-based)")
-      ->capture_default_str();
-  command->add_option("--jobs", args->jobs, "Worker threads, each with its own twin")
-      ->capture_default_str();
-  command->add_flag("--resume", args->resume,
-                    "Keep the complete sequences of DIR, redo partial ones");
   command->add_flag("--dry-run", args->dry_run,
                     "Print the plan (sequences, frames, disk estimate) and write nothing");
   command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)");

@@ -226,7 +226,8 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
           .add("height", &O::height, "Eye image height in pixels (0: the preset's)")
           .add("shard", &O::shard, "Generate only shard I of N (I/N, 0-based)", {}, shard_codec())
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
-          .add("resume", &O::resume, "Keep the complete sequences of the directory, redo partial ones")
+          .add("resume", &O::resume,
+               "Keep the complete sequences of the directory, redo partial ones")
           .rule([](const O& o) {
             if ((o.width == 0) != (o.height == 0))
               throw usage_error("give both width and height", o.width == 0 ? "width" : "height");

@@ -26,7 +26,9 @@ std::string numbered(int index, const std::string& extension) {
 
 }  // namespace
 
-std::string_view preset_name(DatasetPreset preset) { return kDatasetPresetNames.name_of(preset); }
+std::string_view preset_name(DatasetPreset preset) {
+  return kDatasetPresetNames.name_of(preset);
+}
 
 DatasetPreset parse_preset(std::string_view name) {
   try {

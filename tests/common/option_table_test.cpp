@@ -48,7 +48,8 @@ const OptionTable<Grid>& grid_table() {
           .add("grid.costs", &Grid::costs, "Costs", checks::each(checks::above(0.0)))
           .rule([](const Grid& g) {
             for (int size : g.sizes)
-              if (size < g.step) throw icub::usage_error("every size must be ≥ grid.step", "grid.sizes");
+              if (size < g.step)
+                throw icub::usage_error("every size must be ≥ grid.step", "grid.sizes");
           });
   return table;
 }
@@ -74,8 +75,8 @@ TEST(OptionTable, FieldsKeepTheirDottedNamesInOrder) {
   std::vector<std::string> names;
   for (const auto& field : job_table().fields()) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string>{"grid.step", "grid.sizes", "grid.weight",
-                                             "grid.smooth", "grid.shape", "grid.seed",
-                                             "grid.label", "grid.costs", "threads"}));
+                                             "grid.smooth", "grid.shape", "grid.seed", "grid.label",
+                                             "grid.costs", "threads"}));
   EXPECT_TRUE(job_table().find("grid.smooth")->is_switch);
   EXPECT_FALSE(job_table().find("grid.step")->is_switch);
   EXPECT_EQ(job_table().find("grid.shape")->help, "Shape (box | ball)");
@@ -213,8 +214,9 @@ TEST(OptionTable, PrintShowsTheValuesAsText) {
 }
 
 TEST(OptionTable, YamlValuesAreTypedAndErrorsNameFileLineAndField) {
-  const YAML::Node root = YAML::Load("step: 2\nsizes: [4, 8]\nshape: ball\nweight: 0.75\n"
-                                     "smooth: true\nbad: [1, x]\nseed: -3\n");
+  const YAML::Node root = YAML::Load(
+      "step: 2\nsizes: [4, 8]\nshape: ball\nweight: 0.75\n"
+      "smooth: true\nbad: [1, x]\nseed: -3\n");
   const icub::yaml::YamlContext context{"job.yaml"};
   const auto& table = job_table();
   Job job;
@@ -238,7 +240,8 @@ TEST(OptionTable, YamlValuesAreTypedAndErrorsNameFileLineAndField) {
   };
   EXPECT_EQ(error_of("grid.sizes", "bad"), "job.yaml:6: bad[1]: expected a number, got 'x'");
   EXPECT_EQ(error_of("grid.step", "sizes"), "job.yaml:2: sizes: expected a number");
-  EXPECT_EQ(error_of("grid.shape", "step"), "job.yaml:1: step: unknown shape '2' (expected box or ball)");
+  EXPECT_EQ(error_of("grid.shape", "step"),
+            "job.yaml:1: step: unknown shape '2' (expected box or ball)");
   EXPECT_EQ(error_of("grid.seed", "seed"), "job.yaml:7: seed: expected a non-negative integer");
 }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/option_table.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
@@ -387,7 +388,7 @@ TEST(ManifestObjectCentre, RoundTripsAndIsOptional) {
   EXPECT_FALSE(parse_manifest_line(without.dump()).object_centre_px.has_value());
 }
 
-TEST_F(GeneratorTest, ErrorsNameTheFlagOrThePath) {
+TEST_F(GeneratorTest, ErrorsNameTheFieldOrThePath) {
   GeneratorOptions o = small("x");
   o.frames = -1;
   try {
@@ -445,6 +446,53 @@ TEST_F(GeneratorTest, AFailingJobStopsTheOthersAndReportsItsError) {
   }
   // The other job stopped at its next frame or sequence instead of finishing the plan.
   EXPECT_LT(killing.created->load(), 28);
+}
+
+TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
+  const auto& table = GeneratorOptions::table();
+  std::vector<std::string> names;
+  for (const auto& field : table.fields()) names.push_back(field.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
+                                             "shard", "jobs", "resume"}));
+  GeneratorOptions o;
+  table.set(o, "preset", "categorization");
+  table.set(o, "out", "data");
+  table.set(o, "shard", "1/4");
+  table.set(o, "resume", "true");
+  EXPECT_EQ(o.preset, DatasetPreset::categorization);
+  EXPECT_EQ(o.out, fs::path("data"));
+  EXPECT_EQ(o.shard.index, 1);
+  EXPECT_EQ(o.shard.count, 4);
+  EXPECT_TRUE(o.resume);
+  EXPECT_EQ(table.find("shard")->print(o), "1/4");
+  EXPECT_NO_THROW(o.check());
+  const auto error_of = [&](const GeneratorOptions& options) {
+    try {
+      options.check();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  GeneratorOptions bad = o;
+  bad.width = 320;
+  EXPECT_EQ(error_of(bad), "height: give both width and height");
+  bad = o;
+  bad.jobs = 65;
+  EXPECT_EQ(error_of(bad), "jobs: must lie in [1, 64], got 65");
+  bad = o;
+  bad.out.clear();
+  EXPECT_EQ(error_of(bad), "out: an output directory is required");
+  try {
+    table.set(o, "preset", "hello");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "preset: unknown preset 'hello' (expected hello-icubworld, categorization or "
+                 "transformations)");
+  }
+  for (const DatasetPreset preset : kDatasetPresetNames.values())
+    EXPECT_EQ(parse_preset(preset_name(preset)), preset);
 }
 
 }  // namespace

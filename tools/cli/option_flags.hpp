@@ -75,7 +75,6 @@ class OptionFlags {
       for (const auto& name : names) {
         CLI::Option* alias = add(command, name, *entry, "Same as --" + field.name);
         alias->group("");  // hidden: the main flag's help lists it
-        alias->excludes(entry->main);
         entry->aliases.push_back(alias);
       }
       entries_.push_back(std::move(entry));
@@ -101,8 +100,8 @@ class OptionFlags {
     for (const auto& entry : entries_) {
       const CLI::Option* given = given_option(*entry);
       if (given == nullptr) continue;
-      const std::string text = entry->field->is_switch ? (entry->on ? "true" : "false")
-                                                       : entry->text;
+      const std::string text =
+          entry->field->is_switch ? (entry->on ? "true" : "false") : entry->text;
       try {
         entry->field->parse(options, text);
       } catch (const Error& e) {
@@ -148,15 +147,23 @@ class OptionFlags {
   static CLI::Option* add(CLI::App& command, const std::string& name, Entry& entry,
                           const std::string& help) {
     if (entry.field->is_switch) return command.add_flag(name, entry.on, help);
-    return command.add_option(name, entry.text, help)
-        ->type_name(flag_type_name(entry.field->kind));
+    return command.add_option(name, entry.text, help)->type_name(flag_type_name(entry.field->kind));
   }
 
+  // The one spelling of the field given on the command line, or nullptr; two are an error.
   static const CLI::Option* given_option(const Entry& entry) {
-    if (entry.main->count() > 0) return entry.main;
-    for (const CLI::Option* alias : entry.aliases)
-      if (alias->count() > 0) return alias;
-    return nullptr;
+    const CLI::Option* given = entry.main->count() > 0 ? entry.main : nullptr;
+    for (const CLI::Option* alias : entry.aliases) {
+      if (alias->count() == 0) continue;
+      if (given != nullptr)
+        throw usage_error(std::string("give only one of ")
+                              .append(given->get_name())
+                              .append(" and ")
+                              .append(alias->get_name()),
+                          alias->get_name());
+      given = alias;
+    }
+    return given;
   }
 
   std::vector<std::unique_ptr<Entry>> entries_;

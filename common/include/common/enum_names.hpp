@@ -45,9 +45,11 @@ class EnumNames {
   Enum parse(std::string_view text) const {
     for (const auto& entry : names_)
       if (entry.name == text) return entry.value;
-    throw Error(
-        "unknown " + std::string(what_) + " '" + std::string(text) + "' (expected " + list() + ")",
-        Error::Kind::bad_usage);
+    // Appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+    std::string message = "unknown ";
+    message.append(what_).append(" '").append(text).append("' (expected ");
+    message.append(list()).append(")");
+    throw Error(message, Error::Kind::bad_usage);
   }
 
   // "a, b or c" (the default), or e.g. list(" | ", " | ") for "a | b | c".

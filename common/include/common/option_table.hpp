@@ -99,7 +99,7 @@ class OptionTable {
   template <typename Enum, std::size_t N>
   OptionTable& add_enum(std::string name, Enum Options::*member, std::string help,
                         const EnumNames<Enum, N>& names) {
-    help += " (" + names.list(" | ", " | ") + ")";
+    help.append(" (").append(names.list(" | ", " | ")).append(")");
     return add(std::move(name), member, std::move(help), OptionCheck<Enum>{}, enum_codec(names));
   }
 
@@ -185,7 +185,8 @@ class OptionTable {
   void set(Options& options, std::string_view name, std::string_view text) const {
     const Field* field = find(name);
     if (field == nullptr)
-      throw usage_error("unknown option '" + std::string(name) + "'", std::string(name));
+      throw usage_error(std::string("unknown option '").append(name).append("'"),
+                        std::string(name));
     field->parse(options, text);
   }
 

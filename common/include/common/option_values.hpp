@@ -77,8 +77,9 @@ T parse_number(std::string_view text) {
     const char* expected = std::is_integral_v<T>
                                ? (std::is_signed_v<T> ? "an integer" : "a non-negative integer")
                                : "a number";
-    throw Error("expected " + std::string(expected) + ", got '" + std::string(text) + "'",
-                Error::Kind::bad_usage);
+    throw Error(
+        std::string("expected ").append(expected).append(", got '").append(text).append("'"),
+        Error::Kind::bad_usage);
   }
   return value;
 }
@@ -86,7 +87,8 @@ T parse_number(std::string_view text) {
 inline bool parse_bool(std::string_view text) {
   if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
   if (text == "false" || text == "0" || text == "no" || text == "off") return false;
-  throw Error("expected true or false, got '" + std::string(text) + "'", Error::Kind::bad_usage);
+  throw Error(std::string("expected true or false, got '").append(text).append("'"),
+              Error::Kind::bad_usage);
 }
 
 // "8,16,24" → {8, 16, 24}; an empty item or a non-number is an Error.
@@ -100,9 +102,11 @@ std::vector<T> parse_list(std::string_view text) {
     try {
       values.push_back(parse_number<T>(item));
     } catch (const Error&) {
-      throw Error(std::string("expected a comma-separated list of ") +
-                      (std::is_integral_v<T> ? "integers" : "numbers") + ", got '" +
-                      std::string(text) + "'",
+      throw Error(std::string("expected a comma-separated list of ")
+                      .append(std::is_integral_v<T> ? "integers" : "numbers")
+                      .append(", got '")
+                      .append(text)
+                      .append("'"),
                   Error::Kind::bad_usage);
     }
     if (comma == std::string_view::npos) break;
@@ -224,8 +228,8 @@ OptionCheck<T> in_range(T low, T high) {
   return [low, high](const T& value) {
     if (!(value >= low && value <= high)) {
       std::ostringstream text;
-      text << "must lie in [" << option_values::text_of(low) << ", "
-           << option_values::text_of(high) << "], got " << option_values::text_of(value);
+      text << "must lie in [" << option_values::text_of(low) << ", " << option_values::text_of(high)
+           << "], got " << option_values::text_of(value);
       throw Error(text.str());
     }
   };

@@ -46,8 +46,9 @@ OptionCodec<std::vector<PyramidGrid>> grid_codec() {
         grids.push_back({option_values::parse_number<int>(item.substr(0, x)),
                          option_values::parse_number<int>(item.substr(x + 1))});
       } catch (const Error&) {
-        throw Error("expected grids COLSxROWS, comma-separated (e.g. 1x1,3x1), got '" +
-                        std::string(text) + "'",
+        throw Error(std::string("expected grids COLSxROWS, comma-separated (e.g. 1x1,3x1), got '")
+                        .append(text)
+                        .append("'"),
                     Error::Kind::bad_usage);
       }
       if (comma == std::string_view::npos) break;
@@ -114,8 +115,10 @@ const OptionTable<DictionaryOptions>& DictionaryOptions::table() {
           .add("dictionary.seed", &O::seed, "Seed of the descriptor sample and of k-means++")
           .rule([](const O& o) {
             if (o.max_samples < o.size)
-              throw usage_error("must be ≥ dictionary.size (" + std::to_string(o.size) + "), got " +
-                                    std::to_string(o.max_samples),
+              throw usage_error(std::string("must be ≥ dictionary.size (")
+                                    .append(std::to_string(o.size))
+                                    .append("), got ")
+                                    .append(std::to_string(o.max_samples)),
                                 "dictionary.max_samples");
           });
   return table;

@@ -86,8 +86,7 @@ TEST(BceCoder, ApproximateAgreesWithExactOnWellSeparatedAtoms) {
     x.col(c).normalize();
   }
   const Codes exact = make_coder(CoderOptions{.type = CoderType::bce}, dictionary)->encode(x);
-  const auto approximate =
-      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
+  const auto approximate = make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   EXPECT_EQ(approximate->name(), "bce-ann");
   const Codes codes = approximate->encode(x);
   int agree = 0;
@@ -109,10 +108,9 @@ TEST(BceCoder, ApproximateWithTheWholeDictionaryAsBudgetIsExact) {
   const auto dictionary = testing::unit_dictionary(32, 300, 11);
   const Eigen::MatrixXf x = testing::random_descriptors(32, 200, 12);
   for (const int trees : {1, 4}) {
-    const auto approximate = make_coder(CoderOptions{.type = CoderType::bce_ann,
-                                                     .bce_comparisons = 300,
-                                                     .bce_trees = trees},
-                                        dictionary);
+    const auto approximate = make_coder(
+        CoderOptions{.type = CoderType::bce_ann, .bce_comparisons = 300, .bce_trees = trees},
+        dictionary);
     const Codes codes = approximate->encode(x);
     for (int c = 0; c < x.cols(); ++c) {
       EXPECT_EQ(support(codes, c), true_top_k(dictionary->atoms, x.col(c), 5))
@@ -136,10 +134,10 @@ TEST(BceCoder, ApproximateRecallGrowsWithTheBudget) {
   }
   x.colwise().normalize();
   const auto recall = [&](int comparisons) {
-    const Codes codes = make_coder(CoderOptions{.type = CoderType::bce_ann,
-                                                .bce_comparisons = comparisons},
-                                   dictionary)
-                            ->encode(x);
+    const Codes codes =
+        make_coder(CoderOptions{.type = CoderType::bce_ann, .bce_comparisons = comparisons},
+                   dictionary)
+            ->encode(x);
     int found = 0;
     for (int c = 0; c < x.cols(); ++c) {
       const std::vector<int> truth = true_top_k(dictionary->atoms, x.col(c), 5);
@@ -172,8 +170,7 @@ TEST(BceCoder, ExactIsThreadSafe) {
 TEST(BceCoder, ApproximateIsDeterministicAndThreadSafe) {
   const auto dictionary = testing::unit_dictionary(32, 200, 5);
   const Eigen::MatrixXf x = testing::random_descriptors(32, 500, 6);
-  const auto coder =
-      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
+  const auto coder = make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   const Eigen::MatrixXf reference(coder->encode(x));
   std::vector<Eigen::MatrixXf> results(4);
   std::vector<std::thread> threads;
@@ -182,8 +179,7 @@ TEST(BceCoder, ApproximateIsDeterministicAndThreadSafe) {
   for (auto& thread : threads) thread.join();
   for (const auto& r : results) EXPECT_EQ(r, reference);
   // A second coder on the same dictionary builds the same forest.
-  const auto again =
-      make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
+  const auto again = make_coder(CoderOptions{.type = CoderType::bce_ann}, dictionary);
   EXPECT_EQ(Eigen::MatrixXf(again->encode(x)), reference);
 }
 

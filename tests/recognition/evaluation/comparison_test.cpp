@@ -69,7 +69,9 @@ TEST(ComparisonMethods, FollowThePaperTables) {
   for (const auto& m : methods) {
     coding += m.group == "coding" && m.pooling == PoolingType::max ? 1 : 0;
     pooling += m.group == "pooling" && m.coder == CoderType::llc ? 1 : 0;
-    combined += m.group == "combined" && m.coder == CoderType::bce && m.pooling == PoolingType::mlcw ? 1 : 0;
+    combined += m.group == "combined" && m.coder == CoderType::bce && m.pooling == PoolingType::mlcw
+                    ? 1
+                    : 0;
     flat +=
         m.group == "no pyramid" && (m.levels == std::vector<int>{0} || m.levels.empty()) ? 1 : 0;
   }

@@ -147,10 +147,12 @@ TEST_F(EvaluateCli, ErrorsNameTheFlagAsTyped) {
            {"--dict-size 1", "--dict-size: must be ≥ 2, got 1"},
            {"--coder.neighbours 0", "--coder.neighbours: must lie in [1, 64], got 0"},
            {"--dict-size 64 --dict-samples 10", "--dict-samples: must be ≥ dictionary.size (64)"},
-           {"--coder.type fisher", "--coder.type: unknown coder 'fisher' (expected vq, sc, llc, "
-                                   "bce or bce-ann)"},
+           {"--coder.type fisher",
+            "--coder.type: unknown coder 'fisher' (expected vq, sc, llc, "
+            "bce or bce-ann)"},
            {"--coder llc --approximate", "--approximate: applies to the bce coder only"},
-           {"--dict-size 16 --dictionary.size 16", "--dict"}}) {
+           {"--dict-size 16 --dictionary.size 16",
+            "give only one of --dictionary.size and --dict-size"}}) {
     const auto result = run_command(folders() + " " + flags);
     EXPECT_EQ(result.exit_code, 2) << flags << ": " << result.err;
     EXPECT_NE(result.err.find(named), std::string::npos) << flags << ": " << result.err;
@@ -161,9 +163,9 @@ TEST_F(EvaluateCli, HelpTeachesTheDottedFlagsTheirAliasesAndDefaults) {
   const auto help = run_command(cli + " evaluate --help");
   ASSERT_EQ(help.exit_code, 0) << help.err;
   for (const std::string text :
-       {"--dictionary.size", "Dictionary atoms K (also --dict-size)", "[1024]", "--coder.type",
-        "vq | sc | llc | bce | bce-ann", "--classifier.weighted", "--pooling.grids",
-        "--seed", "--approximate"})
+       {"--dictionary.size", "Dictionary atoms K (also --dict-size)", "INT=1024", "--coder.type",
+        "vq | sc | llc | bce | bce-ann", "--classifier.weighted", "--pooling.grids", "--seed",
+        "--approximate"})
     EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
 }
 

@@ -34,7 +34,7 @@ TEST(PipelineOptionNames, EveryEnumerationRoundTrips) {
 }
 
 TEST(PipelineOptionNames, EveryCoderIsNamedByItsType) {
-  const auto dictionary = testing::unit_dictionary(16, 40, 3);
+  const auto dictionary = icub::recognition::testing::unit_dictionary(16, 40, 3);
   for (const CoderType type : kCoderTypeNames.values())
     EXPECT_EQ(make_coder(CoderOptions{.type = type}, dictionary)->name(), to_string(type));
 }
@@ -52,17 +52,46 @@ TEST(PipelineOptionNames, AnUnknownCoderNamesTheFieldAndListsTheCoders) {
 
 // The model file's keys, as the first format version wrote them (less coder.bce_approximate,
 // which is now the coder type bce-ann).
-const std::set<std::string> kModelKeys{
-    "sift.step", "sift.patch_sizes", "sift.gaussian_window", "sift.contrast_threshold",
-    "dictionary.method", "dictionary.size", "dictionary.max_samples", "dictionary.algorithm",
-    "dictionary.max_iterations", "dictionary.seed", "coder.type", "coder.neighbours",
-    "coder.lambda", "coder.llc_ridge", "coder.bce_comparisons", "coder.bce_trees",
-    "pooling.type", "pooling.levels", "pooling.grids", "pooling.mwl_clusters",
-    "pooling.mlcw_level", "pooling.mlcw_folds", "pooling.mlcw_c", "pooling.combine",
-    "pooling.seed", "normalization.power", "normalization.l2", "classifier.type", "classifier.c",
-    "classifier.dual", "classifier.bias", "classifier.epsilon", "classifier.weighted",
-    "classifier.cross_validate", "classifier.c_grid", "classifier.folds", "classifier.seed",
-    "classifier.lambda", "augment_flip", "threads"};
+const std::set<std::string> kModelKeys{"sift.step",
+                                       "sift.patch_sizes",
+                                       "sift.gaussian_window",
+                                       "sift.contrast_threshold",
+                                       "dictionary.method",
+                                       "dictionary.size",
+                                       "dictionary.max_samples",
+                                       "dictionary.algorithm",
+                                       "dictionary.max_iterations",
+                                       "dictionary.seed",
+                                       "coder.type",
+                                       "coder.neighbours",
+                                       "coder.lambda",
+                                       "coder.llc_ridge",
+                                       "coder.bce_comparisons",
+                                       "coder.bce_trees",
+                                       "pooling.type",
+                                       "pooling.levels",
+                                       "pooling.grids",
+                                       "pooling.mwl_clusters",
+                                       "pooling.mlcw_level",
+                                       "pooling.mlcw_folds",
+                                       "pooling.mlcw_c",
+                                       "pooling.combine",
+                                       "pooling.seed",
+                                       "normalization.power",
+                                       "normalization.l2",
+                                       "classifier.type",
+                                       "classifier.c",
+                                       "classifier.dual",
+                                       "classifier.bias",
+                                       "classifier.epsilon",
+                                       "classifier.weighted",
+                                       "classifier.cross_validate",
+                                       "classifier.c_grid",
+                                       "classifier.folds",
+                                       "classifier.seed",
+                                       "classifier.lambda",
+                                       "augment_flip",
+                                       "threads"};
 
 // The dotted paths of a JSON object's leaves.
 void leaves(const nlohmann::json& json, const std::string& prefix, std::set<std::string>& out) {

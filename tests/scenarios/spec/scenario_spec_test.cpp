@@ -92,6 +92,88 @@ TEST(ScenarioSpec, SetSeedRederivesEverySeed) {
   EXPECT_EQ(spec.pipeline.pooling.seed, 11u);
 }
 
+// A minimal human-mode file with `pipeline` as its pipeline section.
+std::string with_pipeline(const std::string& pipeline) {
+  return "name: a\nmode: human\npipeline:\n" + pipeline + "script: [forget all]\n";
+}
+
+TEST(ScenarioSpec, DottedPipelineKeysAndTheirOldAliasesReadTheSameOptions) {
+  const ScenarioSpec old_keys = parse_scenario_spec(
+      with_pipeline("  coder: llc\n  neighbours: 3\n  sc_lambda: 0.2\n  pooling: mwl\n"
+                    "  levels: [0, 1]\n  mwl_clusters: 8\n  mlcw_level: 2\n  mlcw_folds: 4\n"
+                    "  dictionary_size: 64\n  dictionary_samples: 9000\n"
+                    "  dictionary_iterations: 12\n  classifier: svm\n  c: 2\n"
+                    "  rls_lambda: 0.5\n  weighted: true\n  step: 6\n  patch: 24\n"
+                    "  power: 0.5\n  threads: 2\n"),
+      "old.yaml");
+  const ScenarioSpec dotted = parse_scenario_spec(
+      with_pipeline("  coder.type: llc\n  coder.neighbours: 3\n  coder.lambda: 0.2\n"
+                    "  pooling.type: mwl\n  pooling.levels: [0, 1]\n"
+                    "  pooling.mwl_clusters: 8\n  pooling.mlcw_level: 2\n"
+                    "  pooling.mlcw_folds: 4\n  dictionary.size: 64\n"
+                    "  dictionary.max_samples: 9000\n  dictionary.max_iterations: 12\n"
+                    "  classifier.type: svm\n  classifier.c: 2\n  classifier.lambda: 0.5\n"
+                    "  classifier.weighted: true\n  sift.step: 6\n  sift.patch_sizes: [24]\n"
+                    "  normalization.power: 0.5\n  threads: 2\n"),
+      "new.yaml");
+  EXPECT_EQ(recognition::to_json(old_keys.pipeline), recognition::to_json(dotted.pipeline));
+  EXPECT_EQ(dotted.pipeline.dictionary.size, 64);
+  EXPECT_EQ(dotted.pipeline.pooling.type, recognition::PoolingType::mwl);
+  EXPECT_EQ(dotted.pipeline.sift.patch_sizes, std::vector<int>{24});
+  EXPECT_EQ(dotted.pipeline.dictionary.seed, 2u);  // still derived from the scenario seed
+  EXPECT_EQ(old_keys.pipeline_keys["patch"], nlohmann::json::array({24}));
+  EXPECT_EQ(dotted.pipeline_keys["dictionary.size"], 64);
+  // Fields without an old key: approximate BCE, custom grids, the SVM solver.
+  const ScenarioSpec more = parse_scenario_spec(
+      with_pipeline("  coder.type: bce-ann\n  coder.bce_comparisons: 200\n"
+                    "  pooling.grids: [[1, 1], [3, 1]]\n  classifier.dual: false\n"),
+      "more.yaml");
+  EXPECT_EQ(more.pipeline.coder.type, recognition::CoderType::bce_ann);
+  EXPECT_EQ(more.pipeline.coder.bce_comparisons, 200);
+  ASSERT_EQ(more.pipeline.pooling.grids.size(), 2u);
+  EXPECT_EQ(more.pipeline.pooling.grids[1].cols, 3);
+  EXPECT_FALSE(more.pipeline.classifier.dual);
+  // The scenario defaults stay where the file says nothing.
+  EXPECT_EQ(more.pipeline.dictionary.size, 128);
+  EXPECT_EQ(more.pipeline.classifier.type, recognition::ClassifierType::rls);
+}
+
+TEST(ScenarioSpec, PipelineErrorsNameTheDottedFieldAndTheLine) {
+  struct Case {
+    std::string pipeline, text;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"  dictionary.size: 1\n", "bad.yaml:4: pipeline.dictionary.size: must be ≥ 2, got 1"},
+           {"  coder: llc\n  dictionary_size: 1\n",
+            "bad.yaml:5: pipeline.dictionary.size: must be ≥ 2, got 1"},
+           {"  coder.type: fisher\n",
+            "bad.yaml:4: pipeline.coder.type: unknown coder 'fisher' (expected vq, sc, llc, bce "
+            "or bce-ann)"},
+           {"  pooling.levels: [0, x]\n",
+            "bad.yaml:4: pipeline.pooling.levels[1]: expected a number"},
+           {"  coder.typo: 3\n", "bad.yaml:4: pipeline.coder.typo: unknown key (typo?)"},
+           {"  dictionary.seed: 3\n",
+            "bad.yaml:4: pipeline.dictionary.seed: derived from the scenario's seed"},
+           {"  coder: llc\n  coder.type: sc\n",
+            "bad.yaml:5: pipeline.coder.type: sets coder.type again (already set as coder)"},
+           {"  patch: [8, 16]\n", "bad.yaml:4: pipeline.patch: expected a number"},
+       }) {
+    SCOPED_TRACE(c.pipeline);
+    const Error e = parse_error(with_pipeline(c.pipeline));
+    EXPECT_THAT(std::string(e.what()), HasSubstr(c.text));
+  }
+}
+
+TEST(ScenarioSpec, ModesAndCommandsRoundTripTheirNames) {
+  for (const ScenarioMode mode : kScenarioModeNames.values())
+    EXPECT_EQ(kScenarioModeNames.parse(to_string(mode)), mode);
+  for (const CommandKind kind : kCommandKindNames.values())
+    EXPECT_EQ(kCommandKindNames.parse(to_string(kind)), kind);
+  EXPECT_EQ(to_string(ScenarioMode::tabletop), "table-top");
+  const Error e = parse_error("name: a\nmode: flying\nscript: []\n");
+  EXPECT_THAT(e.message(), HasSubstr("(expected human, robot, table-top or stability)"));
+}
+
 TEST(ScenarioSpec, ErrorsNameFileLineAndField) {
   struct Case {
     std::string yaml, field, message;

@@ -29,9 +29,9 @@ struct CompareArguments {
 };
 
 // The pipeline options the comparison takes (the methods fix the coder and pooling types).
-const std::vector<std::string> kFields{"dictionary.size",       "dictionary.max_samples",
-                                       "pooling.mwl_clusters",  "pooling.mlcw_level",
-                                       "pooling.combine",       "threads"};
+const std::vector<std::string> kFields{"dictionary.size",      "dictionary.max_samples",
+                                       "pooling.mwl_clusters", "pooling.mlcw_level",
+                                       "pooling.combine",      "threads"};
 const std::vector<FlagAlias> kAliases{{"dictionary.size", "--dict-size"},
                                       {"dictionary.max_samples", "--dict-samples"},
                                       {"pooling.mwl_clusters", "--mwl-clusters"},

@@ -107,8 +107,7 @@ void run_evaluate(const EvaluateArguments& a) {
   std::cout << std::fixed << std::setprecision(4) << "accuracy " << evaluation.accuracy << " ("
             << to_string(options.coder.type) << ", " << to_string(options.pooling.type)
             << " pooling, K " << options.dictionary.size << ", " << train_folder.items.size()
-            << " train / "
-            << test_folder.items.size() << " test images, mean AP "
+            << " train / " << test_folder.items.size() << " test images, mean AP "
             << evaluation.mean_average_precision << ")\n"
             << std::setprecision(2) << "ms per image: features " << t.features_ms << ", coding "
             << t.coding_ms << ", pooling " << t.pooling_ms << ", classify " << t.classify_ms

@@ -127,7 +127,8 @@ void run_stability(const StabilityArguments& arguments) {
   DictionaryOptions dictionary_options = default_dictionary();
   dictionary_options.seed = arguments.seed;
   arguments.flags->apply(dictionary_options);
-  dictionary_options.max_samples = std::max(dictionary_options.max_samples, dictionary_options.size);
+  dictionary_options.max_samples =
+      std::max(dictionary_options.max_samples, dictionary_options.size);
   arguments.flags->checked([&] { dictionary_options.check(); });
 
   const auto files = image_files(arguments.images);
@@ -199,7 +200,7 @@ void register_stability_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--coders", arguments->coders,
-                   "Comma-separated: " + kCoderTypeNames.list(", ", ", "))
+                   std::string("Comma-separated: ").append(kCoderTypeNames.list(", ", ", ")))
       ->capture_default_str();
   arguments->flags = std::make_shared<OptionFlags<DictionaryOptions>>(
       *command, DictionaryOptions::table(), default_dictionary(),

@@ -96,7 +96,7 @@ void register_sweep_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--coders", a->coders,
-                   "Comma-separated coders: " + kCoderTypeNames.list(", ", ", "))
+                   std::string("Comma-separated coders: ").append(kCoderTypeNames.list(", ", ", ")))
       ->capture_default_str();
   command->add_option("--seed", a->seed, "Seed of sampling and k-means")->capture_default_str();
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),

@@ -67,15 +67,16 @@ class OptionFlags {
         if (alias.field == field.name) names.push_back(alias.flag);
       if (!names.empty()) {
         help += " (also";
-        for (const auto& name : names) help += " " + name;
+        for (const auto& name : names) help.append(" ").append(name);
         help += ")";
       }
-      entry->main = add(command, "--" + field.name, *entry, help);
-      entry->main->default_str(field.print(defaults));
+      const std::string main = "--" + field.name;
+      entry->main = {main, add(command, main, *entry, help)};
+      entry->main.option->default_str(field.print(defaults));
       for (const auto& name : names) {
-        CLI::Option* alias = add(command, name, *entry, "Same as --" + field.name);
-        alias->group("");  // hidden: the main flag's help lists it
-        entry->aliases.push_back(alias);
+        CLI::Option* alias = add(command, name, *entry, "Same as " + main);
+        alias->group("");  // hidden (and so nameless to CLI11): the main flag's help lists it
+        entry->aliases.push_back({name, alias});
       }
       entries_.push_back(std::move(entry));
     }
@@ -86,7 +87,7 @@ class OptionFlags {
   // The CLI11 option of a field (e.g. to mark it required).
   CLI::Option* option(const std::string& field) const {
     for (const auto& entry : entries_)
-      if (entry->field->name == field) return entry->main;
+      if (entry->field->name == field) return entry->main.option;
     throw Error("no flag for option '" + field + "'");
   }
 
@@ -98,14 +99,14 @@ class OptionFlags {
   // Sets the field of every flag given on the command line; errors name the flag typed.
   void apply(Options& options) const {
     for (const auto& entry : entries_) {
-      const CLI::Option* given = given_option(*entry);
+      const Flag* given = given_flag(*entry);
       if (given == nullptr) continue;
       const std::string text =
           entry->field->is_switch ? (entry->on ? "true" : "false") : entry->text;
       try {
         entry->field->parse(options, text);
       } catch (const Error& e) {
-        throw usage_error(e.message(), given->get_name());
+        throw usage_error(e.message(), given->name);
       }
     }
   }
@@ -127,8 +128,8 @@ class OptionFlags {
   std::string flag_of(const std::string& field) const {
     for (const auto& entry : entries_) {
       if (entry->field->name != field) continue;
-      const CLI::Option* given = given_option(*entry);
-      return (given != nullptr ? given : entry->main)->get_name();
+      const Flag* given = given_flag(*entry);
+      return given != nullptr ? given->name : entry->main.name;
     }
     for (const auto& [name, flag] : renames_)
       if (name == field) return flag;
@@ -136,10 +137,14 @@ class OptionFlags {
   }
 
  private:
+  struct Flag {
+    std::string name;  // "--dictionary.size", or an alias such as "--dict-size"
+    CLI::Option* option = nullptr;
+  };
   struct Entry {
     const typename OptionTable<Options>::Field* field = nullptr;
-    CLI::Option* main = nullptr;
-    std::vector<CLI::Option*> aliases;
+    Flag main;
+    std::vector<Flag> aliases;
     std::string text;  // the value given (not a switch)
     bool on = false;   // the value given (a switch)
   };
@@ -147,21 +152,21 @@ class OptionFlags {
   static CLI::Option* add(CLI::App& command, const std::string& name, Entry& entry,
                           const std::string& help) {
     if (entry.field->is_switch) return command.add_flag(name, entry.on, help);
-    return command.add_option(name, entry.text, help)->type_name(flag_type_name(entry.field->kind));
+    return command.add_option(name, entry.text, help)
+        ->type_name(flag_type_name(entry.field->kind))
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last value given wins
   }
 
   // The one spelling of the field given on the command line, or nullptr; two are an error.
-  static const CLI::Option* given_option(const Entry& entry) {
-    const CLI::Option* given = entry.main->count() > 0 ? entry.main : nullptr;
-    for (const CLI::Option* alias : entry.aliases) {
-      if (alias->count() == 0) continue;
+  static const Flag* given_flag(const Entry& entry) {
+    const Flag* given = entry.main.option->count() > 0 ? &entry.main : nullptr;
+    for (const Flag& alias : entry.aliases) {
+      if (alias.option->count() == 0) continue;
       if (given != nullptr)
-        throw usage_error(std::string("give only one of ")
-                              .append(given->get_name())
-                              .append(" and ")
-                              .append(alias->get_name()),
-                          alias->get_name());
-      given = alias;
+        throw usage_error(
+            std::string("give only one of ").append(given->name).append(" and ").append(alias.name),
+            alias.name);
+      given = &alias;
     }
     return given;
   }

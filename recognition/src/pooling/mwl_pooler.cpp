@@ -33,7 +33,12 @@ void MwlPooler::fit(const PoolerTrainingSet& training) {
   kmeans.max_samples = std::max(clusters_, kClusterSampleCap);
   kmeans.seed = seed_;
   try {
-    centres_ = learn_dictionary(training.descriptor_sample, kmeans).atoms;
+    if (clusters_ == 1) {  // k-means with one cluster converges to the mean
+      if (training.descriptor_sample.cols() == 0) throw Error("no descriptors to cluster");
+      centres_ = training.descriptor_sample.rowwise().mean();
+    } else {
+      centres_ = learn_dictionary(training.descriptor_sample, kmeans).atoms;
+    }
   } catch (Error& e) {
     throw Error("MWL clustering: " + e.message()).field("pooling.mwl_clusters");
   }

@@ -91,7 +91,7 @@ TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
   EXPECT_EQ(report.n_test, 12);
   const int K = 16;
   for (const auto& row : report.rows) {
-    SCOPED_TRACE(to_string(row.method.coder) + " + " + row.method.pooling);
+    SCOPED_TRACE(to_string(row.method.coder) + " + " + to_string(row.method.pooling));
     EXPECT_GE(row.accuracy, 0.75);  // stripes are easy; chance is 0.5
     EXPECT_GT(row.times.coding_ms, 0.0);
     EXPECT_GT(row.times.pooling_ms, 0.0);

@@ -53,12 +53,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "scenarios/scenario_result.hpp"
 
 namespace icub::scenarios {
@@ -156,9 +158,9 @@ class VideoEncoder {
   std::filesystem::path file_;
   double fps_;
   cv::Size size_;
-  std::string temporary_;
-  std::FILE* errors_ = nullptr;  // ffmpeg's stderr
-  int socket_ = -1;              // ffmpeg's stdin
+  std::unique_ptr<AtomicFileWriter> output_;  // ffmpeg writes its temporary; commit renames it
+  std::FILE* errors_ = nullptr;               // ffmpeg's stderr
+  int socket_ = -1;                           // ffmpeg's stdin
   int pid_ = -1;
   int frames_ = 0;
   bool committed_ = false;

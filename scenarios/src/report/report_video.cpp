@@ -9,7 +9,6 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -88,8 +87,7 @@ void VideoEncoder::discard() noexcept {
   pid_ = -1;
   if (errors_) std::fclose(errors_);
   errors_ = nullptr;
-  if (!temporary_.empty()) std::remove(temporary_.c_str());
-  temporary_.clear();
+  output_.reset();  // removes the temporary
 }
 
 void VideoEncoder::fail(const std::string& message) {
@@ -100,17 +98,13 @@ void VideoEncoder::fail(const std::string& message) {
 void VideoEncoder::start(cv::Size size) {
   if (size.width < 2 || size.height < 2) fail("video frames must be at least 2×2 pixels");
   size_ = size;
-  // The temporary beside the final file: same file system, so the rename is atomic.
-  const fs::path directory = file_.has_parent_path() ? file_.parent_path() : fs::path(".");
-  std::string temporary_name = file_.filename().string();
-  temporary_name.insert(0, 1, '.');
-  temporary_name.append(".tmp-XXXXXX");
-  std::string temporary = (directory / temporary_name).string();
-  const int temporary_fd = ::mkstemp(temporary.data());
-  if (temporary_fd < 0) fail(std::string("cannot create the video file: ") + std::strerror(errno));
-  temporary_ = temporary;
-  ::fchmod(temporary_fd, 0644);  // mkstemp makes it 0600; as common/src/atomic_file.cpp does
-  ::close(temporary_fd);
+  // ffmpeg opens the writer's temporary by name and overwrites it in place (same inode), so
+  // commit() syncs and renames what ffmpeg wrote.
+  try {
+    output_ = std::make_unique<AtomicFileWriter>(file_);
+  } catch (const Error& e) {
+    fail("cannot create the video file: " + e.message());
+  }
   errors_ = std::tmpfile();
   int sockets[2] = {-1, -1};
   if (!errors_ || ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
@@ -125,7 +119,8 @@ void VideoEncoder::start(cv::Size size) {
       "-s", size_text, "-r", fps_text, "-i", "pipe:0", "-an",
       // yuv420p needs even dimensions.
       "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf",
-      "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temporary_};
+      "23", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
+      output_->temporary_path().string()};
   std::vector<char*> argv;
   for (std::string& a : arguments) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -190,9 +185,12 @@ void VideoEncoder::commit() {
     const std::string reason = last_line(errors_);
     fail("ffmpeg could not write the video" + (reason.empty() ? std::string() : ": " + reason));
   }
-  if (std::rename(temporary_.c_str(), file_.c_str()) != 0)
-    fail(std::string("cannot move the video into place: ") + std::strerror(errno));
-  temporary_.clear();
+  try {
+    output_->commit();
+  } catch (const Error& e) {
+    fail("cannot move the video into place: " + e.message());
+  }
+  output_.reset();
   std::fclose(errors_);
   errors_ = nullptr;
   committed_ = true;

@@ -19,9 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "recognition/dense_sift.hpp"
-
 #include "common/enum_names.hpp"
+#include "recognition/dense_sift.hpp"
 
 namespace icub {
 template <typename Options>
@@ -93,6 +92,9 @@ Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const Den
 Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described,
                                    const DictionaryOptions& options,
                                    bool spread_over_images = true);
+// The same with the cap and seed given directly (a pooler's descriptor sample, no dictionary).
+Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described, int max_samples,
+                                   std::uint64_t seed, bool spread_over_images = true);
 
 // learn_dictionary(sample_descriptors(images, sift, options, sampling), options).
 Dictionary learn_dictionary(const std::vector<cv::Mat>& images, const DenseSift& sift,

@@ -74,9 +74,9 @@ Eigen::MatrixXf sample_columns(const Eigen::MatrixXf& values, std::size_t quota,
 }
 
 // How many descriptors each of `n` images may give (n ≥ 1).
-std::size_t per_image_quota(std::size_t n, const DictionaryOptions& options, bool spread) {
+std::size_t per_image_quota(std::size_t n, int max_samples, bool spread) {
   if (!spread) return std::numeric_limits<std::size_t>::max();
-  return (static_cast<std::size_t>(options.max_samples) + n - 1) / n;
+  return (static_cast<std::size_t>(max_samples) + n - 1) / n;
 }
 
 // The per-image samples side by side, in image order.
@@ -141,7 +141,7 @@ Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const Den
   if (n == 0) throw Error("no images to learn a dictionary from").field("images");
   if (!sampling.image_names.empty() && sampling.image_names.size() != n)
     throw Error("one name per image is needed").field("DescriptorSampling.image_names");
-  const std::size_t quota = per_image_quota(n, options, sampling.spread_over_images);
+  const std::size_t quota = per_image_quota(n, options.max_samples, sampling.spread_over_images);
   std::vector<Eigen::MatrixXf> samples(n);
   std::atomic<std::size_t> done{0};
   parallel_for(n, sampling.threads, [&](std::size_t i) {
@@ -161,12 +161,18 @@ Eigen::MatrixXf sample_descriptors(const std::vector<cv::Mat>& images, const Den
 Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described,
                                    const DictionaryOptions& options, bool spread_over_images) {
   options.check();
+  return sample_descriptors(described, options.max_samples, options.seed, spread_over_images);
+}
+
+Eigen::MatrixXf sample_descriptors(const std::vector<Descriptors>& described, int max_samples,
+                                   std::uint64_t seed, bool spread_over_images) {
   const std::size_t n = described.size();
   if (n == 0) throw Error("no images to learn a dictionary from").field("descriptors");
-  const std::size_t quota = per_image_quota(n, options, spread_over_images);
+  if (max_samples < 1) throw usage_error("must be ≥ 1", "dictionary.max_samples");
+  const std::size_t quota = per_image_quota(n, max_samples, spread_over_images);
   std::vector<Eigen::MatrixXf> samples(n);
   for (std::size_t i = 0; i < n; ++i)
-    samples[i] = sample_columns(described[i].values, quota, options.seed * 1000003ULL + i);
+    samples[i] = sample_columns(described[i].values, quota, seed * 1000003ULL + i);
   return stack_columns(samples);
 }
 

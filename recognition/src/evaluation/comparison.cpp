@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "evaluation/comparison_stages.hpp"
+#include "recognition/dictionary.hpp"
 
 namespace icub::recognition {
 namespace {
@@ -72,8 +73,7 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
   report.n_train = static_cast<int>(train_set.descriptors.size());
   report.n_test = static_cast<int>(test_set.descriptors.size());
 
-  const Eigen::MatrixXf sample = detail::dictionary_sample(
-      train_set.descriptors, options.dictionary.max_samples, options.dictionary.seed);
+  const Eigen::MatrixXf sample = sample_descriptors(train_set.descriptors, options.dictionary);
   if (progress)
     progress("learning the dictionary from " + std::to_string(sample.cols()) + " descriptors", 0,
              1);
@@ -132,8 +132,7 @@ void fit_pooler(Pooler& pooler, const Coder& coder, const std::vector<Descriptor
                 const std::vector<int>& labels, int n_classes, int sample_cap, std::uint64_t seed) {
   if (!pooler.needs_fit()) return;
   const detail::EncodedSet codes = detail::encode_all(coder, train, 1, {}, "");
-  pooler.fit(
-      {codes.encoded, labels, n_classes, detail::dictionary_sample(train, sample_cap, seed)});
+  pooler.fit({codes.encoded, labels, n_classes, sample_descriptors(train, sample_cap, seed)});
 }
 
 nlohmann::json to_json(const ComparisonReport& report, bool with_map) {

@@ -2,7 +2,6 @@
 #include "evaluation/comparison_stages.hpp"
 
 #include <chrono>
-#include <random>
 
 #include "common/error.hpp"
 #include "recognition/dataset.hpp"
@@ -49,30 +48,6 @@ DescribedSet describe_folder(const ImageFolder& folder, const DenseSift& sift, i
   });
   set.features_ms = mean(times);
   return set;
-}
-
-Eigen::MatrixXf dictionary_sample(const std::vector<Descriptors>& descriptors, int cap,
-                                  std::uint64_t seed) {
-  const std::size_t n = descriptors.size();
-  const std::size_t quota = (static_cast<std::size_t>(cap) + n - 1) / std::max<std::size_t>(n, 1);
-  std::vector<std::vector<Eigen::Index>> chosen(n);
-  Eigen::Index total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::MatrixXf& values = descriptors[i].values;
-    for (Eigen::Index c = 0; c < values.cols(); ++c)
-      if (values.col(c).squaredNorm() > 0.0f) chosen[i].push_back(c);
-    std::mt19937_64 random(seed * 1000003ULL + i);
-    for (std::size_t k = chosen[i].size(); k > 1; --k)
-      std::swap(chosen[i][k - 1], chosen[i][random() % k]);
-    chosen[i].resize(std::min(chosen[i].size(), quota));
-    total += static_cast<Eigen::Index>(chosen[i].size());
-  }
-  const Eigen::Index d = n == 0 ? 0 : descriptors.front().values.rows();
-  Eigen::MatrixXf sample(d, total);
-  Eigen::Index at = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (Eigen::Index c : chosen[i]) sample.col(at++) = descriptors[i].values.col(c);
-  return sample;
 }
 
 EncodedSet encode_all(const Coder& coder, const std::vector<Descriptors>& descriptors, int threads,

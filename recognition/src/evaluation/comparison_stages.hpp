@@ -27,10 +27,6 @@ struct DescribedSet {
 DescribedSet describe_folder(const ImageFolder& folder, const DenseSift& sift, int threads,
                              const Progress& progress, const std::string& what);
 
-// At most `cap` non-zero descriptors spread evenly over the images (seeded), d × N.
-Eigen::MatrixXf dictionary_sample(const std::vector<Descriptors>& descriptors, int cap,
-                                  std::uint64_t seed);
-
 struct EncodedSet {
   std::vector<EncodedImage> encoded;
   double coding_ms = 0;  // mean per image

@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "evaluation/comparison_stages.hpp"
 #include "recognition/comparison.hpp"
+#include "recognition/dictionary.hpp"
 
 namespace icub::recognition {
 
@@ -30,8 +31,7 @@ SweepReport run_dictionary_sweep(const ImageFolder& train, const ImageFolder& te
       detail::describe_folder(train, sift, options.threads, progress, "describing train images");
   const auto test_set =
       detail::describe_folder(test, sift, options.threads, progress, "describing test images");
-  const Eigen::MatrixXf sample = detail::dictionary_sample(
-      train_set.descriptors, options.dictionary.max_samples, options.dictionary.seed);
+  const Eigen::MatrixXf sample = sample_descriptors(train_set.descriptors, options.dictionary);
   SweepReport report;
   report.n_train = static_cast<int>(train_set.descriptors.size());
   report.n_test = static_cast<int>(test_set.descriptors.size());

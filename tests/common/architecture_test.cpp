@@ -73,7 +73,7 @@ TEST(Architecture, NoLibraryIncludesAgainstTheArrows) {
   }();
 }
 
-TEST(Architecture, NoFolderHoldsMoreThanFifteenSources) {
+TEST(Architecture, NoFolderHoldsMoreThanSixteenSources) {
   std::vector<std::string> crowded;
   for (const char* top :
        {"common", "perception", "recognition", "sim", "datasets", "scenarios", "tools", "tests"}) {
@@ -83,8 +83,7 @@ TEST(Architecture, NoFolderHoldsMoreThanFifteenSources) {
       for (const auto& file : fs::directory_iterator(entry.path())) {
         if (file.is_regular_file() && is_source(file.path())) ++sources;
       }
-      // "about fifteen": the public include folder of a library is its API and may hold a few more.
-      if (sources > 18) crowded.push_back(fs::relative(entry.path(), source_root).string());
+      if (sources > 16) crowded.push_back(fs::relative(entry.path(), source_root).string());
     }
   }
   EXPECT_TRUE(crowded.empty()) << crowded.front();

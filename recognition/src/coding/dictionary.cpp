@@ -23,7 +23,7 @@ extern "C" {
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "recognition/parallel.hpp"
+#include "common/parallel_for.hpp"
 
 namespace icub::recognition {
 namespace {

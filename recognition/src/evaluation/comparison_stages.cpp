@@ -4,10 +4,10 @@
 #include <chrono>
 
 #include "common/error.hpp"
+#include "common/parallel_for.hpp"
 #include "recognition/dataset.hpp"
 #include "recognition/mlcw_pooler.hpp"
 #include "recognition/mwl_pooler.hpp"
-#include "recognition/parallel.hpp"
 
 namespace icub::recognition::detail {
 namespace {

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.hpp"
-#include "recognition/parallel.hpp"
+#include "common/parallel_for.hpp"
 
 namespace icub::recognition {
 namespace fs = std::filesystem;

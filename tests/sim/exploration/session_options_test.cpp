@@ -92,7 +92,7 @@ TEST(ExplorationMode, RoundTripsThroughItsSpelling) {
     parse_exploration_mode("demonstrator");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.message(), "expected human or robot, got 'demonstrator'");
+    EXPECT_EQ(e.message(), "unknown exploration mode 'demonstrator' (expected human or robot)");
     EXPECT_EQ(e.field().value_or(""), "mode");
   }
 }

@@ -5,14 +5,20 @@
 #include <string>
 #include <string_view>
 
+#include "common/enum_names.hpp"
+
 namespace icub::sim {
 
 enum class ExplorationMode {
   human,  // a demonstrator holds the object and moves it in front of the robot
   robot,  // the object is in the robot's hand and the arm explores
 };
+inline constexpr auto kExplorationModeNames = enum_names<ExplorationMode>(
+    "exploration mode", {{ExplorationMode::human, "human"}, {ExplorationMode::robot, "robot"}});
 
-std::string to_string(ExplorationMode mode);  // "human" | "robot"
+inline std::string to_string(ExplorationMode mode) {  // "human" | "robot"
+  return kExplorationModeNames.print(mode);
+}
 // The inverse of to_string; anything else is an icub::Error (bad_usage) naming `field`.
 ExplorationMode parse_exploration_mode(std::string_view text, const std::string& field = "mode");
 

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-namespace icub::recognition {
+namespace icub {
 
 // `threads` ≤ 0: one per hardware core.
 inline int resolve_thread_count(int threads) {
@@ -53,4 +53,4 @@ void parallel_for(std::size_t count, int threads, Function&& function) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace icub::recognition
+}  // namespace icub

@@ -242,7 +242,8 @@ TEST(OptionTable, YamlValuesAreTypedAndErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("grid.step", "sizes"), "job.yaml:2: sizes: expected a number");
   EXPECT_EQ(error_of("grid.shape", "step"),
             "job.yaml:1: step: unknown shape '2' (expected box or ball)");
-  EXPECT_EQ(error_of("grid.seed", "seed"), "job.yaml:7: seed: expected a non-negative integer");
+  EXPECT_EQ(error_of("grid.seed", "seed"),
+            "job.yaml:7: seed: expected a non-negative integer, got '-3'");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -81,6 +82,13 @@ T parse_number(std::string_view text) {
         std::string("expected ").append(expected).append(", got '").append(text).append("'"),
         Error::Kind::bad_usage);
   }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value) || std::abs(value) > yaml::kLargestNumber)
+      throw Error(std::string("expected a finite number of magnitude at most 1e9, got '")
+                      .append(text)
+                      .append("'"),
+                  Error::Kind::bad_usage);
+  }
   return value;
 }
 
@@ -121,10 +129,13 @@ T number_from_yaml(const YAML::Node& node, const std::string& field,
   if constexpr (std::is_same_v<T, int>) {
     return yaml::as_int(node, field, context);
   } else if constexpr (std::is_integral_v<T>) {
-    const double value = yaml::as_number(node, field, context);
-    if (value < 0 || value != static_cast<double>(static_cast<T>(value)))
-      context.fail(node, field, "expected a non-negative integer");
-    return static_cast<T>(value);
+    // Parsed from the text, not through a double: a 64-bit seed keeps every digit.
+    if (!node.IsScalar()) context.fail(node, field, "expected a non-negative integer");
+    try {
+      return parse_number<T>(node.Scalar());
+    } catch (const Error& e) {
+      context.fail(node, field, e.message());
+    }
   } else {
     return static_cast<T>(yaml::as_number(node, field, context));
   }

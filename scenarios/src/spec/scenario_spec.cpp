@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/strict_yaml.hpp"
 #include "sim/model/scene_spec.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "spec/scenario_spec_reader.hpp"
@@ -27,7 +28,7 @@ sim::AcquisitionDay read_day(const YAML::Node& node, const std::string& field,
   MapReader map(node, field, context);
   if (auto n = map.take("index"); n) day.index = as_int(n, map.field("index"), context);
   if (auto n = map.take("seed"); n) {
-    day.seed = static_cast<std::uint64_t>(as_int(n, map.field("seed"), context));
+    day.seed = as_seed(n, map.field("seed"), context);
   }
   if (auto n = map.take("clutter_objects"); n) {
     day.clutter_objects = as_int(n, map.field("clutter_objects"), context);
@@ -190,9 +191,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     context.fail(mode, "mode", e.message());
   }
   if (auto n = map.take("seed"); n) {
-    const int seed = as_int(n, "seed", context);
-    if (seed < 0) context.fail(n, "seed", "must be ≥ 0");
-    spec.seed = static_cast<std::uint64_t>(seed);
+    spec.seed = as_seed(n, "seed", context);
   }
   if (auto n = map.take("realtime"); n) spec.realtime = as_bool(n, "realtime", context);
   if (auto n = map.take("world"); n) read_world(n, context, base_directory, spec.world);
@@ -228,11 +227,8 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
 }
 
 ScenarioSpec load_scenario_spec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open the scenario file").file(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario_spec(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parse_scenario_spec(yaml::read_yaml_file(path, "scenario file"), path,
+                             std::filesystem::path(path).parent_path().string());
 }
 
 std::string shipped_scenarios_directory() {

@@ -18,26 +18,34 @@ namespace {
 using namespace yaml;
 using Context = YamlContext;
 
-Eigen::Vector3d as_vector3(const YAML::Node& node, const std::string& field,
-                           const Context& context) {
-  const auto v = as_numbers(node, field, context, {3});
+// The twin's world fits in a cube of this half-size (metres); anything beyond is a typo.
+constexpr double kWorldHalfSize = 50.0;
+const NumberRange kCoordinate{-kWorldHalfSize, kWorldHalfSize};
+const NumberRange kUnitInterval{0.0, 1.0};
+const NumberRange kPositiveLength{0.0, kWorldHalfSize, Bound::open};
+
+Eigen::Vector3d as_vector3(const YAML::Node& node, const std::string& field, const Context& context,
+                           const NumberRange& range = kCoordinate) {
+  const auto v = as_numbers(node, field, context, {3}, range);
   return {v[0], v[1], v[2]};
 }
 
-Eigen::Vector2d as_vector2(const YAML::Node& node, const std::string& field,
-                           const Context& context) {
-  const auto v = as_numbers(node, field, context, {2});
+Eigen::Vector2d as_vector2(const YAML::Node& node, const std::string& field, const Context& context,
+                           const NumberRange& range = kCoordinate) {
+  const auto v = as_numbers(node, field, context, {2}, range);
   return {v[0], v[1]};
 }
 
 void read_surface(const YAML::Node& node, const std::string& field, const Context& context,
                   SurfaceSpec& surface) {
   MapReader map(node, field, context);
-  if (auto n = map.take("colour"); n) surface.colour = as_vector3(n, map.field("colour"), context);
+  if (auto n = map.take("colour"); n)
+    surface.colour = as_vector3(n, map.field("colour"), context, kUnitInterval);
   if (auto n = map.take("texture"); n)
     surface.texture = as_string(n, map.field("texture"), context);
   if (auto n = map.take("texture_scale"); n) {
-    surface.texture_scale = as_number(n, map.field("texture_scale"), context);
+    surface.texture_scale =
+        as_number(n, map.field("texture_scale"), context, {0.0, 1000.0, Bound::open});
   }
   map.finish();
 }
@@ -47,10 +55,13 @@ void read_table(const YAML::Node& node, const Context& context, TableSpec& table
   if (auto n = map.take("enabled"); n) table.enabled = as_bool(n, map.field("enabled"), context);
   if (auto n = map.take("position"); n)
     table.position = as_vector2(n, map.field("position"), context);
-  if (auto n = map.take("size"); n) table.size = as_vector2(n, map.field("size"), context);
-  if (auto n = map.take("height"); n) table.height = as_number(n, map.field("height"), context);
+  if (auto n = map.take("size"); n)
+    table.size = as_vector2(n, map.field("size"), context, kPositiveLength);
+  if (auto n = map.take("height"); n)
+    table.height = as_number(n, map.field("height"), context, {0.0, 3.0, Bound::open, Bound::open});
   if (auto n = map.take("thickness"); n) {
-    table.thickness = as_number(n, map.field("thickness"), context);
+    table.thickness =
+        as_number(n, map.field("thickness"), context, {0.0, 3.0, Bound::open, Bound::open});
   }
   if (auto n = map.take("surface"); n)
     read_surface(n, map.field("surface"), context, table.surface);
@@ -62,10 +73,11 @@ void read_room(const YAML::Node& node, const Context& context, RoomSpec& room) {
   if (auto n = map.take("floor"); n) read_surface(n, map.field("floor"), context, room.floor);
   if (auto n = map.take("walls"); n) read_surface(n, map.field("walls"), context, room.walls);
   if (auto n = map.take("half_extent"); n) {
-    room.half_extent = as_number(n, map.field("half_extent"), context);
+    room.half_extent =
+        as_number(n, map.field("half_extent"), context, {0.5, kWorldHalfSize, Bound::open});
   }
   if (auto n = map.take("wall_height"); n) {
-    room.wall_height = as_number(n, map.field("wall_height"), context);
+    room.wall_height = as_number(n, map.field("wall_height"), context, kPositiveLength);
   }
   map.finish();
 }
@@ -80,9 +92,10 @@ LightSpec read_light(const YAML::Node& node, const std::string& field, const Con
     if (light.direction.norm() < 1e-9) context.fail(n, map.field("direction"), "must not be zero");
   }
   if (auto n = map.take("intensity"); n) {
-    light.intensity = as_number(n, map.field("intensity"), context);
+    light.intensity = as_number(n, map.field("intensity"), context, kUnitInterval);
   }
-  if (auto n = map.take("colour"); n) light.colour = as_vector3(n, map.field("colour"), context);
+  if (auto n = map.take("colour"); n)
+    light.colour = as_vector3(n, map.field("colour"), context, kUnitInterval);
   if (auto n = map.take("cast_shadow"); n) {
     light.cast_shadow = as_bool(n, map.field("cast_shadow"), context);
   }
@@ -101,6 +114,10 @@ SceneObjectSpec read_object(const YAML::Node& node, const std::string& field,
   if (auto n = map.take("name"); n) object.name = as_string(n, map.field("name"), context);
   if (auto n = map.take("pose"); n) {
     const auto v = as_numbers(n, map.field("pose"), context, {2, 3, 7});
+    for (std::size_t i = 0; i < std::min<std::size_t>(v.size(), 3); ++i)
+      if (!kCoordinate.contains(v[i]))
+        context.fail(n[i], map.field("pose") + "[" + std::to_string(i) + "]",
+                     "must lie in " + kCoordinate.text() + ", got " + n[i].Scalar());
     object.on_table = v.size() == 2;
     object.position = {v[0], v[1], v.size() == 2 ? 0.0 : v[2]};
     if (v.size() == 7) {
@@ -116,9 +133,9 @@ SceneObjectSpec read_object(const YAML::Node& node, const std::string& field,
 
 void read_clutter(const YAML::Node& node, const Context& context, ClutterSpec& clutter) {
   MapReader map(node, "clutter", context);
-  if (auto n = map.take("count"); n) clutter.count = as_int(n, map.field("count"), context);
+  if (auto n = map.take("count"); n) clutter.count = as_int(n, map.field("count"), context, 0, 50);
   if (auto n = map.take("seed"); n) {
-    clutter.seed = static_cast<unsigned>(as_int(n, map.field("seed"), context));
+    clutter.seed = as_seed(n, map.field("seed"), context);
   }
   if (auto n = map.take("categories"); n) {
     if (!n.IsSequence()) context.fail(n, map.field("categories"), "expected a list of names");
@@ -127,7 +144,8 @@ void read_clutter(const YAML::Node& node, const Context& context, ClutterSpec& c
           as_string(n[i], map.field("categories") + "[" + std::to_string(i) + "]", context));
     }
   }
-  if (auto n = map.take("margin"); n) clutter.margin = as_number(n, map.field("margin"), context);
+  if (auto n = map.take("margin"); n)
+    clutter.margin = as_number(n, map.field("margin"), context, {0.0, 10.0});
   map.finish();
 }
 
@@ -147,19 +165,20 @@ void read_robot(const YAML::Node& node, const Context& context, RobotSpec& robot
   if (auto n = map.take("camera"); n) {
     MapReader camera(n, map.field("camera"), context);
     if (auto w = camera.take("width"); w)
-      robot.camera_width = as_int(w, camera.field("width"), context);
+      robot.camera_width = as_int(w, camera.field("width"), context, 16, 4096);
     if (auto h = camera.take("height"); h) {
-      robot.camera_height = as_int(h, camera.field("height"), context);
+      robot.camera_height = as_int(h, camera.field("height"), context, 16, 4096);
     }
-    if (auto f = camera.take("fx"); f) robot.camera_fx = as_number(f, camera.field("fx"), context);
+    if (auto f = camera.take("fx"); f)
+      robot.camera_fx = as_number(f, camera.field("fx"), context, {0.0, 1e5, Bound::open});
     camera.finish();
   }
   if (auto n = map.take("joints"); n) {
     MapReader joints(n, map.field("joints"), context);
     for (const auto& entry : n) {
       const auto name = entry.first.as<std::string>();
-      robot.initial_joints.emplace_back(name,
-                                        as_number(joints.take(name), joints.field(name), context));
+      robot.initial_joints.emplace_back(
+          name, as_number(joints.take(name), joints.field(name), context, {-7.0, 7.0}));  // rad
     }
     joints.finish();
   }
@@ -170,17 +189,19 @@ void read_robot(const YAML::Node& node, const Context& context, RobotSpec& robot
 void read_variation(const YAML::Node& node, const Context& context, VariationSpec& variation) {
   MapReader map(node, "variation", context);
   if (auto n = map.take("seed"); n) {
-    variation.seed = static_cast<unsigned>(as_int(n, map.field("seed"), context));
+    variation.seed = as_seed(n, map.field("seed"), context);
   }
   if (auto n = map.take("light_intensity"); n) {
-    variation.light_intensity = as_number(n, map.field("light_intensity"), context);
+    variation.light_intensity =
+        as_number(n, map.field("light_intensity"), context, {0.0, 1.0, Bound::closed, Bound::open});
   }
-  if (auto n = map.take("colour"); n) variation.colour = as_number(n, map.field("colour"), context);
+  if (auto n = map.take("colour"); n)
+    variation.colour = as_number(n, map.field("colour"), context, {0.0, 0.5});
   if (auto n = map.take("object_position"); n) {
-    variation.object_position = as_number(n, map.field("object_position"), context);
+    variation.object_position = as_number(n, map.field("object_position"), context, {0.0, 1.0});
   }
   if (auto n = map.take("object_yaw"); n) {
-    variation.object_yaw = as_number(n, map.field("object_yaw"), context);
+    variation.object_yaw = as_number(n, map.field("object_yaw"), context, {0.0, 7.0});
   }
   if (auto n = map.take("object_look"); n) {
     variation.object_look = as_bool(n, map.field("object_look"), context);
@@ -195,7 +216,8 @@ SceneSpec read_scene(const YAML::Node& root, const Context& context) {
   if (spec.name.empty()) spec.name = "scene";
   MapReader map(root, "", context);
   if (auto n = map.take("name"); n) spec.name = as_string(n, "name", context);
-  if (auto n = map.take("timestep"); n) spec.timestep = as_number(n, "timestep", context);
+  if (auto n = map.take("timestep"); n)
+    spec.timestep = as_number(n, "timestep", context, {kMinTimestep, 0.05});
   if (auto n = map.take("table"); n) read_table(n, context, spec.table);
   if (auto n = map.take("room"); n) read_room(n, context, spec.room);
   if (auto n = map.take("lights"); n) {
@@ -207,6 +229,10 @@ SceneSpec read_scene(const YAML::Node& root, const Context& context) {
   }
   if (auto n = map.take("objects"); n) {
     if (!n.IsSequence()) context.fail(n, "objects", "expected a list of objects");
+    if (n.size() > kMaxSceneObjects)
+      context.fail(n, "objects",
+                   "at most " + std::to_string(kMaxSceneObjects) + " objects, got " +
+                       std::to_string(n.size()));
     for (size_t i = 0; i < n.size(); ++i) {
       spec.objects.push_back(read_object(n[i], "objects[" + std::to_string(i) + "]", context));
     }
@@ -241,7 +267,9 @@ void SceneSpec::check() const {
   require(!name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTU"
                                                   "VWXYZ0123456789_-") == std::string::npos,
           "name", "scene name must be letters, digits, '_' or '-'");
-  require(timestep > 0.0 && timestep <= 0.05, "timestep", "must lie in (0, 0.05] s");
+  require(timestep >= kMinTimestep && timestep <= 0.05, "timestep", "must lie in [1e-05, 0.05] s");
+  require(objects.size() <= kMaxSceneObjects, "objects",
+          "at most " + std::to_string(kMaxSceneObjects) + " objects");
   require(table.size.minCoeff() > 0.0, "table.size", "must be positive");
   require(table.height > 0.0 && table.height < 3.0, "table.height", "must lie in (0, 3) m");
   require(table.thickness > 0.0 && table.thickness < table.height, "table.thickness",
@@ -304,11 +332,7 @@ SceneSpec parse_scene_spec(const std::string& yaml_text, const std::string& sour
 }
 
 SceneSpec load_scene_spec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open the scene file").file(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scene_spec(text.str(), path);
+  return parse_scene_spec(read_yaml_file(path, "scene file"), path);
 }
 
 std::string default_scene_path() {

@@ -3,11 +3,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "common/error.hpp"
+#include "common/strict_yaml.hpp"
 #include "sim/objects/object_shapes.hpp"
 
 #ifndef ICUB_TWIN_MODELS_DIR
@@ -32,11 +35,18 @@ struct Reader {
   template <typename T>
   T scalar(const YAML::Node& node, const std::string& field, const char* what) const {
     if (!node.IsScalar()) fail(node, field, std::string("expected ") + what);
+    T value{};
     try {
-      return node.as<T>();
+      value = node.as<T>();
     } catch (const YAML::Exception&) {
       fail(node, field, std::string("expected ") + what + ", got '" + node.Scalar() + "'");
     }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(value) || std::abs(value) > yaml::kLargestNumber)
+        fail(node, field,
+             std::string("expected a finite ") + what + ", got '" + node.Scalar() + "'");
+    }
+    return value;
   }
 
   Colour colour(const YAML::Node& node, const std::string& field) const {
@@ -50,9 +60,11 @@ struct Reader {
 
   void only_keys(const YAML::Node& map, const std::string& field,
                  const std::set<std::string>& allowed) const {
+    std::set<std::string> seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>();
       if (!allowed.count(key)) fail(kv.first, field + "." + key, "unknown key '" + key + "'");
+      if (!seen.insert(key).second) fail(kv.first, field + "." + key, "the key is given twice");
     }
   }
 
@@ -170,11 +182,7 @@ void ObjectSpec::check() const {
 }
 
 ObjectCatalogue ObjectCatalogue::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open the object catalogue").file(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(yaml::read_yaml_file(path, "object catalogue"), path);
 }
 
 ObjectCatalogue ObjectCatalogue::parse(const std::string& yaml_text, const std::string& source) {

@@ -94,7 +94,8 @@ TEST(SceneSpec, ErrorsNameFileLineAndField) {
       "scene.yaml: objects[0].pose: [x, y] stands the object on the table, but the scene has "
       "no table: give x, y, z");
   // Range checks after reading name the field (and the file).
-  EXPECT_EQ(parse_error("table: {height: -1}\n"), "scene.yaml: table.height: must lie in (0, 3) m");
+  EXPECT_EQ(parse_error("table: {height: -1}\n"),
+            "scene.yaml:1: table.height: must lie in (0, 3), got -1");
   EXPECT_EQ(parse_error("table: {surface: {texture: marble}}\n"),
             "scene.yaml: table.surface.texture: unknown texture 'marble' (plain, checker, wood or "
             "noise)");

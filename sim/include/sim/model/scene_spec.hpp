@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,6 +100,11 @@ struct VariationSpec {
   double object_yaw = 0.0;       // jitter of each object's rotation about z, rad
   bool object_look = false;      // true: objects get the seeded "day" look (object_fragment.hpp)
 };
+
+// Limits of a scene file (docs/reliability.md): more objects than this overflow what the
+// off-screen renderer can draw; a shorter step would make a second of simulation take hours.
+inline constexpr std::size_t kMaxSceneObjects = 200;
+inline constexpr double kMinTimestep = 1e-5;  // s
 
 struct SceneSpec {
   std::string name = "scene";  // model name (letters, digits, '_' and '-')

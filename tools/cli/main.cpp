@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/command_registry.hpp"
+#include "cli/number_flags.hpp"
 #include "cli/version.hpp"
 #include "common/error.hpp"
 
@@ -37,8 +38,9 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "Log debug details to stderr");
   app.add_flag("-q,--quiet", quiet, "Log only errors");
   app.require_subcommand(1);
-  // Logging is configured before any subcommand callback runs.
+  // Logging is configured, and the number flags checked, before any subcommand callback runs.
   app.parse_complete_callback([&] {
+    icub::cli::check_number_flags(app);
     auto logger = spdlog::stderr_color_mt("icub-twin");
     spdlog::set_default_logger(logger);
     spdlog::set_pattern("%^[%L]%$ %v");

@@ -22,6 +22,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace icub::recognition {
 
@@ -47,6 +48,7 @@ class ArchiveReader {
   bool has(const std::string& name) const { return blobs_.count(name) != 0; }
   // Throws icub::Error naming the file and the blob if it is absent.
   const Eigen::MatrixXf& matrix(const std::string& name) const;
+  std::vector<std::string> names() const;  // every blob, in name order
   const std::string& path() const { return path_; }
 
  private:

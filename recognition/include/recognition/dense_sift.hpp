@@ -45,6 +45,9 @@ struct DenseSiftOptions {
   static const OptionTable<DenseSiftOptions>& table();  // "sift.step", "sift.patch_sizes", ...
 };
 
+// Every SIFT descriptor has 4 × 4 cells of 8 orientation bins.
+inline constexpr int kSiftDescriptorSize = 128;
+
 class DenseSift {
  public:
   explicit DenseSift(DenseSiftOptions options);

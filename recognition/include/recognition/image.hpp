@@ -1,7 +1,9 @@
 // Image helpers shared by the recognition stages: any OpenCV image in, what the stages need out.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 namespace icub::recognition {
@@ -10,8 +12,19 @@ namespace icub::recognition {
 // Throws icub::Error (field "image") for an empty image or an unsupported type.
 cv::Mat to_grey_float(const cv::Mat& image);
 
+// Images larger than this are refused before they are decoded (docs/reliability.md): a small
+// file can declare a huge image, and dense SIFT of a 4096 × 4096 one already needs ~0.5 GB.
+inline constexpr std::int64_t kMaxImagePixels = 4096LL * 4096;
+
+// The width × height a PNG, JPEG or PNM (ppm, pgm) file declares in its header, read without
+// decoding; empty for another format or a header that cannot be parsed.
+std::optional<cv::Size> declared_image_size(const std::string& path);
+
+// Throws icub::Error naming the path when the file declares more than kMaxImagePixels pixels.
+void check_declared_image_size(const std::string& path);
+
 // Reads an image file (png, jpg, jpeg, ppm, pgm) as 8-bit BGR. Throws icub::Error naming the path
-// when the file is missing, unreadable or empty.
+// when the file is missing, unreadable, empty or larger than kMaxImagePixels.
 cv::Mat read_image(const std::string& path);
 
 }  // namespace icub::recognition

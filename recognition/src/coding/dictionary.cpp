@@ -232,6 +232,8 @@ Dictionary Dictionary::load(const std::string& path) {
     throw Error("trailing bytes after the dictionary").file(path);
   if (checksum != fnv1a(dictionary.atoms.data(), bytes))
     throw Error("dictionary checksum mismatch (corrupt file)").file(path);
+  if (!dictionary.atoms.allFinite())
+    throw Error("the dictionary holds non-finite numbers").file(path);
   return dictionary;
 }
 

@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/parallel_for.hpp"
+#include "recognition/image.hpp"
 
 namespace icub::recognition {
 namespace fs = std::filesystem;
@@ -59,6 +60,7 @@ ImageFolder scan_image_folder(const std::string& root) {
 std::vector<cv::Mat> load_images(const ImageFolder& folder, int threads) {
   std::vector<cv::Mat> images(folder.items.size());
   parallel_for(images.size(), threads, [&](std::size_t i) {
+    check_declared_image_size(folder.items[i].path);
     images[i] = cv::imread(folder.items[i].path, cv::IMREAD_COLOR);
   });
   std::vector<std::string> bad;

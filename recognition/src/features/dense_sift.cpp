@@ -53,7 +53,7 @@ Descriptors DenseSift::compute_shifted(const cv::Mat& image, int dx, int dy) con
                 (dx || dy ? " after the grid shift" : ""))
         .field("image");
 
-  constexpr int descriptor_size = 128;
+  constexpr int descriptor_size = kSiftDescriptorSize;
   struct Scale {
     std::unique_ptr<VlDsiftFilter, FilterDeleter> filter;
     int columns = 0;

@@ -157,6 +157,12 @@ ArchiveReader ArchiveReader::read(const std::string& path, const std::string& ki
   return reader;
 }
 
+std::vector<std::string> ArchiveReader::names() const {
+  std::vector<std::string> all;
+  for (const auto& entry : blobs_) all.push_back(entry.first);
+  return all;
+}
+
 const Eigen::MatrixXf& ArchiveReader::matrix(const std::string& name) const {
   const auto found = blobs_.find(name);
   if (found == blobs_.end()) throw Error("model file lacks the blob '" + name + "'").file(path_);

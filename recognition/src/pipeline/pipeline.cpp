@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/parallel_for.hpp"
+#include "recognition/dense_sift.hpp"
 
 namespace icub::recognition {
 namespace {
@@ -256,6 +257,13 @@ Pipeline Pipeline::load(const std::string& path) {
       std::make_shared<const Dictionary>(Dictionary{archive.matrix("dictionary")});
   if (pipeline.dictionary_->size() != options.dictionary.size)
     throw Error("dictionary size disagrees with the options").file(path);
+  if (pipeline.dictionary_->dimension() != kSiftDescriptorSize)
+    throw Error("the dictionary's atoms have " + std::to_string(pipeline.dictionary_->dimension()) +
+                " entries; SIFT descriptors have " + std::to_string(kSiftDescriptorSize))
+        .file(path)
+        .field("dictionary");
+  if (!pipeline.dictionary_->atoms.allFinite())
+    throw Error("the dictionary holds non-finite numbers").file(path).field("dictionary");
   pipeline.coder_ = make_coder(options.coder, pipeline.dictionary_);
   pipeline.pooler_->load(archive, "pooler");
   pipeline.classifier_ = make_classifier(options.classifier);
@@ -263,6 +271,9 @@ Pipeline Pipeline::load(const std::string& path) {
   if (pipeline.classifier_->n_classes() != static_cast<int>(pipeline.class_names_.size()) ||
       pipeline.classifier_->model().dimension() != pipeline.representation_dimension())
     throw Error("classifier disagrees with the class names or the representation size").file(path);
+  const LinearModel& model = pipeline.classifier_->model();
+  if (!model.weights.allFinite() || !model.bias.allFinite())
+    throw Error("the classifier holds non-finite weights").file(path).field("classifier");
   return pipeline;
 }
 

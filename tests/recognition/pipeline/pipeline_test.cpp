@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "common/error.hpp"
+#include "recognition/archive.hpp"
 
 namespace {
 
@@ -213,6 +215,42 @@ TEST_F(PipelineTest, CorruptOrWrongVersionModelFilesAreRefusedNamingTheFile) {
   std::string future = bytes;
   future[8 + 4 + 8] = static_cast<char>(kPipelineFormatVersion + 1);
   expect_refused(future, "version");
+  std::remove(path.c_str());
+}
+
+// A model whose checksums are right but whose contents cannot serve the pipeline: atoms that are
+// not SIFT-sized (they would be read past the descriptors' end), non-finite numbers.
+TEST_F(PipelineTest, ModelsWithWrongSizedAtomsOrNonFiniteNumbersAreRefused) {
+  const std::string path = temp_path("pipeline-hostile.icubrec");
+  trained_->save(path);
+  const ArchiveReader good = ArchiveReader::read(path, "pipeline", kPipelineFormatVersion);
+  const auto rewritten = [&](const std::string& blob, const Eigen::MatrixXf& replacement) {
+    ArchiveWriter writer("pipeline", kPipelineFormatVersion);
+    writer.header() = good.header();
+    for (const std::string& name : good.names())
+      writer.add(name, name == blob ? replacement : good.matrix(name));
+    writer.write(path);
+  };
+  const auto expect_refused = [&](const std::string& words) {
+    try {
+      Pipeline::load(path);
+      ADD_FAILURE() << "expected an error: " << words;
+    } catch (const icub::Error& e) {
+      EXPECT_EQ(e.file().value_or(""), path);
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  const Eigen::MatrixXf& atoms = good.matrix("dictionary");
+  rewritten("dictionary", Eigen::MatrixXf::Ones(256, atoms.cols()));
+  expect_refused("the dictionary's atoms have 256 entries; SIFT descriptors have 128");
+  Eigen::MatrixXf poisoned = atoms;
+  poisoned(3, 2) = std::numeric_limits<float>::quiet_NaN();
+  rewritten("dictionary", poisoned);
+  expect_refused("non-finite");
+  Eigen::MatrixXf weights = good.matrix("classifier.weights");
+  weights(0, 0) = std::numeric_limits<float>::infinity();
+  rewritten("classifier.weights", weights);
+  expect_refused("the classifier holds non-finite weights");
   std::remove(path.c_str());
 }
 

@@ -1,0 +1,81 @@
+// Image files: the size a header declares is read without decoding, and an image larger than the
+// limit is refused naming the file before any pixel memory is taken.
+#include "recognition/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace icub::recognition {
+namespace {
+
+std::string temp_file(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("icub_twin_image_" + name)).string();
+}
+
+// A PNG that is only a signature and an IHDR chunk declaring width × height (a few bytes on
+// disk, however large the image it claims).
+void write_png_header(const std::string& path, std::uint32_t width, std::uint32_t height) {
+  std::string bytes = "\x89PNG\r\n\x1a\n";
+  const auto u32 = [&](std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) bytes += static_cast<char>(v >> shift & 0xFF);
+  };
+  u32(13);
+  bytes += "IHDR";
+  u32(width);
+  u32(height);
+  bytes += std::string("\x08\x02\x00\x00\x00", 5);
+  u32(0);  // CRC: never checked, the file is refused before decoding
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+TEST(DeclaredImageSize, MatchesTheDecodedSizeForPngJpegAndPnm) {
+  const cv::Mat image(37, 53, CV_8UC3, cv::Scalar(10, 200, 30));
+  for (const char* extension : {".png", ".jpg", ".ppm"}) {
+    const std::string path = temp_file(std::string("small") + extension);
+    ASSERT_TRUE(cv::imwrite(path, image));
+    const auto size = declared_image_size(path);
+    ASSERT_TRUE(size.has_value()) << extension;
+    EXPECT_EQ(*size, cv::Size(53, 37)) << extension;
+    EXPECT_EQ(read_image(path).size(), cv::Size(53, 37));
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(DeclaredImageSize, UnknownOrTruncatedHeadersDeclareNothing) {
+  const std::string path = temp_file("not-an-image.png");
+  std::ofstream(path) << "hello";
+  EXPECT_FALSE(declared_image_size(path).has_value());
+  EXPECT_FALSE(declared_image_size(temp_file("missing.png")).has_value());
+  std::filesystem::remove(path);
+}
+
+TEST(ReadImage, AHugeDeclaredImageIsRefusedBeforeDecoding) {
+  const std::string path = temp_file("huge.png");
+  write_png_header(path, 20000, 20000);
+  EXPECT_LT(std::filesystem::file_size(path), 100u);
+  try {
+    read_image(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file().value_or(""), path);
+    EXPECT_EQ(e.message(),
+              "the image declares 20000×20000 pixels; at most 16777216 (4096 × 4096) are read");
+  }
+  write_png_header(path, 4096, 4096);  // at the limit: passes the size check, fails decoding
+  try {
+    read_image(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("cannot read image"), std::string::npos) << e.message();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace icub::recognition

@@ -10,44 +10,91 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "common/error.hpp"
+#include "datasets/dataset_lock.hpp"
+#include "datasets/sequence_record.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::datasets {
 namespace fs = std::filesystem;
 namespace {
 
-// What a dataset directory was generated with; --resume refuses to mix datasets.
+// The version of the on-disk format: 2 adds the records' file lists and this file's inputs.
+constexpr int kFormatVersion = 2;
+
+nlohmann::json scene_identity(const fs::path& scene) {
+  if (scene.empty()) return "none";
+  std::ifstream in(scene, std::ios::binary);
+  std::stringstream content;
+  content << in.rdbuf();
+  if (!in) throw Error("cannot read the scene file").file(scene.string()).field("scene");
+  return {{"path", scene.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(content.str()))}};
+}
+
+// What a dataset directory was generated with: every input that shapes its bytes.
 nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
   const PlannedSequence& first = plan.sequences.front();
-  return {{"preset", std::string(preset_name(options.preset))},
+  return {{"format", kFormatVersion},
+          {"preset", std::string(preset_name(options.preset))},
           {"seed", options.seed},
           {"frames", first.frames},
           {"resolution", {first.outputs.width, first.outputs.height}},
+          {"scene", scene_identity(options.scene)},
+          {"png_compression", options.images.png_compression},
+          {"jpeg_quality", options.images.jpeg_quality},
           {"sequences", plan.sequences.size()}};
+}
+
+std::string describe(const std::string& key, const nlohmann::json& value) {
+  if (key == "scene" && value.is_object())
+    return value.value("path", "?") + " (hash " + value.value("fnv1a64", "?") + ")";
+  if (key == "resolution" && value.is_array() && value.size() == 2)
+    return value[0].dump() + "x" + value[1].dump();
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+// The inputs are compared in this order; the first that differs is the one reported.
+constexpr const char* kIdentityKeys[] = {"preset",       "seed",   "frames",
+                                         "resolution",   "scene",  "png_compression",
+                                         "jpeg_quality", "format", "sequences"};
+
+bool same_input(const std::string& key, const nlohmann::json& existing,
+                const nlohmann::json& wanted) {
+  // A scene is its content: the same file under another path makes the same bytes.
+  if (key == "scene" && existing.is_object() && wanted.is_object())
+    return existing.value("fnv1a64", "") == wanted.value("fnv1a64", "");
+  return existing == wanted;
 }
 
 void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
   const fs::path path = options.out / "generator.json";
   const nlohmann::json wanted = dataset_identity(options, plan);
-  if (fs::exists(path)) {
-    std::ifstream in(path);
-    nlohmann::json existing;
-    try {
-      existing = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(std::string("not JSON: ") + e.what()).file(path.string());
-    }
-    if (existing != wanted)
-      throw usage_error(options.out.string() + " holds a dataset generated with " +
-                            existing.dump() + ", not " + wanted.dump() +
-                            "; use another output directory or delete it",
-                        "out");
+  if (!fs::exists(path)) {
+    write_file_atomically(path, wanted.dump(2) + "\n");
     return;
   }
-  write_file_atomically(path, wanted.dump(2) + "\n");
+  std::ifstream in(path);
+  nlohmann::json existing;
+  try {
+    existing = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("not JSON: ") + e.what()).file(path.string());
+  }
+  if (!existing.is_object()) throw Error("expected a JSON object").file(path.string());
+  // Keys an older generator.json lacks are unknown, not different.
+  for (const char* key : kIdentityKeys) {
+    if (!existing.contains(key) || same_input(key, existing[key], wanted[key])) continue;
+    const std::string what = "the dataset in " + options.out.string() + " was generated with " +
+                             key + "=" + describe(key, existing[key]) + ", not " +
+                             describe(key, wanted[key]);
+    if (options.resume)
+      throw usage_error(what + "; resume with the same inputs or use another output directory",
+                        "resume");
+    throw usage_error(what + "; use another output directory or delete it", "out");
+  }
 }
 
 double process_cpu_seconds() {
@@ -209,6 +256,7 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
                 (error ? error.message() : std::string("not a directory")))
         .file(options.out.string())
         .field("out");
+  const DatasetLock lock(options.out);  // held until this function returns or throws
   // Every run (fresh or resumed) may reuse the directory of the same dataset (its other
   // shards, a killed run), never one generated with other options.
   check_or_write_identity(options, plan);
@@ -220,11 +268,19 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
     const PlannedSequence& s = plan.sequences[p];
     if (options.select && !options.select(s)) continue;
     if (options.resume && sequence_state(options.out, s.key) == SequenceState::complete) {
-      ++summary.sequences_skipped;
-      skipped_frames += std::uint64_t(s.frames);
-    } else {
-      todo.push_back(&s);
+      const std::optional<std::string> damage = sequence_damage(
+          options.out, s.key, s.frames, options.verify ? FileCheck::checksum : FileCheck::size);
+      if (!damage) {
+        ++summary.sequences_skipped;
+        skipped_frames += std::uint64_t(s.frames);
+        continue;
+      }
+      summary.sequences_damaged.push_back(s.key.id());
+      if (options.notice)
+        options.notice("resume: sequence " + s.key.id() + " is damaged (" + *damage +
+                       "); generating it again");
     }
+    todo.push_back(&s);
   }
 
   std::uint64_t shard_frames = skipped_frames;

@@ -227,7 +227,10 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
           .add("shard", &O::shard, "Generate only shard I of N (I/N, 0-based)", {}, shard_codec())
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
           .add("resume", &O::resume,
-               "Keep the complete sequences of the directory, redo partial ones")
+               "Keep the complete sequences of the directory, redo partial and damaged ones")
+          .add("verify", &O::verify,
+               "With --resume: compare every file's checksum too (reads the dataset), not only "
+               "its size")
           .rule([](const O& o) {
             if ((o.width == 0) != (o.height == 0))
               throw usage_error("give both width and height", o.width == 0 ? "width" : "height");

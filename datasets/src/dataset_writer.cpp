@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "datasets/sequence_record.hpp"
 
 namespace icub::datasets {
 namespace fs = std::filesystem;
@@ -156,6 +157,11 @@ void ManifestWriter::append(const ManifestRecord& record) {
   ++lines_;
 }
 
+void ManifestWriter::append_last_line(std::string_view line) {
+  if (fd_ < 0) throw Error("append after close").file(path_.string());
+  write_all(fd_, std::string(line) + "\n", path_);
+}
+
 void ManifestWriter::close() {
   if (fd_ < 0) return;
   const int fd = fd_;
@@ -175,7 +181,7 @@ std::vector<ManifestRecord> read_manifest(const fs::path& path) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty()) continue;
+    if (line.empty() || is_sequence_files_line(line)) continue;
     try {
       records.push_back(parse_manifest_line(line));
     } catch (Error& e) {
@@ -240,18 +246,18 @@ void SequenceWriter::write_frame(FrameOutput frame) {
   if (committed_) throw Error("write after commit").file(paths_.manifest.string());
   const std::string name = paths_.frame_name(frame.index);
   const fs::path image = paths_.frames_dir / name;
-  write_image_atomically(image, frame.frame, images_);
+  write_image(image, frame.frame);
   if (!frame.right_frame.empty()) {
     if (paths_.right_frames_dir.empty())
       throw Error("this preset has no right-eye frames").field("FrameOutput.right_frame");
-    write_image_atomically(paths_.right_frames_dir / name, frame.right_frame, images_);
+    write_image(paths_.right_frames_dir / name, frame.right_frame);
   }
   ManifestRecord& record = frame.record;
   record.image = relative_to_root(image, root_);
   record.crop.clear();
   if (!frame.crop.empty()) {
     const fs::path crop = paths_.crops_dir / paths_.crop_name(frame.index);
-    write_image_atomically(crop, frame.crop, images_);
+    write_image(crop, frame.crop);
     record.crop = relative_to_root(crop, root_);
   }
   record.mode = key_.mode;
@@ -267,11 +273,25 @@ void SequenceWriter::write_frame(FrameOutput frame) {
       {name, record.t, frame.box_time.value_or(record.t), record.box_detected, frame.blob_pixels}));
 }
 
+void SequenceWriter::write_image(const fs::path& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = encode_image(image, image_format_for(path), images_);
+  } catch (Error& e) {
+    e.file(path.string());
+    throw;
+  }
+  write_file_atomically(path, bytes, images_.sync);
+  files_.push_back({relative_to_root(path, root_), bytes.size(), fnv1a64(bytes)});
+}
+
 void SequenceWriter::commit() {
   if (committed_) return;
   std::string text;
   for (const std::string& line : img_info_) text += line + "\n";
-  write_file_atomically(paths_.frames_dir / "img_info.txt", text);
+  const fs::path img_info = paths_.frames_dir / "img_info.txt";
+  write_file_atomically(img_info, text);
+  files_.push_back({relative_to_root(img_info, root_), text.size(), fnv1a64(text)});
   // Every image of the sequence reaches the disk before the completion marker does.
   const int directory = ::open(paths_.frames_dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (directory < 0 || ::syncfs(directory) != 0) {
@@ -281,6 +301,7 @@ void SequenceWriter::commit() {
         .file(paths_.frames_dir.string());
   }
   ::close(directory);
+  manifest_.append_last_line(sequence_files_line(files_, manifest_.lines()));
   manifest_.close();
   std::error_code error;
   // A crop directory the sequence owns stays only if it holds crops (a human-mode sequence whose
@@ -297,24 +318,21 @@ void SequenceWriter::commit() {
 AssembledManifest assemble_manifest(const fs::path& root, const std::vector<SequenceKey>& keys,
                                     const fs::path& output) {
   AssembledManifest result;
+  // Every record is read and checked before it goes into the temporary; the temporary replaces
+  // `output` only once all of them passed, so a bad record never replaces a good manifest.
   AtomicFileWriter out(output);
-  std::vector<char> buffer(1 << 16);
   for (const SequenceKey& key : keys) {
     const SequencePaths paths = sequence_paths(root, key);
-    std::ifstream in(paths.manifest, std::ios::binary);
-    if (!in) {
+    if (!fs::exists(paths.manifest)) {
       result.missing.push_back(key.id());
       continue;
     }
+    const SequenceRecord record = read_sequence_record(paths.manifest);
     ++result.sequences;
-    while (in) {
-      in.read(buffer.data(), std::streamsize(buffer.size()));
-      const std::size_t n = std::size_t(in.gcount());
-      result.lines +=
-          std::size_t(std::count(buffer.begin(), buffer.begin() + std::ptrdiff_t(n), '\n'));
-      out.write(std::string_view(buffer.data(), n));
-    }
-    if (in.bad()) throw Error("cannot read the sequence manifest").file(paths.manifest.string());
+    std::string text;
+    for (const std::string& line : record.manifest_lines) text += line + "\n";
+    out.write(text);
+    result.lines += record.manifest_lines.size();
   }
   out.commit();
   return result;

@@ -19,12 +19,14 @@
 // The days of a preset share one AcquisitionDay per index (seed from the dataset seed and the
 // day), so all sequences of a day have the same look, as in iCubWorld.
 //
-// The run (generate_dataset) takes the sequences of one shard, skips the complete ones on
-// --resume (a partial one is redone from scratch by SequenceWriter), hands the rest to `jobs`
-// worker threads (each creates its own sessions, hence its own GL context, through the factory),
-// then assembles DIR/manifest.jsonl over the *whole* plan (complete sequences only, canonical
-// order) and writes DIR/summary.json from it. Shards may run one after the other or at the same
-// time into the same DIR; the last one to finish writes the full manifest (or run
+// The run (generate_dataset) locks DIR (dataset_lock.hpp), checks or writes DIR/generator.json
+// (every input that shapes the bytes: a dataset never mixes two), takes the sequences of one
+// shard, skips the complete ones on --resume once their record and files check out
+// (sequence_record.hpp; a partial or damaged one is redone from scratch by SequenceWriter), hands
+// the rest to `jobs` worker threads (each creates its own sessions, hence its own GL context,
+// through the factory), then assembles DIR/manifest.jsonl over the *whole* plan (complete sequences
+// only, canonical order) and writes DIR/summary.json from it. Shards may run one after the other or
+// at the same time into the same DIR; the last one to finish writes the full manifest (or run
 // `--resume` without a shard afterwards: it skips everything and assembles).
 //
 //   GeneratorOptions options;  options.preset = DatasetPreset::hello_icubworld;
@@ -60,13 +62,15 @@ struct PlannedSequence;
 
 struct GeneratorOptions {
   DatasetPreset preset = DatasetPreset::hello_icubworld;
-  std::filesystem::path out;  // dataset root (created unless dry_run)
-  std::uint64_t seed = 1;     // dataset seed: every sequence and day seed derives from it
-  int frames = 0;             // frames per sequence; 0 → the preset's (500 / 200 / 150)
-  int width = 0, height = 0;  // eye image size; 0 → the preset's (320×240 / 640×480)
-  ShardSpec shard;            // this run's part of the plan
-  int jobs = 1;               // worker threads, each with its own sessions and GL context
-  bool resume = false;        // skip complete sequences (partial ones are redone)
+  std::filesystem::path out;    // dataset root (created unless dry_run)
+  std::uint64_t seed = 1;       // dataset seed: every sequence and day seed derives from it
+  int frames = 0;               // frames per sequence; 0 → the preset's (500 / 200 / 150)
+  int width = 0, height = 0;    // eye image size; 0 → the preset's (320×240 / 640×480)
+  ShardSpec shard;              // this run's part of the plan
+  int jobs = 1;                 // worker threads, each with its own sessions and GL context
+  bool resume = false;          // skip complete sequences (partial and damaged ones are redone)
+  bool verify = false;          // with resume: check the checksum of every file, not only its size
+  std::filesystem::path scene;  // the scene file the factory loads ("" → the built-in scene)
   // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
   // docs/tuning.md#png-setting).
   ImageWriteOptions images{.png_compression = kPngFastest};
@@ -74,9 +78,12 @@ struct GeneratorOptions {
   // returns true (empty: all); the others count as missing in the assembled manifest.
   std::function<bool(const PlannedSequence&)> select;
   bool record_stage_times = false;  // fill GeneratorSummary::stage_times (frame_stage_timer.hpp)
+  // One-line notices of the run ("resume: sequence <id> is damaged (...); generating it again"),
+  // told as they happen; the CLI prints them on stderr.
+  std::function<void(const std::string& line)> notice;
   // Throws icub::usage_error naming the field ("frames", "width", "jobs", "out", ...).
   void check() const;
-  // preset, out, seed, frames, width, height, shard, jobs, resume.
+  // preset, out, seed, frames, width, height, shard, jobs, resume, verify.
   static const OptionTable<GeneratorOptions>& table();
 };
 
@@ -146,6 +153,7 @@ struct GeneratorSummary {
   double cpu_s = 0.0;
   std::size_t sequences_complete = 0, sequences_skipped = 0, sequences_generated = 0;
   std::vector<std::string> sequences_missing;  // of the whole plan (other shards, failures)
+  std::vector<std::string> sequences_damaged;  // complete on disk but damaged: redone (--resume)
   // With GeneratorOptions::record_stage_times: the workers' time per stage, summed over them.
   FrameStageTimes stage_times;
   DatasetQuality quality;
@@ -164,8 +172,9 @@ using GeneratorProgress = ProgressReporter::Callback;
 //    ...details: frames_generated, cpu_s, frames_per_cpu_s, sequences, human_iou_histogram}
 // (a fraction is null when the dataset has no frame it applies to). The first error of any job
 // stops the others at their next frame and is rethrown (icub::Error naming the file and reason);
-// sequences cut short stay partial, to be redone by --resume. With options.resume, a DIR
-// generated with another preset, seed, frame count or resolution is a usage error.
+// sequences cut short stay partial, to be redone by --resume. A DIR whose generator.json records
+// another input (preset, seed, frames, resolution, scene, image settings, format) is a usage
+// error naming the first one that differs; keys an older generator.json lacks are not compared.
 GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionFactory& factory,
                                  const GeneratorProgress& progress = {});
 

@@ -15,10 +15,11 @@
 // DIR/sequences/<id>.jsonl.partial (one write per line, so a killed run loses at most the line
 // being written) while its images are written atomically (rename, no per-file fsync) into the
 // directories it owns (dataset_layout.hpp). commit() writes img_info.txt, syncs the file system
-// (syncfs: every image of the sequence is on disk) and renames the manifest to
-// DIR/sequences/<id>.jsonl: that rename is the completion marker. So on `--resume`:
-//   complete (the .jsonl exists)  → skip;
-//   partial or absent             → SequenceWriter clears whatever the sequence owns and redoes it.
+// (syncfs: every image of the sequence is on disk), appends the file list and renames the
+// manifest to DIR/sequences/<id>.jsonl (the sequence record, sequence_record.hpp): that rename is
+// the completion marker. So on `--resume`:
+//   complete (the .jsonl exists) → skip, unless sequence_damage() finds it damaged;
+//   damaged, partial or absent   → SequenceWriter clears whatever the sequence owns and redoes it.
 // A sequence is never half-visible in the final manifest: assemble_manifest() concatenates the
 // complete sequence manifests in the canonical order (atomically), whatever the shards or the
 // order in which jobs finished.
@@ -41,6 +42,7 @@
 
 #include "common/atomic_file.hpp"
 #include "datasets/dataset_layout.hpp"
+#include "datasets/sequence_record.hpp"
 #include "perception/image_box.hpp"
 
 namespace icub::datasets {
@@ -77,6 +79,9 @@ class ManifestWriter {
   ManifestWriter& operator=(const ManifestWriter&) = delete;
 
   void append(const ManifestRecord& record);
+  // A line that is not a record (a sequence record's file list, sequence_record.hpp): not
+  // counted in lines(), nothing may follow it.
+  void append_last_line(std::string_view line);
   void close();  // fsync + close; errors name the path
   std::size_t lines() const { return lines_; }
 
@@ -86,7 +91,8 @@ class ManifestWriter {
   std::size_t lines_ = 0;
 };
 
-// Reads a manifest file (for tests, summaries, resume checks).
+// Reads a manifest file or a sequence record (for tests, summaries); a record's file list line
+// is skipped.
 std::vector<ManifestRecord> read_manifest(const std::filesystem::path& path);
 
 enum class SequenceState { absent, partial, complete };
@@ -110,8 +116,8 @@ class SequenceWriter {
   SequenceWriter(std::filesystem::path root, SequenceKey key, ImageWriteOptions images = {});
 
   void write_frame(FrameOutput frame);
-  // Writes img_info.txt (left/right), removes an owned crop directory left empty, closes the
-  // manifest and renames it into place.
+  // Writes img_info.txt (left/right), removes an owned crop directory left empty, ends the
+  // record with its file list (sequence_record.hpp), closes it and renames it into place.
   void commit();
 
   const SequencePaths& paths() const { return paths_; }
@@ -124,7 +130,11 @@ class SequenceWriter {
   SequencePaths paths_;
   ManifestWriter manifest_;
   std::vector<std::string> img_info_;
+  std::vector<RecordedFile> files_;  // every file written so far, with size and checksum
   bool committed_ = false;
+
+  // Encodes, checksums the encoded bytes and writes them atomically.
+  void write_image(const std::filesystem::path& path, const cv::Mat& image);
 };
 
 // Removes the files a sequence owns (its frame directories, its crops, its manifests).
@@ -136,8 +146,10 @@ struct AssembledManifest {
   std::size_t lines = 0;
 };
 
-// Concatenates the manifests of the complete sequences among `keys`, in that order, into
-// `output` (atomically). Streams: memory does not grow with the dataset.
+// Concatenates the manifest lines of the complete sequences among `keys`, in that order, into
+// `output` (atomically, without the records' file lists). Each record is checked first
+// (read_sequence_record): a bad one is an icub::Error naming its file and line, and `output`
+// keeps its old content. Memory holds one sequence at a time.
 AssembledManifest assemble_manifest(const std::filesystem::path& root,
                                     const std::vector<SequenceKey>& keys,
                                     const std::filesystem::path& output);

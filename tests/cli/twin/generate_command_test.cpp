@@ -2,8 +2,11 @@
 // nothing, a tiny real run (the twin's sessions, 3 frames per sequence) writes the iCubWorld
 // layout (byte-identical with 1 and 2 jobs) that `icub-twin evaluate`'s image-folder loader reads,
 // resume skips it, and a file-size limit ("disk full") is a clear error that leaves no temporary or
-// half-written file.
+// half-written file; --resume redoes a damaged sequence saying so, refuses other inputs, and one
+// writer at a time holds the output directory.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -60,6 +63,7 @@ TEST_F(GenerateCommand, BadFlagsAreUsageErrorsNamingTheFlag) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("img_info.txt"), std::string::npos);
   EXPECT_NE(help.out.find("--resume"), std::string::npos);
+  EXPECT_NE(help.out.find("--verify"), std::string::npos);
 }
 
 TEST_F(GenerateCommand, DryRunPrintsThePlanAndWritesNothing) {
@@ -134,6 +138,74 @@ TEST_F(GenerateCommand, TinyRealRunWritesALayoutThatEvaluateReads) {
             std::string::npos)
       << resumed.out;
   EXPECT_EQ(icub::testing::read_text_file((root / "manifest.jsonl")), manifest_before);
+}
+
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST_F(GenerateCommand, ResumeRedoesDamagedSequencesRefusesOtherInputsAndASecondWriter) {
+  // One sequence of two frames.
+  const fs::path root = out("one");
+  const std::string args =
+      " generate --preset hello-icubworld --frames 2 --shard 0/28 --out " + root.string();
+  const auto first = run_command(cli + args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string manifest = icub::testing::read_text_file((root / "manifest.jsonl").string());
+  const std::string id = "human/train/bananas";
+  const fs::path record = root / "sequences" / (id + ".jsonl");
+  ASSERT_TRUE(fs::exists(record));
+
+  // A truncated record: redone, said once, the manifest as it was.
+  fs::resize_file(record, fs::file_size(record) / 2);
+  const auto truncated = run_command(cli + args + " --resume");
+  ASSERT_EQ(truncated.exit_code, 0) << truncated.err;
+  EXPECT_EQ(occurrences(truncated.err, "resume: sequence " + id + " is damaged (sequences/" + id +
+                                           ".jsonl: line "),
+            1u)
+      << truncated.err;
+  EXPECT_EQ(occurrences(truncated.err, "; generating it again\n"), 1u) << truncated.err;
+  EXPECT_EQ(icub::testing::read_text_file((root / "manifest.jsonl").string()), manifest);
+
+  // A corrupted byte of the same size: only --verify sees it.
+  const fs::path frame = root / "frames/human/train/bananas/00001.png";
+  std::string bytes = icub::testing::read_text_file(frame.string());
+  bytes[bytes.size() / 2] ^= 0x01;
+  std::ofstream(frame, std::ios::binary | std::ios::trunc) << bytes;
+  const auto sizes = run_command(cli + args + " --resume");
+  ASSERT_EQ(sizes.exit_code, 0) << sizes.err;
+  EXPECT_EQ(sizes.err.find("is damaged"), std::string::npos) << sizes.err;
+  const auto verified = run_command(cli + args + " --resume --verify");
+  ASSERT_EQ(verified.exit_code, 0) << verified.err;
+  EXPECT_NE(verified.err.find("frames/human/train/bananas/00001.png: checksum "), std::string::npos)
+      << verified.err;
+
+  // Another seed is a usage error naming it.
+  const auto seed = run_command(cli + args + " --resume --seed 2");
+  EXPECT_EQ(seed.exit_code, 2) << seed.err;
+  EXPECT_NE(seed.err.find("--resume: the dataset in " + root.string() +
+                          " was generated with seed=1, not 2"),
+            std::string::npos)
+      << seed.err;
+
+  // A second writer is refused at once, naming the holder's pid; then the directory is free.
+  const int fd = ::open((root / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string pid = std::to_string(::getpid());
+  ASSERT_EQ(::write(fd, pid.data(), pid.size()), ssize_t(pid.size()));
+  const auto locked = run_command(cli + args + " --resume");
+  EXPECT_EQ(locked.exit_code, 1) << locked.err;
+  EXPECT_NE(
+      locked.err.find("another icub-twin generate (pid " + pid + ") is writing " + root.string()),
+      std::string::npos)
+      << locked.err;
+  ::close(fd);
+  const auto unlocked = run_command(cli + args + " --resume");
+  EXPECT_EQ(unlocked.exit_code, 0) << unlocked.err;
+  EXPECT_FALSE(fs::exists(root / ".lock"));
 }
 
 TEST_F(GenerateCommand, UnwritableOrFullDiskIsAClearErrorWithoutPartialFiles) {

@@ -26,8 +26,8 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset", "out",  "seed",  "frames",
-                                       "shard",  "jobs", "resume"};
+const std::vector<std::string> kFields{"preset", "out",  "seed",   "frames",
+                                       "shard",  "jobs", "resume", "verify"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -139,6 +139,8 @@ void print_summary(const datasets::GeneratorResult& result) {
 void run_generate(const GenerateArguments& args) {
   datasets::GeneratorOptions options;
   args.flags->apply(options);
+  options.scene = args.scene;
+  options.notice = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   if (!args.resolution.empty())
     std::tie(options.width, options.height) = parse_resolution(args.resolution);
   datasets::DatasetPlan plan;
@@ -179,8 +181,13 @@ for `icub-twin evaluate --train ... --test ...`. DIR/manifest.jsonl has one JSON
 frames/s and the quality figures; DIR/generator.json what the dataset was made with.
 
 Robustness: files appear atomically; a sequence is complete once DIR/sequences/<id>.jsonl
-exists. After a crash or Ctrl-C, run the same command with --resume: complete sequences are
-kept, partial ones redone. Shards split the sequences (position p goes to shard p mod N); run
+exists (its record: the manifest lines, then every file it wrote with its size and checksum).
+After a crash or Ctrl-C, run the same command with --resume: complete sequences are kept once
+their record parses and every file has its recorded size (--verify: and its checksum, which
+reads the whole dataset); partial and damaged ones are redone, each damaged one said on stderr.
+DIR/generator.json records the inputs that shape the bytes (preset, seed, frames, resolution,
+scene and its hash, image settings): another value is refused, naming it. One run at a time
+writes DIR (a lock on DIR/.lock; a second run is refused, naming the first one's pid). Shards split the sequences (position p goes to shard p mod N); run
 them on several machines or one after the other, then merge the folders and run once more with
 --resume (no --shard) to assemble the manifest.
 

@@ -1,0 +1,68 @@
+// The record of a complete sequence, DIR/sequences/<id>.jsonl, and how --resume checks it.
+//
+// A record holds one manifest line per frame (dataset_writer.hpp), then one last line listing
+// every file the sequence wrote — its frames (both eyes), its crops and its img_info.txt — with
+// the size and the FNV-1a 64 checksum of the bytes as they were encoded in memory:
+//   {"sequence_files": [{"bytes": n, "fnv1a64": "16 hex digits", "path": "frames/.../00000.png"},
+//                       ...], "sequence_frames": n}
+// (paths relative to the dataset root). assemble_manifest() leaves that line out of
+// DIR/manifest.jsonl. Records written before the file list existed have no such line: they
+// still assemble, but --resume counts them as damaged (it cannot tell them from a record cut at
+// a line boundary) and generates them again.
+//
+//   const SequenceRecord record = read_sequence_record(paths.manifest);  // throws file:line
+//   if (auto damage = sequence_damage(root, key, 20, FileCheck::size)) redo(key, *damage);
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "datasets/dataset_layout.hpp"
+
+namespace icub::datasets {
+
+// FNV-1a 64 of some bytes: the same on every machine, cheap enough to run on every encoded frame.
+std::uint64_t fnv1a64(std::span<const unsigned char> bytes);
+std::uint64_t fnv1a64(std::string_view bytes);
+std::string fnv1a64_hex(std::uint64_t hash);  // 16 lower-case hex digits
+
+struct RecordedFile {
+  std::string path;  // relative to the dataset root
+  std::uint64_t bytes = 0;
+  std::uint64_t fnv1a64 = 0;
+  bool operator==(const RecordedFile&) const = default;
+};
+
+// The last line of a record (no newline).
+std::string sequence_files_line(const std::vector<RecordedFile>& files, std::size_t frames);
+// Whether a line of a record is its file list (the line sequence_files_line writes).
+bool is_sequence_files_line(std::string_view line);
+
+struct SequenceRecord {
+  std::vector<std::string> manifest_lines;  // each one parses as a ManifestRecord
+  // The file list; none for a record without one (written before it existed, or cut short).
+  std::optional<std::vector<RecordedFile>> files;
+  std::size_t frames = 0;  // what the file list says; 0 without one
+};
+
+// Reads and checks a record: every manifest line parses, the file list (if any) is the last line
+// and well-formed. icub::Error naming the file and line otherwise.
+SequenceRecord read_sequence_record(const std::filesystem::path& path);
+
+enum class FileCheck {
+  size,      // every listed file exists with its recorded size (a stat per file)
+  checksum,  // and its bytes have the recorded checksum (reads every file)
+};
+
+// What is wrong with a complete sequence, "<file>: <reason>" (the file relative to root), or
+// none if its record parses, has a file list, lists `frames` frames and every listed file passes
+// `check`.
+std::optional<std::string> sequence_damage(const std::filesystem::path& root,
+                                           const SequenceKey& key, int frames, FileCheck check);
+
+}  // namespace icub::datasets

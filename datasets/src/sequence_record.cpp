@@ -1,0 +1,159 @@
+#include "datasets/sequence_record.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+#include "datasets/dataset_writer.hpp"
+
+namespace icub::datasets {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::string_view kFilesKey = "sequence_files";
+constexpr std::string_view kFramesKey = "sequence_frames";
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+constexpr std::uint64_t kFnvPrime = 0x100000001b3ull;
+
+std::uint64_t parse_hex(const std::string& text) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
+  if (text.size() != 16 || error != std::errc() || end != text.data() + text.size())
+    throw Error("expected 16 hex digits, got '" + text + "'").field("sequence_files.fnv1a64");
+  return value;
+}
+
+std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t& frames) {
+  try {
+    const json j = json::parse(line);
+    std::vector<RecordedFile> files;
+    for (const json& entry : j.at(kFilesKey))
+      files.push_back({entry.at("path").get<std::string>(), entry.at("bytes").get<std::uint64_t>(),
+                       parse_hex(entry.at("fnv1a64").get<std::string>())});
+    frames = j.at(kFramesKey).get<std::size_t>();
+    return files;
+  } catch (const json::exception& e) {
+    throw Error(std::string("bad file list: ") + e.what()).field(std::string(kFilesKey));
+  }
+}
+
+// Hashes a file in chunks; none if it cannot be read.
+std::optional<std::uint64_t> file_checksum(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::uint64_t hash = kFnvOffset;
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), std::streamsize(buffer.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      hash ^= static_cast<unsigned char>(buffer[std::size_t(i)]);
+      hash *= kFnvPrime;
+    }
+  }
+  if (in.bad()) return std::nullopt;
+  return hash;
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(std::span<const unsigned char> bytes) {
+  std::uint64_t hash = kFnvOffset;
+  for (const unsigned char b : bytes) {
+    hash ^= b;
+    hash *= kFnvPrime;
+  }
+  return hash;
+}
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+  return fnv1a64(std::span(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
+}
+
+std::string fnv1a64_hex(std::uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+std::string sequence_files_line(const std::vector<RecordedFile>& files, std::size_t frames) {
+  json list = json::array();
+  for (const RecordedFile& f : files)
+    list.push_back({{"path", f.path}, {"bytes", f.bytes}, {"fnv1a64", fnv1a64_hex(f.fnv1a64)}});
+  json j = json::object();
+  j[std::string(kFilesKey)] = std::move(list);
+  j[std::string(kFramesKey)] = frames;
+  return j.dump();  // keys sorted: the line starts with {"sequence_files":
+}
+
+bool is_sequence_files_line(std::string_view line) {
+  return line.starts_with("{\"sequence_files\":");
+}
+
+SequenceRecord read_sequence_record(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open the sequence record").file(path.string());
+  SequenceRecord record;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    try {
+      if (record.files) throw Error("a line after the file list");
+      if (is_sequence_files_line(line)) {
+        record.files = parse_files_line(line, record.frames);
+        continue;
+      }
+      parse_manifest_line(line);  // a check: the manifest keeps the line as written
+      record.manifest_lines.push_back(line);
+    } catch (Error& e) {
+      e.file(path.string()).line(number);
+      throw;
+    }
+  }
+  if (in.bad()) throw Error("cannot read the sequence record").file(path.string());
+  return record;
+}
+
+std::optional<std::string> sequence_damage(const fs::path& root, const SequenceKey& key, int frames,
+                                           FileCheck check) {
+  const SequencePaths paths = sequence_paths(root, key);
+  const std::string record_name = paths.manifest.lexically_relative(root).generic_string();
+  SequenceRecord record;
+  try {
+    record = read_sequence_record(paths.manifest);
+  } catch (const Error& e) {
+    std::string reason = e.message();
+    if (e.line()) reason = "line " + std::to_string(*e.line()) + ": " + reason;
+    return record_name + ": " + reason;
+  }
+  if (!record.files)
+    return record_name + ": no file list (cut short, or written by an older version)";
+  if (record.frames != std::size_t(frames) || record.manifest_lines.size() != record.frames)
+    return record_name + ": " + std::to_string(record.manifest_lines.size()) +
+           " frame lines, expected " + std::to_string(frames);
+  for (const RecordedFile& file : *record.files) {
+    const fs::path full = root / file.path;
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(full, error);
+    if (error) return file.path + ": " + error.message();
+    if (size != file.bytes)
+      return file.path + ": " + std::to_string(size) + " bytes, recorded " +
+             std::to_string(file.bytes);
+    if (check == FileCheck::checksum) {
+      const std::optional<std::uint64_t> hash = file_checksum(full);
+      if (!hash) return file.path + ": cannot read: " + std::strerror(errno);
+      if (*hash != file.fnv1a64)
+        return file.path + ": checksum " + fnv1a64_hex(*hash) + ", recorded " +
+               fnv1a64_hex(file.fnv1a64);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace icub::datasets

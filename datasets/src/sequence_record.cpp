@@ -122,11 +122,15 @@ SequenceRecord read_sequence_record(const fs::path& path) {
 
 std::optional<std::string> sequence_damage(const fs::path& root, const SequenceKey& key, int frames,
                                            FileCheck check) {
-  const SequencePaths paths = sequence_paths(root, key);
-  const std::string record_name = paths.manifest.lexically_relative(root).generic_string();
+  return record_damage(root, sequence_paths(root, key).manifest, frames, check);
+}
+
+std::optional<std::string> record_damage(const fs::path& root, const fs::path& path,
+                                         std::optional<int> frames, FileCheck check) {
+  const std::string record_name = path.lexically_relative(root).generic_string();
   SequenceRecord record;
   try {
-    record = read_sequence_record(paths.manifest);
+    record = read_sequence_record(path);
   } catch (const Error& e) {
     std::string reason = e.message();
     if (e.line()) reason = "line " + std::to_string(*e.line()) + ": " + reason;
@@ -134,9 +138,10 @@ std::optional<std::string> sequence_damage(const fs::path& root, const SequenceK
   }
   if (!record.files)
     return record_name + ": no file list (cut short, or written by an older version)";
-  if (record.frames != std::size_t(frames) || record.manifest_lines.size() != record.frames)
+  const std::size_t expected = frames ? std::size_t(*frames) : record.frames;
+  if (record.frames != expected || record.manifest_lines.size() != expected)
     return record_name + ": " + std::to_string(record.manifest_lines.size()) +
-           " frame lines, expected " + std::to_string(frames);
+           " frame lines, expected " + std::to_string(expected);
   for (const RecordedFile& file : *record.files) {
     const fs::path full = root / file.path;
     std::error_code error;

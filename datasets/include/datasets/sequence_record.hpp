@@ -64,5 +64,10 @@ enum class FileCheck {
 // `check`.
 std::optional<std::string> sequence_damage(const std::filesystem::path& root,
                                            const SequenceKey& key, int frames, FileCheck check);
+// The same for the record at `record` (a DIR/sequences/<id>.jsonl); without `frames`, the
+// record's own count is only checked against its frame lines.
+std::optional<std::string> record_damage(const std::filesystem::path& root,
+                                         const std::filesystem::path& record,
+                                         std::optional<int> frames, FileCheck check);
 
 }  // namespace icub::datasets

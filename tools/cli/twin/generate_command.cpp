@@ -187,7 +187,8 @@ their record parses and every file has its recorded size (--verify: and its chec
 reads the whole dataset); partial and damaged ones are redone, each damaged one said on stderr.
 DIR/generator.json records the inputs that shape the bytes (preset, seed, frames, resolution,
 scene and its hash, image settings): another value is refused, naming it. One run at a time
-writes DIR (a lock on DIR/.lock; a second run is refused, naming the first one's pid). Shards split the sequences (position p goes to shard p mod N); run
+writes DIR (a lock on DIR/.lock; a second run is refused, naming the first one's pid).
+`icub-twin dataset verify DIR` checks a dataset's sizes and checksums without generating. Shards split the sequences (position p goes to shard p mod N); run
 them on several machines or one after the other, then merge the folders and run once more with
 --resume (no --shard) to assemble the manifest.
 

@@ -1,0 +1,59 @@
+// `icub-twin dataset verify DIR` on a tiny real dataset (one sequence of two frames): a sound
+// dataset passes, a byte changed without changing the size is found by the checksum (not by
+// --sizes-only), a deleted frame by both, and a folder that is not a dataset is a usage error.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/run_command.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using icub::testing::run_command;
+
+const std::string cli = ICUB_TWIN_CLI;
+
+TEST(DatasetVerifyCommand, FindsDamagedSequencesByChecksumOrSize) {
+  const fs::path root =
+      fs::temp_directory_path() / ("icub-dataset-verify-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const auto generated = run_command(
+      cli + " generate --preset hello-icubworld --frames 2 --shard 0/28 --out " + root.string());
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const std::string verify = cli + " dataset verify " + root.string();
+
+  const auto sound = run_command(verify);
+  EXPECT_EQ(sound.exit_code, 0) << sound.err;
+  EXPECT_NE(sound.out.find("1 complete sequences checked (sizes and checksums): 0 damaged, 0 "
+                           "incomplete"),
+            std::string::npos)
+      << sound.out;
+
+  const fs::path frame = root / "frames/human/train/bananas/00000.png";
+  std::string bytes = icub::testing::read_text_file(frame.string());
+  bytes[bytes.size() / 2] ^= 0x01;
+  std::ofstream(frame, std::ios::binary | std::ios::trunc) << bytes;
+  const auto corrupted = run_command(verify);
+  EXPECT_EQ(corrupted.exit_code, 1) << corrupted.err;
+  EXPECT_NE(corrupted.out.find("damaged: human/train/bananas (frames/human/train/bananas/"
+                               "00000.png: checksum "),
+            std::string::npos)
+      << corrupted.out;
+  EXPECT_NE(corrupted.err.find("1 damaged and 0 incomplete sequences"), std::string::npos)
+      << corrupted.err;
+  EXPECT_EQ(run_command(verify + " --sizes-only").exit_code, 0);
+
+  fs::remove(root / "frames/human/train/bananas/00001.png");
+  const auto deleted = run_command(verify + " --sizes-only");
+  EXPECT_EQ(deleted.exit_code, 1) << deleted.err;
+  EXPECT_NE(deleted.out.find("frames/human/train/bananas/00001.png: No such file or directory"),
+            std::string::npos)
+      << deleted.out;
+
+  EXPECT_EQ(run_command(cli + " dataset verify " + (root / "frames").string()).exit_code, 2);
+  fs::remove_all(root);
+}
+
+}  // namespace

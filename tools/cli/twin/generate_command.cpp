@@ -188,9 +188,10 @@ reads the whole dataset); partial and damaged ones are redone, each damaged one 
 DIR/generator.json records the inputs that shape the bytes (preset, seed, frames, resolution,
 scene and its hash, image settings): another value is refused, naming it. One run at a time
 writes DIR (a lock on DIR/.lock; a second run is refused, naming the first one's pid).
-`icub-twin dataset verify DIR` checks a dataset's sizes and checksums without generating. Shards split the sequences (position p goes to shard p mod N); run
-them on several machines or one after the other, then merge the folders and run once more with
---resume (no --shard) to assemble the manifest.
+`icub-twin dataset verify DIR` checks a dataset's sizes and checksums without generating.
+Shards split the sequences (position p goes to shard p mod N); run them on several machines or
+one after the other, then merge the folders and run once more with --resume (no --shard) to
+assemble the manifest.
 
 Examples:
   icub-twin generate --preset hello-icubworld --out hello --dry-run

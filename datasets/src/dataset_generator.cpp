@@ -69,12 +69,14 @@ bool same_input(const std::string& key, const nlohmann::json& existing,
   return existing == wanted;
 }
 
-void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
+// Returns whether DIR was generated before generator.json had a "format" (and the sequence
+// records their file lists).
+bool check_or_write_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
   const fs::path path = options.out / "generator.json";
   const nlohmann::json wanted = dataset_identity(options, plan);
   if (!fs::exists(path)) {
     write_file_atomically(path, wanted.dump(2) + "\n");
-    return;
+    return false;
   }
   std::ifstream in(path);
   nlohmann::json existing;
@@ -95,6 +97,7 @@ void check_or_write_identity(const GeneratorOptions& options, const DatasetPlan&
                         "resume");
     throw usage_error(what + "; use another output directory or delete it", "out");
   }
+  return !existing.contains("format");
 }
 
 double process_cpu_seconds() {
@@ -259,7 +262,8 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   const DatasetLock lock(options.out);  // held until this function returns or throws
   // Every run (fresh or resumed) may reuse the directory of the same dataset (its other
   // shards, a killed run), never one generated with other options.
-  check_or_write_identity(options, plan);
+  const OlderRecords older_records =
+      check_or_write_identity(options, plan) ? OlderRecords::accepted : OlderRecords::damaged;
 
   GeneratorSummary summary;
   std::vector<const PlannedSequence*> todo;
@@ -268,8 +272,9 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
     const PlannedSequence& s = plan.sequences[p];
     if (options.select && !options.select(s)) continue;
     if (options.resume && sequence_state(options.out, s.key) == SequenceState::complete) {
-      const std::optional<std::string> damage = sequence_damage(
-          options.out, s.key, s.frames, options.verify ? FileCheck::checksum : FileCheck::size);
+      const std::optional<std::string> damage =
+          sequence_damage(options.out, s.key, s.frames,
+                          options.verify ? FileCheck::checksum : FileCheck::size, older_records);
       if (!damage) {
         ++summary.sequences_skipped;
         skipped_frames += std::uint64_t(s.frames);

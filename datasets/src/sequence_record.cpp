@@ -60,6 +60,26 @@ std::optional<std::uint64_t> file_checksum(const fs::path& path) {
   return hash;
 }
 
+// A record without a file list: its frame count, and the images and crops its lines name.
+std::optional<std::string> older_record_damage(const fs::path& root, const std::string& name,
+                                               const SequenceRecord& record,
+                                               std::optional<int> frames) {
+  if (frames && record.manifest_lines.size() != std::size_t(*frames))
+    return name + ": " + std::to_string(record.manifest_lines.size()) + " frame lines, expected " +
+           std::to_string(*frames);
+  for (const std::string& line : record.manifest_lines) {
+    const ManifestRecord frame = parse_manifest_line(line);
+    for (const std::string* file : {&frame.image, &frame.crop}) {
+      if (file->empty()) continue;
+      std::error_code error;
+      const std::uintmax_t size = fs::file_size(root / *file, error);
+      if (error) return *file + ": " + error.message();
+      if (size == 0) return *file + ": empty";
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::uint64_t fnv1a64(std::span<const unsigned char> bytes) {
@@ -121,12 +141,13 @@ SequenceRecord read_sequence_record(const fs::path& path) {
 }
 
 std::optional<std::string> sequence_damage(const fs::path& root, const SequenceKey& key, int frames,
-                                           FileCheck check) {
-  return record_damage(root, sequence_paths(root, key).manifest, frames, check);
+                                           FileCheck check, OlderRecords older) {
+  return record_damage(root, sequence_paths(root, key).manifest, frames, check, older);
 }
 
 std::optional<std::string> record_damage(const fs::path& root, const fs::path& path,
-                                         std::optional<int> frames, FileCheck check) {
+                                         std::optional<int> frames, FileCheck check,
+                                         OlderRecords older) {
   const std::string record_name = path.lexically_relative(root).generic_string();
   SequenceRecord record;
   try {
@@ -136,6 +157,8 @@ std::optional<std::string> record_damage(const fs::path& root, const fs::path& p
     if (e.line()) reason = "line " + std::to_string(*e.line()) + ": " + reason;
     return record_name + ": " + reason;
   }
+  if (!record.files && older == OlderRecords::accepted)
+    return older_record_damage(root, record_name, record, frames);
   if (!record.files)
     return record_name + ": no file list (cut short, or written by an older version)";
   const std::size_t expected = frames ? std::size_t(*frames) : record.frames;

@@ -120,6 +120,35 @@ TEST_F(VerificationTest, ATruncatedRecordIsRedoneAndTheManifestStaysCorrect) {
   expect_first_sequence_redone(resume(), "no file list");
 }
 
+TEST_F(VerificationTest, AnOlderDatasetWithoutFileListsResumesAndItsRecordsAreStillChecked) {
+  // As written before file lists: no "format" in generator.json, records end with a frame line.
+  const auto strip_file_list = [](const fs::path& record) {
+    const std::string text = read(record);
+    write(record, text.substr(0, text.rfind('\n', text.size() - 2) + 1));
+  };
+  const fs::path other_record =
+      sequence_paths(options_.out, plan_dataset(options_).sequences[14].key).manifest;
+  strip_file_list(paths_.manifest);
+  strip_file_list(other_record);
+  write(options_.out / "generator.json",
+        R"({"preset": "hello-icubworld", "seed": 7, "frames": 3, "resolution": [64, 48],
+            "sequences": 28})");
+  const GeneratorResult kept = resume();
+  EXPECT_EQ(kept.summary.sequences_skipped, 2u);
+  EXPECT_TRUE(notices_.empty());
+  EXPECT_EQ(read(options_.out / "manifest.jsonl"), manifest_);
+
+  // What such a record allows is still checked: its frame count, the files its lines name.
+  const std::string text = read(paths_.manifest);
+  write(paths_.manifest, text.substr(0, text.rfind('\n', text.size() - 2) + 1));
+  expect_first_sequence_redone(resume(), "2 frame lines, expected 3");
+  strip_file_list(paths_.manifest);
+  const fs::path frame = paths_.frames_dir / paths_.frame_name(2);
+  fs::remove(frame);
+  expect_first_sequence_redone(
+      resume(), frame.lexically_relative(options_.out).generic_string() + ": No such file");
+}
+
 TEST_F(VerificationTest, ADeletedFrameIsRedone) {
   const fs::path frame = paths_.frames_dir / paths_.frame_name(1);
   const std::string bytes = read(frame);

@@ -25,8 +25,9 @@
 // (sequence_record.hpp; a partial or damaged one is redone from scratch by SequenceWriter), hands
 // the rest to `jobs` worker threads (each creates its own sessions, hence its own GL context,
 // through the factory), then assembles DIR/manifest.jsonl over the *whole* plan (complete sequences
-// only, canonical order) and writes DIR/summary.json from it. Shards may run one after the other or
-// at the same time into the same DIR; the last one to finish writes the full manifest (or run
+// only, canonical order) and writes DIR/summary.json from it. Shards may run one after the other
+// into the same DIR (one writer at a time: the lock refuses a second), or at the same time into
+// directories merged afterwards; the last one to finish writes the full manifest (or run
 // `--resume` without a shard afterwards: it skips everything and assembles).
 //
 //   GeneratorOptions options;  options.preset = DatasetPreset::hello_icubworld;

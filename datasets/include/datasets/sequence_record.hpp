@@ -6,9 +6,10 @@
 //   {"sequence_files": [{"bytes": n, "fnv1a64": "16 hex digits", "path": "frames/.../00000.png"},
 //                       ...], "sequence_frames": n}
 // (paths relative to the dataset root). assemble_manifest() leaves that line out of
-// DIR/manifest.jsonl. Records written before the file list existed have no such line: they
-// still assemble, but --resume counts them as damaged (it cannot tell them from a record cut at
-// a line boundary) and generates them again.
+// DIR/manifest.jsonl. Records written before the file list existed have no such line; nothing
+// tells them from a record cut at a line boundary, so they count as damaged unless the dataset
+// is that old (its generator.json has no "format"): then the checks are what such a record
+// allows — its frame count, and every image and crop it names exists and is not empty.
 //
 //   const SequenceRecord record = read_sequence_record(paths.manifest);  // throws file:line
 //   if (auto damage = sequence_damage(root, key, 20, FileCheck::size)) redo(key, *damage);
@@ -59,15 +60,21 @@ enum class FileCheck {
   checksum,  // and its bytes have the recorded checksum (reads every file)
 };
 
+// Records without a file list: damaged, or (in a dataset written before file lists) checked
+// as far as they allow.
+enum class OlderRecords { damaged, accepted };
+
 // What is wrong with a complete sequence, "<file>: <reason>" (the file relative to root), or
 // none if its record parses, has a file list, lists `frames` frames and every listed file passes
 // `check`.
 std::optional<std::string> sequence_damage(const std::filesystem::path& root,
-                                           const SequenceKey& key, int frames, FileCheck check);
+                                           const SequenceKey& key, int frames, FileCheck check,
+                                           OlderRecords older = OlderRecords::damaged);
 // The same for the record at `record` (a DIR/sequences/<id>.jsonl); without `frames`, the
 // record's own count is only checked against its frame lines.
 std::optional<std::string> record_damage(const std::filesystem::path& root,
                                          const std::filesystem::path& record,
-                                         std::optional<int> frames, FileCheck check);
+                                         std::optional<int> frames, FileCheck check,
+                                         OlderRecords older = OlderRecords::damaged);
 
 }  // namespace icub::datasets

@@ -24,18 +24,27 @@ struct VerifyArguments {
   bool sizes_only = false;
 };
 
-// The frames per sequence generator.json records, if it does.
-std::optional<int> recorded_frames(const fs::path& root) {
+// What DIR/generator.json says about the records: their frame count, if it records one, and
+// whether they predate file lists (no "format").
+struct RecordedInputs {
+  std::optional<int> frames;
+  datasets::OlderRecords older = datasets::OlderRecords::damaged;
+};
+
+RecordedInputs recorded_inputs(const fs::path& root) {
   const fs::path path = root / "generator.json";
   std::ifstream in(path);
-  if (!in) return std::nullopt;
+  if (!in) return {};
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.is_object() && j.contains("frames")) return j.at("frames").get<int>();
+    if (!j.is_object()) throw Error("expected a JSON object").file(path.string());
+    RecordedInputs inputs;
+    if (j.contains("frames")) inputs.frames = j.at("frames").get<int>();
+    if (!j.contains("format")) inputs.older = datasets::OlderRecords::accepted;
+    return inputs;
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("not JSON: ") + e.what()).file(path.string());
   }
-  return std::nullopt;
 }
 
 void run_verify(const VerifyArguments& args) {
@@ -43,7 +52,7 @@ void run_verify(const VerifyArguments& args) {
   const fs::path sequences = root / "sequences";
   if (!fs::is_directory(sequences))
     throw usage_error("not a generated dataset (no sequences/ folder): " + root.string(), "DIR");
-  const std::optional<int> frames = recorded_frames(root);
+  const RecordedInputs inputs = recorded_inputs(root);
   std::vector<fs::path> records, partial;
   for (const auto& entry : fs::recursive_directory_iterator(sequences)) {
     if (!entry.is_regular_file()) continue;
@@ -61,7 +70,8 @@ void run_verify(const VerifyArguments& args) {
       args.sizes_only ? datasets::FileCheck::size : datasets::FileCheck::checksum;
   std::size_t damaged = 0;
   for (const fs::path& record : records) {
-    if (const auto damage = datasets::record_damage(root, record, frames, check)) {
+    if (const auto damage =
+            datasets::record_damage(root, record, inputs.frames, check, inputs.older)) {
       std::printf("damaged: %s (%s)\n", id_of(record, ".jsonl").c_str(), damage->c_str());
       ++damaged;
     }

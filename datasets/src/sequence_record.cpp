@@ -1,9 +1,7 @@
 #include "datasets/sequence_record.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -175,7 +173,7 @@ std::optional<std::string> record_damage(const fs::path& root, const fs::path& p
              std::to_string(file.bytes);
     if (check == FileCheck::checksum) {
       const std::optional<std::uint64_t> hash = file_checksum(full);
-      if (!hash) return file.path + ": cannot read: " + std::strerror(errno);
+      if (!hash) return file.path + ": cannot read it";
       if (*hash != file.fnv1a64)
         return file.path + ": checksum " + fnv1a64_hex(*hash) + ", recorded " +
                fnv1a64_hex(file.fnv1a64);

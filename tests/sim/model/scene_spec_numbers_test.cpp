@@ -10,17 +10,13 @@
 
 #include "common/error.hpp"
 #include "sim/model/scene_spec.hpp"
+#include "support/scene_parse_error.hpp"
 
 namespace icub::sim {
 namespace {
 
 std::string parse_error(const std::string& yaml) {
-  try {
-    parse_scene_spec(yaml, "scene.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return icub::testing::scene_parse_error(yaml);
 }
 
 // One numeric key of the scene format: a scene with VALUE in its place, and the field an error

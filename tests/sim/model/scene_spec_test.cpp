@@ -11,18 +11,13 @@
 #include "sim/model/scene_builder.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/runtime/world.hpp"
+#include "support/scene_parse_error.hpp"
 
 namespace icub::sim {
 namespace {
 
-// The error message of parsing `yaml` (or "" if it parses).
 std::string parse_error(const std::string& yaml) {
-  try {
-    parse_scene_spec(yaml, "scene.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return icub::testing::scene_parse_error(yaml);
 }
 
 TEST(SceneSpec, ReadsEveryField) {

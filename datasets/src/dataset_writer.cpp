@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/fnv1a.hpp"
 #include "datasets/sequence_record.hpp"
 
 namespace icub::datasets {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/fnv1a.hpp"
 #include "datasets/dataset_writer.hpp"
 
 namespace icub::datasets {
@@ -16,8 +17,6 @@ namespace {
 
 constexpr std::string_view kFilesKey = "sequence_files";
 constexpr std::string_view kFramesKey = "sequence_frames";
-constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
-constexpr std::uint64_t kFnvPrime = 0x100000001b3ull;
 
 std::uint64_t parse_hex(const std::string& text) {
   std::uint64_t value = 0;
@@ -45,14 +44,11 @@ std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t&
 std::optional<std::uint64_t> file_checksum(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::uint64_t hash = kFnvOffset;
-  std::vector<char> buffer(1 << 16);
+  std::uint64_t hash = kFnv1a64OffsetBasis;
+  std::vector<unsigned char> buffer(1 << 16);
   while (in) {
-    in.read(buffer.data(), std::streamsize(buffer.size()));
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      hash ^= static_cast<unsigned char>(buffer[std::size_t(i)]);
-      hash *= kFnvPrime;
-    }
+    in.read(reinterpret_cast<char*>(buffer.data()), std::streamsize(buffer.size()));
+    hash = fnv1a64(std::span(buffer.data(), std::size_t(in.gcount())), hash);
   }
   if (in.bad()) return std::nullopt;
   return hash;
@@ -79,19 +75,6 @@ std::optional<std::string> older_record_damage(const fs::path& root, const std::
 }
 
 }  // namespace
-
-std::uint64_t fnv1a64(std::span<const unsigned char> bytes) {
-  std::uint64_t hash = kFnvOffset;
-  for (const unsigned char b : bytes) {
-    hash ^= b;
-    hash *= kFnvPrime;
-  }
-  return hash;
-}
-
-std::uint64_t fnv1a64(std::string_view bytes) {
-  return fnv1a64(std::span(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()));
-}
 
 std::string fnv1a64_hex(std::uint64_t hash) {
   char text[17];

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/fnv1a.hpp"
 #include "datasets/dataset_generator.hpp"
 #include "datasets/dataset_lock.hpp"
 #include "datasets/sequence_record.hpp"

@@ -18,7 +18,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,10 +26,8 @@
 
 namespace icub::datasets {
 
-// FNV-1a 64 of some bytes: the same on every machine, cheap enough to run on every encoded frame.
-std::uint64_t fnv1a64(std::span<const unsigned char> bytes);
-std::uint64_t fnv1a64(std::string_view bytes);
-std::string fnv1a64_hex(std::uint64_t hash);  // 16 lower-case hex digits
+// Checksums are FNV-1a 64 (common/fnv1a.hpp), written as 16 lower-case hex digits.
+std::string fnv1a64_hex(std::uint64_t hash);
 
 struct RecordedFile {
   std::string path;  // relative to the dataset root

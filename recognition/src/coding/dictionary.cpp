@@ -23,6 +23,7 @@ extern "C" {
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/fnv1a.hpp"
 #include "common/parallel_for.hpp"
 
 namespace icub::recognition {
@@ -30,13 +31,6 @@ namespace {
 
 constexpr char kMagic[8] = {'I', 'C', 'U', 'B', 'D', 'I', 'C', 'T'};
 constexpr std::uint32_t kVersion = 1;
-
-std::uint64_t fnv1a(const void* data, size_t bytes) {
-  std::uint64_t hash = 14695981039346656037ull;
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
-  return hash;
-}
 
 // Indices of the non-zero columns, a random subset of at most `cap` of them (seeded), in order.
 std::vector<Eigen::Index> sample_usable(const Eigen::MatrixXf& descriptors, int cap,
@@ -185,7 +179,7 @@ void Dictionary::save(const std::string& path) const {
   const std::uint32_t header[3] = {kVersion, static_cast<std::uint32_t>(dimension()),
                                    static_cast<std::uint32_t>(size())};
   const size_t bytes = static_cast<size_t>(atoms.size()) * sizeof(float);
-  const std::uint64_t checksum = fnv1a(atoms.data(), bytes);
+  const std::uint64_t checksum = fnv1a64(atoms.data(), bytes);
   const auto as_bytes = [](const void* data, size_t size) {
     return std::span(static_cast<const unsigned char*>(data), size);
   };
@@ -230,7 +224,7 @@ Dictionary Dictionary::load(const std::string& path) {
   if (!in) throw Error("truncated dictionary file").file(path);
   if (in.peek() != std::ifstream::traits_type::eof())
     throw Error("trailing bytes after the dictionary").file(path);
-  if (checksum != fnv1a(dictionary.atoms.data(), bytes))
+  if (checksum != fnv1a64(dictionary.atoms.data(), bytes))
     throw Error("dictionary checksum mismatch (corrupt file)").file(path);
   if (!dictionary.atoms.allFinite())
     throw Error("the dictionary holds non-finite numbers").file(path);

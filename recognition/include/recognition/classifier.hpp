@@ -54,9 +54,9 @@ inline std::string to_string(ClassifierType type) {
 
 struct ClassifierOptions {
   ClassifierType type = ClassifierType::svm;  // liblinear SVM | regularised least squares
-  double c = 1.0;                             // SVM cost C (the iCub's classifier module uses C = 1)
-  bool dual = true;                           // SVM: dual solver (liblinear default); false: primal
-  bool bias = true;                           // SVM: append liblinear's bias feature (value 1)
+  double c = 1.0;               // SVM cost C (the iCub's classifier module uses C = 1)
+  bool dual = true;             // SVM: dual solver (liblinear default); false: primal
+  bool bias = true;             // SVM: append liblinear's bias feature (value 1)
   double epsilon = 0;           // SVM stopping tolerance; 0: liblinear's default for the solver
   bool weighted = false;        // SVM: eq. 17, positive C scaled by N_neg / N_pos
   bool cross_validate = false;  // SVM: pick C by k-fold CV over c_grid (paper §4)

@@ -268,17 +268,22 @@ int hold_lock(const fs::path& path, const std::string& pid) {
   return fd;
 }
 
+// The message of the error a run with `options` stops with ("no error" if it runs).
+std::string refusal_of(const GeneratorOptions& options) {
+  try {
+    generate_dataset(options, FakeFactory{}.factory());
+  } catch (const Error& e) {
+    return e.message();
+  }
+  return "no error";
+}
+
 TEST_F(VerificationTest, ASecondWriterIsRefusedNamingTheHolderAndTheLockIsReleased) {
   const fs::path lock_path = DatasetLock::path_in(options_.out, options_.shard);
   EXPECT_EQ(lock_path.filename(), ".lock-shard-0-of-14");
   const int fd = hold_lock(lock_path, "4242");
-  try {
-    resume();
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.message(),
-              "another icub-twin generate (pid 4242) is writing " + options_.out.string());
-  }
+  EXPECT_EQ(refusal_of(options_),
+            "another icub-twin generate (pid 4242) is writing " + options_.out.string());
   ::close(fd);
   EXPECT_NO_THROW(resume());
   EXPECT_FALSE(fs::exists(lock_path));  // not left among the dataset's files
@@ -300,22 +305,12 @@ TEST_F(VerificationTest, OtherShardsShareTheDirectoryButNotAWholePlanRun) {
   EXPECT_NO_THROW(resume());  // shard 0 runs beside shard 1
   GeneratorOptions whole = options_;
   whole.shard = ShardSpec{};
-  try {
-    generate_dataset(whole, FakeFactory{}.factory());
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.message(),
-              "another icub-twin generate (pid 5151) is writing " + options_.out.string());
-  }
+  EXPECT_EQ(refusal_of(whole),
+            "another icub-twin generate (pid 5151) is writing " + options_.out.string());
   ::close(shard_fd);
   const int whole_fd = hold_lock(DatasetLock::path_in(options_.out), "6262");
-  try {
-    resume();
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.message(),
-              "another icub-twin generate (pid 6262) is writing " + options_.out.string());
-  }
+  EXPECT_EQ(refusal_of(options_),
+            "another icub-twin generate (pid 6262) is writing " + options_.out.string());
   ::close(whole_fd);
   EXPECT_NO_THROW(resume());
 }

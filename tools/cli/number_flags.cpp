@@ -1,34 +1,24 @@
 // Number flags checked after parsing (see number_flags.hpp).
 #include "cli/number_flags.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "common/error.hpp"
-#include "common/strict_yaml.hpp"
+#include "common/option_values.hpp"
 
 namespace icub::cli {
 namespace {
 
+// The option table's own number parser states the rules (finite, |x| ≤ 1e9; unsigned: digits
+// that fit); its message names the value, the flag is added here.
 void check_value(const CLI::Option& option, const std::string& text) {
   const std::string& type = option.get_type_name();
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (type == "FLOAT") {
-    double value = 0;
-    const auto [stop, error] = std::from_chars(begin, end, value);
-    if (error != std::errc() || stop != end || !std::isfinite(value) ||
-        std::abs(value) > yaml::kLargestNumber)
-      throw usage_error("expected a finite number of magnitude at most 1e9, got '" + text + "'",
-                        option.get_name());
-  } else if (type == "UINT") {
-    std::uint64_t value = 0;
-    const auto [stop, error] = std::from_chars(begin, end, value);
-    if (text.empty() || text.front() == '-' || error != std::errc() || stop != end)
-      throw usage_error("expected a whole number in [0, 18446744073709551615], got '" + text + "'",
-                        option.get_name());
+  try {
+    if (type == "FLOAT") (void)option_values::parse_number<double>(text);
+    if (type == "UINT") (void)option_values::parse_number<std::uint64_t>(text);
+  } catch (const Error& e) {
+    throw usage_error(e.message(), option.get_name());
   }
 }
 

@@ -18,6 +18,8 @@ packages=(
   libopenblas-pthread-dev
   # video for scenario reports
   ffmpeg
+  # a single-node Slurm for the array-job tests (tools/cluster/slurm-local.sh starts it)
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

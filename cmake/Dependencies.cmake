@@ -11,6 +11,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(ZLIB REQUIRED)
 
 include(ImportedTargets)
 

@@ -10,5 +10,5 @@ target_include_directories(recognition PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(recognition
   PUBLIC icub_common Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
-  PRIVATE vlfeat::vlfeat openblas::openblas liblinear::liblinear opencv_imgcodecs Threads::Threads)
+  PRIVATE vlfeat::vlfeat openblas::openblas liblinear::liblinear opencv_imgcodecs ZLIB::ZLIB Threads::Threads)
 icub_twin_target_defaults(recognition)

@@ -9,7 +9,7 @@ packages=(
   # libraries (see README "Dependencies")
   libmujoco-dev libosmesa6-dev libopencv-dev libeigen3-dev liburdfdom-dev libvlfeat-dev
   liblinear-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev
-  libcli11-dev libspdlog-dev
+  libcli11-dev libspdlog-dev zlib1g-dev
   # libmujoco-dev's CMake config names /usr/include/libqhull_r as an include directory
   libqhull-dev
   # the optional EGL rendering backend (-DICUB_TWIN_GL_BACKEND=EGL): libEGL + glvnd's libOpenGL

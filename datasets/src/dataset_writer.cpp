@@ -11,6 +11,7 @@
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
+#include "common/json_errors.hpp"
 #include "datasets/sequence_record.hpp"
 
 namespace icub::datasets {
@@ -35,7 +36,7 @@ T value(const json& object, const char* key) {
   try {
     return member(object, key).get<T>();
   } catch (const json::exception& e) {
-    throw Error(std::string("bad value: ") + e.what()).field(std::string("manifest.") + key);
+    throw Error("bad value: " + describe_json_error(e)).field(std::string("manifest.") + key);
   }
 }
 
@@ -109,7 +110,7 @@ ManifestRecord parse_manifest_line(std::string_view line) {
   try {
     j = json::parse(line);
   } catch (const json::exception& e) {
-    throw Error(std::string("not JSON: ") + e.what()).field("manifest");
+    throw Error("not JSON: " + describe_json_error(e)).field("manifest");
   }
   if (!j.is_object()) throw Error("a manifest line must be a JSON object").field("manifest");
   ManifestRecord r;

@@ -48,8 +48,8 @@ TEST(Cli, NumberFlagsRefuseNonFiniteHugeAndNegativeValues) {
       {"render --out x.png --settle 1e400", "--settle", "1e400"},
       {"run " + scenario + " --seed -1", "--seed", "-1"},
       {"run " + scenario + " --seed 99999999999999999999", "--seed", "99999999999999999999"},
-      {"evaluate --train a --test b --seed -3", "--seed", "-3"},
-      {"evaluate --train a --test b --classifier.c nan", "--classifier.c", "nan"},
+      {"evaluate --train . --test . --seed -3", "--seed", "-3"},
+      {"evaluate --train . --test . --classifier.c nan", "--classifier.c", "nan"},
   };
   for (const auto& c : cases) {
     const auto result = run_command(cli + " " + c.arguments);

@@ -5,21 +5,45 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
 
 #include "cli/command_registry.hpp"
 #include "cli/number_flags.hpp"
 #include "cli/version.hpp"
 #include "common/error.hpp"
+#include "common/json_errors.hpp"
 
 namespace {
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadUsage = 2;
 
-int fail(const char* message, int code) {
+int fail(const std::string& message, int code) {
   std::cerr << "icub-twin: error: " << message << '\n';
   return code;
+}
+
+// A library's exception that no layer below turned into an icub::Error, in our words: the
+// libraries' own tags and source paths ("OpenCV(4.6.0) /build/...: error: (-215:...)") say
+// nothing to a user.
+std::string describe(const std::exception& e) {
+  if (const auto* cv_error = dynamic_cast<const cv::Exception*>(&e))
+    return "image processing failed in " + cv_error->func + ": " + cv_error->err;
+  if (const auto* fs_error = dynamic_cast<const std::filesystem::filesystem_error*>(&e)) {
+    std::string text = "file system: " + fs_error->code().message();
+    if (!fs_error->path1().empty()) text += ": '" + fs_error->path1().string() + "'";
+    if (!fs_error->path2().empty()) text += ", '" + fs_error->path2().string() + "'";
+    return text;
+  }
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return "out of memory";
+  if (dynamic_cast<const nlohmann::json::exception*>(&e))
+    return "malformed JSON: " + icub::describe_json_error(e);
+  return e.what();
 }
 
 }  // namespace
@@ -63,7 +87,7 @@ int main(int argc, char** argv) {
   } catch (const icub::Error& e) {
     return fail(e.what(), e.kind() == icub::Error::Kind::bad_usage ? kExitBadUsage : kExitFailure);
   } catch (const std::exception& e) {
-    return fail(e.what(), kExitFailure);
+    return fail(describe(e), kExitFailure);
   }
   return 0;
 }

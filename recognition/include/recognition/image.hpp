@@ -24,7 +24,9 @@ std::optional<cv::Size> declared_image_size(const std::string& path);
 void check_declared_image_size(const std::string& path);
 
 // Reads an image file (png, jpg, jpeg, ppm, pgm) as 8-bit BGR. Throws icub::Error naming the path
-// when the file is missing, unreadable, empty or larger than kMaxImagePixels.
+// when the file is missing, unreadable, empty, larger than kMaxImagePixels or 256 MiB, damaged
+// (a PNG chunk that fails its checksum or runs past the end, a JPEG without its end marker) or
+// not decodable. Damage is found before decoding, so no decoder prints on stderr.
 cv::Mat read_image(const std::string& path);
 
 }  // namespace icub::recognition

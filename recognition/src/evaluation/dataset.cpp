@@ -59,18 +59,25 @@ ImageFolder scan_image_folder(const std::string& root) {
 
 std::vector<cv::Mat> load_images(const ImageFolder& folder, int threads) {
   std::vector<cv::Mat> images(folder.items.size());
+  std::vector<std::string> problems(folder.items.size());
   parallel_for(images.size(), threads, [&](std::size_t i) {
-    check_declared_image_size(folder.items[i].path);
-    images[i] = cv::imread(folder.items[i].path, cv::IMREAD_COLOR);
+    try {
+      images[i] = read_image(folder.items[i].path);
+    } catch (const Error& e) {
+      problems[i] = e.message();
+    }
   });
-  std::vector<std::string> bad;
-  for (std::size_t i = 0; i < images.size(); ++i)
-    if (images[i].empty()) bad.push_back(folder.items[i].path);
+  std::vector<std::size_t> bad;
+  for (std::size_t i = 0; i < problems.size(); ++i)
+    if (!problems[i].empty()) bad.push_back(i);
+  if (bad.size() == 1) throw Error(problems[bad[0]]).file(folder.items[bad[0]].path);
   if (!bad.empty()) {
+    constexpr std::size_t kListed = 5;  // one line, however many are bad
     std::string list;
-    for (const auto& path : bad) list += (list.empty() ? "" : ", ") + path;
-    throw Error(std::to_string(bad.size()) + " unreadable or empty image(s): " + list)
-        .file(bad.front());
+    for (std::size_t k = 0; k < std::min(bad.size(), kListed); ++k)
+      list += (k > 0 ? "; " : "") + folder.items[bad[k]].path + ": " + problems[bad[k]];
+    if (bad.size() > kListed) list += "; and " + std::to_string(bad.size() - kListed) + " more";
+    throw Error(std::to_string(bad.size()) + " unreadable images: " + list);
   }
   return images;
 }

@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_errors.hpp"
 
 namespace icub::recognition {
 namespace {
@@ -141,7 +142,7 @@ ArchiveReader ArchiveReader::read(const std::string& path, const std::string& ki
   try {
     reader.header_ = nlohmann::json::parse(header_text);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("model header is not valid JSON: ") + e.what()).file(path);
+    throw Error("model header is not valid JSON: " + describe_json_error(e)).file(path);
   }
   const auto blob_count = cursor.get<std::uint64_t>("blob count");
   for (std::uint64_t b = 0; b < blob_count; ++b) {

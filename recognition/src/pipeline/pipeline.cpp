@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/error.hpp"
+#include "common/json_errors.hpp"
 #include "common/parallel_for.hpp"
 #include "recognition/dense_sift.hpp"
 
@@ -247,7 +248,7 @@ Pipeline Pipeline::load(const std::string& path) {
     options = pipeline_options_from_json(archive.header().at("options"));
     names = archive.header().at("class_names").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("bad model header: ") + e.what()).file(path);
+    throw Error("bad model header: " + describe_json_error(e)).file(path);
   } catch (Error& e) {
     throw e.file(path);
   }

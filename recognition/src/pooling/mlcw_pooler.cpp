@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "common/json_errors.hpp"
 #include "recognition/normalization.hpp"
 
 namespace icub::recognition {
@@ -366,7 +367,7 @@ void MlcwPooler::load(const ArchiveReader& archive, const std::string& prefix) {
       fold_by_fingerprint_[std::stoull(entry.at(0).get<std::string>())] = entry.at(1).get<int>();
     n_classes_ = h.at("n_classes").get<int>();
   } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("bad MLCW pooler header: ") + e.what())
+    throw Error("bad MLCW pooler header: " + describe_json_error(e))
         .file(archive.path())
         .field(prefix);
   }

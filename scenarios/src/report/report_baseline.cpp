@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/json_errors.hpp"
 #include "report/report_format.hpp"
 #include "scenarios/scenario_report.hpp"
 
@@ -196,7 +197,7 @@ Baseline read_baseline(const std::filesystem::path& file) {
   try {
     json = nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::parse_error& e) {
-    throw Error(std::string("not valid JSON: ") + e.what()).file(file.string());
+    throw Error("not valid JSON: " + describe_json_error(e)).file(file.string());
   }
   return baseline_from_json(json, file.string());
 }

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
@@ -67,14 +68,62 @@ TEST(ReadImage, AHugeDeclaredImageIsRefusedBeforeDecoding) {
     EXPECT_EQ(e.message(),
               "the image declares 20000×20000 pixels; at most 16777216 (4096 × 4096) are read");
   }
-  write_png_header(path, 4096, 4096);  // at the limit: passes the size check, fails decoding
+  write_png_header(path, 4096, 4096);  // at the limit: passes the size check, fails the next one
   try {
     read_image(path);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(e.message().find("cannot read image"), std::string::npos) << e.message();
+    EXPECT_EQ(e.message(), "the PNG is damaged: chunk IHDR at byte 8 fails its checksum");
   }
   std::filesystem::remove(path);
+}
+
+std::string message_of_read(const std::string& path) {
+  try {
+    read_image(path);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file().value_or(""), path);
+    return e.message();
+  }
+  return "no error";
+}
+
+// A damaged file is found from its structure before decoding: libpng would print its own line
+// on stderr, and libjpeg decodes a truncated JPEG into a grey-filled image without a word.
+TEST(ReadImage, DamagedPngAndJpegFilesAreRefusedInOurWords) {
+  const cv::Mat image(40, 60, CV_8UC3, cv::Scalar(10, 200, 30));
+  cv::randu(image, 0, 255);
+  for (const char* extension : {".png", ".jpg"}) {
+    const std::string path = temp_file(std::string("sound") + extension);
+    ASSERT_TRUE(cv::imwrite(path, image));
+    std::string bytes;
+    {
+      std::ifstream in(path, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    EXPECT_EQ(message_of_read(path), "no error") << extension;
+    const bool png = std::string(extension) == ".png";
+
+    std::ofstream(path, std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 3);
+    EXPECT_EQ(message_of_read(path).rfind(png ? "the PNG is truncated: chunk IDAT at byte "
+                                              : "the JPEG is truncated: it has no end-of-image",
+                                          0),
+              0u)
+        << message_of_read(path);
+
+    if (png) {
+      std::string flipped = bytes;
+      flipped[flipped.size() / 2] ^= 0x40;
+      std::ofstream(path, std::ios::binary) << flipped;
+      const std::string message = message_of_read(path);
+      EXPECT_EQ(message.rfind("the PNG is damaged: chunk IDAT at byte ", 0), 0u) << message;
+      EXPECT_NE(message.find("fails its checksum"), std::string::npos) << message;
+    } else {  // a few padding bytes after the end marker are tolerated, as decoders do
+      std::ofstream(path, std::ios::binary) << bytes << std::string(16, '\0');
+      EXPECT_EQ(message_of_read(path), "no error");
+    }
+    std::filesystem::remove(path);
+  }
 }
 
 }  // namespace

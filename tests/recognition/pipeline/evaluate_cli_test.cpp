@@ -171,11 +171,11 @@ TEST_F(EvaluateCli, HelpTeachesTheDottedFlagsTheirAliasesAndDefaults) {
 
 TEST_F(EvaluateCli, MissingFolderAndBadModelFileNameThePath) {
   const auto missing = run_command(cli + " evaluate --train /no/such/dir --test /no/such/dir");
-  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.exit_code, 2);  // a path named on the command line: bad usage
   EXPECT_NE(missing.err.find("/no/such/dir"), std::string::npos) << missing.err;
   const std::string bogus = (*root_ / "bogus.icubrec").string();
   std::ofstream(bogus) << "definitely not a model";
-  const auto bad = run_command(cli + " predict --model " + bogus + " x.png");
+  const auto bad = run_command(cli + " predict --model " + bogus + " " + bogus);
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find(bogus), std::string::npos) << bad.err;
 }

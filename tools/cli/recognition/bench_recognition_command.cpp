@@ -23,6 +23,7 @@
 #include <random>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/classifier.hpp"
@@ -251,7 +252,8 @@ void register_bench_recognition(CLI::App& app) {
       "Per-stage time per 160x160 image of the recognition pipeline for each coder (VQ, SC, LLC,\n"
       "BCE exact, BCE approximate at K = 1024 and 4096), one thread, synthetic images.");
   auto a = std::make_shared<BenchArguments>();
-  command->add_option("--json", a->json, "Write the table as JSON to this file");
+  command->add_option("--json", a->json, "Write the table as JSON to this file")
+      ->check(output_file());
   command->add_option("--repetitions", a->repetitions, "Passes over the 10 test images")
       ->capture_default_str();
   command

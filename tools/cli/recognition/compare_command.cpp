@@ -9,6 +9,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
@@ -69,14 +70,18 @@ void register_compare_command(CLI::App& app) {
       "pooling; max/mwl/mlcw with llc; bce + mlcw; and without spatial pyramid (max and mwl on\n"
       "level 0, mlcw feature-space only). Descriptors, dictionary and codes are computed once.");
   auto a = std::make_shared<CompareArguments>();
-  command->add_option("--train", a->train, "Training image folder <root>/<class>/*")->required();
-  command->add_option("--test", a->test, "Test image folder (same classes)")->required();
+  command->add_option("--train", a->train, "Training image folder <root>/<class>/*")
+      ->required()
+      ->check(input_directory());
+  command->add_option("--test", a->test, "Test image folder (same classes)")
+      ->required()
+      ->check(input_directory());
   command->add_option("--seed", a->seed, "Seed of sampling, k-means, folds")->capture_default_str();
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases, kFields);
   command->add_flag("--map", a->map, "Also report the mean average precision");
-  command->add_option("--json", a->json, "Write the rows as JSON here");
-  command->add_option("--table", a->table, "Write the Markdown table here");
+  command->add_option("--json", a->json, "Write the rows as JSON here")->check(output_file());
+  command->add_option("--table", a->table, "Write the Markdown table here")->check(output_file());
   command->callback([a] { run_compare(*a); });
 }
 

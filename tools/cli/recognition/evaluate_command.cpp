@@ -12,6 +12,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/dataset.hpp"
@@ -139,11 +140,18 @@ void register_evaluate_command(CLI::App& app) {
       "SVM) on an image folder <train>/<class>/*.jpg and report accuracy and per-stage times on\n"
       "another folder with the same classes.");
   auto a = std::make_shared<EvaluateArguments>();
-  command->add_option("--train", a->train, "Training image folder <dir>/<class>/*")->required();
-  command->add_option("--test", a->test, "Test image folder with the same classes")->required();
-  command->add_option("--json", a->json, "Write the report as JSON to this file");
-  command->add_option("--confusion", a->confusion, "Write the confusion matrix as a PNG");
-  command->add_option("--model", a->model, "Save the trained pipeline to this file");
+  command->add_option("--train", a->train, "Training image folder <dir>/<class>/*")
+      ->required()
+      ->check(input_directory());
+  command->add_option("--test", a->test, "Test image folder with the same classes")
+      ->required()
+      ->check(input_directory());
+  command->add_option("--json", a->json, "Write the report as JSON to this file")
+      ->check(output_file());
+  command->add_option("--confusion", a->confusion, "Write the confusion matrix as a PNG")
+      ->check(output_file());
+  command->add_option("--model", a->model, "Save the trained pipeline to this file")
+      ->check(output_file());
   a->seed_flag = command
                      ->add_option("--seed", a->seed,
                                   "Seed of every random choice (dictionary.seed, pooling.seed and "

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "common/error.hpp"
 #include "recognition/image.hpp"
 #include "recognition/pipeline.hpp"
@@ -44,8 +45,10 @@ void register_predict_command(CLI::App& app) {
       "Classify images with a trained pipeline (saved by `evaluate --model FILE`):\n"
       "prints each image's label and its top class scores.");
   auto a = std::make_shared<PredictArguments>();
-  command->add_option("--model", a->model, "Trained pipeline file")->required();
-  command->add_option("images", a->images, "Image files")->required();
+  command->add_option("--model", a->model, "Trained pipeline file")
+      ->required()
+      ->check(input_file());
+  command->add_option("images", a->images, "Image files")->required()->check(input_file());
   command->add_option("--top", a->top, "How many class scores to print")->capture_default_str();
   command->callback([a] { run_predict(*a); });
 }

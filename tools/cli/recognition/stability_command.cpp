@@ -13,6 +13,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/image.hpp"
@@ -195,7 +196,8 @@ void register_stability_command(CLI::App& app) {
       "The dictionary is learned by k-means on the images' own descriptors.");
   auto arguments = std::make_shared<StabilityArguments>();
   command->add_option("--images", arguments->images, "Folder of images (searched recursively)")
-      ->required();
+      ->required()
+      ->check(input_directory());
   command->add_option("--shift", arguments->shift, "Grid shift along x in pixels")
       ->capture_default_str();
   command
@@ -209,8 +211,9 @@ void register_stability_command(CLI::App& app) {
       std::vector<std::string>{"dictionary.size", "dictionary.max_samples"});
   command->add_option("--seed", arguments->seed, "Seed of the sampling and k-means++")
       ->capture_default_str();
-  command->add_option("--json", arguments->json, "Write the result as JSON here");
-  command->add_option("--plot", arguments->plot, "Draw a PNG bar plot here");
+  command->add_option("--json", arguments->json, "Write the result as JSON here")
+      ->check(output_file());
+  command->add_option("--plot", arguments->plot, "Draw a PNG bar plot here")->check(output_file());
   command->callback([arguments] { run_stability(*arguments); });
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
@@ -90,8 +91,12 @@ void register_sweep_command(CLI::App& app) {
       "Dictionary-size sweep: for each K and coder, accuracy (max pooling, levels 0,1,2) and\n"
       "coding time per image, showing how each coder's cost grows with K (BCE-ANN's does not).");
   auto a = std::make_shared<SweepArguments>();
-  command->add_option("--train", a->train, "Training image folder <root>/<class>/*")->required();
-  command->add_option("--test", a->test, "Test image folder (same classes)")->required();
+  command->add_option("--train", a->train, "Training image folder <root>/<class>/*")
+      ->required()
+      ->check(input_directory());
+  command->add_option("--test", a->test, "Test image folder (same classes)")
+      ->required()
+      ->check(input_directory());
   command->add_option("--dict-sizes", a->sizes, "Comma-separated dictionary sizes K")
       ->capture_default_str();
   command
@@ -101,8 +106,9 @@ void register_sweep_command(CLI::App& app) {
   command->add_option("--seed", a->seed, "Seed of sampling and k-means")->capture_default_str();
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases, kFields);
-  command->add_option("--json", a->json, "Write the points as JSON here");
-  command->add_option("--plot", a->plot, "Draw accuracy and coding time against K (PNG)");
+  command->add_option("--json", a->json, "Write the points as JSON here")->check(output_file());
+  command->add_option("--plot", a->plot, "Draw accuracy and coding time against K (PNG)")
+      ->check(output_file());
   command->callback([a] { run_sweep(*a); });
 }
 

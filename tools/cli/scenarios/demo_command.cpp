@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "cli/scenarios/run_summary.hpp"
 #include "common/error.hpp"
 #include "scenarios/scenario_spec.hpp"
@@ -36,6 +37,10 @@ std::string seconds(const scenarios::ScenarioResult& result, const std::string& 
 }
 
 void run_demo(const DemoArguments& arguments) {
+  // The default folder is not seen by the flag's check, which runs on given values only.
+  std::string report_dir = arguments.report_dir;
+  if (const std::string problem = output_directory()(report_dir); !problem.empty())
+    throw usage_error(problem, "--report");
   const std::string path = arguments.scenario.empty()
                                ? (std::filesystem::path(scenarios::shipped_scenarios_directory()) /
                                   "on-the-fly-human.yaml")
@@ -83,12 +88,16 @@ void register_demo_command(CLI::App& app) {
       "on the fly and names them when shown again (answers voted over 15 frames). Prints a\n"
       "summary; writes report.json, report.md and pictures to --report.");
   command->add_option("--report", arguments->report_dir, "Directory for the report")
-      ->capture_default_str();
-  command->add_option("--scenario", arguments->scenario,
-                      "Another scenario file (default: the shipped on-the-fly-human)");
+      ->capture_default_str()
+      ->check(output_directory());
+  command
+      ->add_option("--scenario", arguments->scenario,
+                   "Another scenario file (default: the shipped on-the-fly-human)")
+      ->check(input_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
   command->add_flag("--realtime", arguments->realtime, "Real-time mode (drops frames)");
-  command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays");
+  command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
+      ->check(output_file());
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run_demo(*arguments); }); });
 }
 

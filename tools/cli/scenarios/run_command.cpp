@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "cli/scenarios/run_summary.hpp"
 #include "cli/version.hpp"
 #include "common/error.hpp"
@@ -29,6 +30,9 @@ struct RunArguments {
 
 void run(const RunArguments& arguments) {
   const scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
+  // Read before the run, so that a malformed baseline is refused before the work starts.
+  std::optional<scenarios::Baseline> baseline;
+  if (!arguments.baseline.empty()) baseline = scenarios::read_baseline(arguments.baseline);
   scenarios::RunOptions options;
   options.realtime = arguments.realtime;
   options.seed = arguments.seed;
@@ -41,7 +45,7 @@ void run(const RunArguments& arguments) {
   }
   std::vector<scenarios::Regression> regressions;
   if (!arguments.baseline.empty()) {
-    regressions = scenarios::find_regressions(result, scenarios::read_baseline(arguments.baseline));
+    regressions = scenarios::find_regressions(result, *baseline);
     for (const auto& regression : regressions)
       std::cout << "regression: " << regression.message << "\n";
     if (regressions.empty()) std::cout << "baseline " << arguments.baseline << ": no regression\n";
@@ -74,18 +78,26 @@ void register_run_command(CLI::App& app) {
       "--baseline), 1 otherwise, 2 for bad usage.");
   command->add_option("scenario", arguments->scenario, "Scenario YAML file")
       ->required()
-      ->check(CLI::ExistingFile);
-  command->add_option("--report", arguments->report_dir,
-                      "Directory for report.json, report.md and pictures");
-  command->add_option("--baseline", arguments->baseline,
-                      "Baseline JSON to compare the metrics with (a regression fails the run)");
-  command->add_option("--write-baseline", arguments->write_baseline,
-                      "Store this run's metrics as a baseline JSON");
-  command->add_option("--junit", arguments->junit, "JUnit XML file, one test case per criterion");
+      ->check(input_file());
+  command
+      ->add_option("--report", arguments->report_dir,
+                   "Directory for report.json, report.md and pictures")
+      ->check(output_directory());
+  command
+      ->add_option("--baseline", arguments->baseline,
+                   "Baseline JSON to compare the metrics with (a regression fails the run)")
+      ->check(input_file());
+  command
+      ->add_option("--write-baseline", arguments->write_baseline,
+                   "Store this run's metrics as a baseline JSON")
+      ->check(output_file());
+  command->add_option("--junit", arguments->junit, "JUnit XML file, one test case per criterion")
+      ->check(output_file());
   command->add_flag("--realtime", arguments->realtime,
                     "Real-time mode: frames the pipeline is too slow for are dropped and compute "
                     "latency counts in reaction times");
-  command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays");
+  command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
+      ->check(output_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }

@@ -36,6 +36,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
@@ -267,11 +268,15 @@ void register_bench_generate_command(CLI::App& app) {
   command->add_option("--seed", args->seed, "Dataset seed")->capture_default_str();
   command->add_option("--png-compression", args->png_compression, "PNG compression level 0-9")
       ->capture_default_str();
-  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)");
-  command->add_option("--json", args->json, "Write the figures as JSON to this file");
-  command->add_option("--keep", args->keep,
-                      "Write the datasets under this directory and keep them (default: a "
-                      "temporary directory, removed)");
+  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)")
+      ->check(input_file());
+  command->add_option("--json", args->json, "Write the figures as JSON to this file")
+      ->check(output_file());
+  command
+      ->add_option("--keep", args->keep,
+                   "Write the datasets under this directory and keep them (default: a "
+                   "temporary directory, removed)")
+      ->check(output_directory());
   // The generator's fields that this command sets from its flags.
   const std::vector<FlagAlias> flags{
       {"preset", "--preset"}, {"frames", "--frames"}, {"jobs", "--jobs"}, {"seed", "--seed"}};

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "sim/model/robot_fragment.hpp"
@@ -108,8 +109,11 @@ void register_bench_render_command(CLI::App& app) {
       "render",
       "Frames/s of left-eye rendering (RGB, and RGB + depth + segmentation) at 160x160, 320x240\n"
       "and 640x480 in speed mode, and the physics real-time factor, on the table-top scene.");
-  command->add_option("--scene", args->scene, "Scene file (YAML)")->capture_default_str();
-  command->add_option("--json", args->json, "Write the figures as JSON to this file");
+  command->add_option("--scene", args->scene, "Scene file (YAML)")
+      ->capture_default_str()
+      ->check(input_file());
+  command->add_option("--json", args->json, "Write the figures as JSON to this file")
+      ->check(output_file());
   command->add_option("--seconds", args->seconds, "Measuring time per figure")
       ->capture_default_str();
   command->callback([args] { run_bench_render(*args); });

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "sim/objects/catalogue_sheet.hpp"
@@ -93,11 +94,13 @@ void register_objects_command(CLI::App& app) {
       "List the object catalogue (names, segmentation ids, sizes, masses) and optionally render "
       "a contact sheet of the objects.");
   command->add_option("--catalogue", args->catalogue, "Catalogue file (YAML)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(input_file());
   command->add_option("--set", args->set, "Only this set: categorization or icubworld1");
   command->add_option("--category", args->category, "Only this category (e.g. mug)");
   command->add_flag("--json", args->json, "One JSON object per line instead of a table");
-  command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG");
+  command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG")
+      ->check(output_file());
   command->add_option("--tile", args->tile, "Pixels per object view on the sheet")
       ->capture_default_str();
   command

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "cli/command_registry.hpp"
+#include "cli/path_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "sim/model/scene_spec.hpp"
@@ -165,12 +166,17 @@ void register_render_command(CLI::App& app) {
       "millimetres and colour-coded segmentation ids). The default scene is the table-top with\n"
       "five objects and the robot looking at the table.");
   command->add_option("--scene", args->scene, "Scene file (YAML, models/scenes/)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(input_file());
   command->add_option("--camera", args->camera, "left, right or a model camera name")
       ->capture_default_str();
-  command->add_option("--out", args->out, "Colour image to write (PNG)")->required();
-  command->add_option("--depth", args->depth, "Also write depth, 16-bit millimetres (PNG)");
-  command->add_option("--segmentation", args->segmentation, "Also write colour-coded ids (PNG)");
+  command->add_option("--out", args->out, "Colour image to write (PNG)")
+      ->required()
+      ->check(output_file());
+  command->add_option("--depth", args->depth, "Also write depth, 16-bit millimetres (PNG)")
+      ->check(output_file());
+  command->add_option("--segmentation", args->segmentation, "Also write colour-coded ids (PNG)")
+      ->check(output_file());
   command->add_option("--width", args->width, "Image width (default: the scene's eye camera)")
       ->check(CLI::Range(16, 4096));
   command->add_option("--height", args->height, "Image height (default: the scene's eye camera)")

@@ -8,3 +8,4 @@ target_include_directories(datasets PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(datasets PUBLIC sim perception icub_common
                                PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads)
 icub_twin_target_defaults(datasets)
+target_compile_definitions(datasets PRIVATE ICUB_TWIN_VERSION="${PROJECT_VERSION}")

@@ -42,3 +42,11 @@ foreach(source ${test_sources})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 ENVIRONMENT "${test_environment}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Label `cluster`: the generator as a Slurm array job on a real single-node Slurm, brought up by
+# tools/cluster/slurm-local.sh (the packages come from tools/setup.sh). Serial: Slurm schedules
+# the machine's cores as if it owned them.
+add_test(NAME cluster_slurm_array_job
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array_test.sh $<TARGET_FILE:icub-twin>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_slurm_array_job PROPERTIES LABELS cluster TIMEOUT 1200 RUN_SERIAL TRUE)

@@ -15,6 +15,7 @@
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
+#include "datasets/dataset_identity.hpp"
 #include "datasets/dataset_lock.hpp"
 #include "datasets/sequence_record.hpp"
 #include "sim/objects/object_catalogue.hpp"
@@ -23,82 +24,24 @@ namespace icub::datasets {
 namespace fs = std::filesystem;
 namespace {
 
-// The version of the on-disk format: 2 adds the records' file lists and this file's inputs.
-constexpr int kFormatVersion = 2;
-
-nlohmann::json scene_identity(const fs::path& scene) {
-  if (scene.empty()) return "none";
-  std::ifstream in(scene, std::ios::binary);
-  std::stringstream content;
-  content << in.rdbuf();
-  if (!in) throw Error("cannot read the scene file").file(scene.string()).field("scene");
-  return {{"path", scene.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(content.str()))}};
-}
-
-// What a dataset directory was generated with: every input that shapes its bytes.
-nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
-  const PlannedSequence& first = plan.sequences.front();
-  return {{"format", kFormatVersion},
-          {"preset", std::string(preset_name(options.preset))},
-          {"seed", options.seed},
-          {"frames", first.frames},
-          {"resolution", {first.outputs.width, first.outputs.height}},
-          {"scene", scene_identity(options.scene)},
-          {"png_compression", options.images.png_compression},
-          {"jpeg_quality", options.images.jpeg_quality},
-          {"sequences", plan.sequences.size()}};
-}
-
-std::string describe(const std::string& key, const nlohmann::json& value) {
-  if (key == "scene" && value.is_object())
-    return value.value("path", "?") + " (hash " + value.value("fnv1a64", "?") + ")";
-  if (key == "resolution" && value.is_array() && value.size() == 2)
-    return value[0].dump() + "x" + value[1].dump();
-  return value.is_string() ? value.get<std::string>() : value.dump();
-}
-
-// The inputs are compared in this order; the first that differs is the one reported.
-constexpr const char* kIdentityKeys[] = {"preset",       "seed",   "frames",
-                                         "resolution",   "scene",  "png_compression",
-                                         "jpeg_quality", "format", "sequences"};
-
-bool same_input(const std::string& key, const nlohmann::json& existing,
-                const nlohmann::json& wanted) {
-  // A scene is its content: the same file under another path makes the same bytes.
-  if (key == "scene" && existing.is_object() && wanted.is_object())
-    return existing.value("fnv1a64", "") == wanted.value("fnv1a64", "");
-  return existing == wanted;
-}
-
 // Returns whether DIR was generated before generator.json had a "format" (and the sequence
 // records their file lists).
 bool check_or_write_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
-  const fs::path path = options.out / "generator.json";
   const nlohmann::json wanted = dataset_identity(options, plan);
-  if (!fs::exists(path)) {
-    write_file_atomically(path, wanted.dump(2) + "\n");
+  const std::optional<nlohmann::json> existing = read_dataset_identity(options.out);
+  if (!existing) {
+    write_file_atomically(options.out / "generator.json", wanted.dump(2) + "\n");
     return false;
   }
-  std::ifstream in(path);
-  nlohmann::json existing;
-  try {
-    existing = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("not JSON: ") + e.what()).file(path.string());
-  }
-  if (!existing.is_object()) throw Error("expected a JSON object").file(path.string());
-  // Keys an older generator.json lacks are unknown, not different.
-  for (const char* key : kIdentityKeys) {
-    if (!existing.contains(key) || same_input(key, existing[key], wanted[key])) continue;
-    const std::string what = "the dataset in " + options.out.string() + " was generated with " +
-                             key + "=" + describe(key, existing[key]) + ", not " +
-                             describe(key, wanted[key]);
+  if (const auto difference = identity_difference(*existing, wanted)) {
+    const std::string what =
+        "the dataset in " + options.out.string() + " was generated with " + *difference;
     if (options.resume)
       throw usage_error(what + "; resume with the same inputs or use another output directory",
                         "resume");
     throw usage_error(what + "; use another output directory or delete it", "out");
   }
-  return !existing.contains("format");
+  return identity_predates_file_lists(*existing);
 }
 
 double process_cpu_seconds() {
@@ -317,10 +260,15 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   summary.cpu_s = cpu;
   summary.stage_times = queue.stage_times();
 
+  return finish_dataset(options.out, plan, std::move(summary));
+}
+
+GeneratorResult finish_dataset(const fs::path& root, const DatasetPlan& plan,
+                               GeneratorSummary summary) {
   GeneratorResult result;
-  result.manifest = options.out / "manifest.jsonl";
-  result.summary_json = options.out / "summary.json";
-  const AssembledManifest assembled = assemble_manifest(options.out, plan.keys(), result.manifest);
+  result.manifest = root / "manifest.jsonl";
+  result.summary_json = root / "summary.json";
+  const AssembledManifest assembled = assemble_manifest(root, plan.keys(), result.manifest);
   summary.frames = assembled.lines;
   summary.sequences_complete = assembled.sequences;
   summary.sequences_missing = assembled.missing;

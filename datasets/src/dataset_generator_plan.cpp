@@ -224,7 +224,10 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                checks::in_range(0, 100000))
           .add("width", &O::width, "Eye image width in pixels (0: the preset's)")
           .add("height", &O::height, "Eye image height in pixels (0: the preset's)")
-          .add("shard", &O::shard, "Generate only shard I of N (I/N, 0-based)", {}, shard_codec())
+          .add("shard", &O::shard,
+               "Generate only shard I of N (I/N, 0-based; auto or auto/N: from the Slurm array "
+               "task or Kubernetes Indexed Job)",
+               {}, shard_codec())
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
           .add("resume", &O::resume,
                "Keep the complete sequences of the directory, redo partial and damaged ones")

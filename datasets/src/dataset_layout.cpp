@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "datasets/scheduler_shard.hpp"
 
 namespace icub::datasets {
 namespace {
@@ -98,7 +99,19 @@ ShardSpec ShardSpec::parse(std::string_view text) {
     return usage_error("bad shard '" + std::string(text) + "': " + why, "shard");
   };
   const auto slash = text.find('/');
-  if (slash == std::string_view::npos) throw bad("expected I/N, e.g. 0/4");
+  if (text.substr(0, slash) == "auto") {
+    std::optional<int> count;
+    if (slash != std::string_view::npos) {
+      const std::string_view n = text.substr(slash + 1);
+      int value = 0;
+      const auto [end, error] = std::from_chars(n.data(), n.data() + n.size(), value);
+      if (n.empty() || error != std::errc() || end != n.data() + n.size() || value < 1)
+        throw bad("N is not a positive integer; expected auto or auto/N");
+      count = value;
+    }
+    return shard_from_scheduler(count, process_environment());
+  }
+  if (slash == std::string_view::npos) throw bad("expected I/N, e.g. 0/4, or auto");
   auto number = [&](std::string_view part, const char* what) {
     int value = 0;
     const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);

@@ -1,5 +1,6 @@
 #include "datasets/sequence_record.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
+#include "common/json_errors.hpp"
 #include "datasets/dataset_writer.hpp"
 
 namespace icub::datasets {
@@ -30,13 +32,21 @@ std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t&
   try {
     const json j = json::parse(line);
     std::vector<RecordedFile> files;
-    for (const json& entry : j.at(kFilesKey))
-      files.push_back({entry.at("path").get<std::string>(), entry.at("bytes").get<std::uint64_t>(),
+    for (const json& entry : j.at(kFilesKey)) {
+      const std::string path = entry.at("path").get<std::string>();
+      // Readers open, link and copy these paths: a record never points outside its dataset.
+      const fs::path relative(path);
+      if (path.empty() || relative.is_absolute() ||
+          std::any_of(relative.begin(), relative.end(),
+                      [](const fs::path& part) { return part == ".."; }))
+        throw Error("'" + path + "' is not a path inside the dataset").field("sequence_files.path");
+      files.push_back({path, entry.at("bytes").get<std::uint64_t>(),
                        parse_hex(entry.at("fnv1a64").get<std::string>())});
+    }
     frames = j.at(kFramesKey).get<std::size_t>();
     return files;
   } catch (const json::exception& e) {
-    throw Error(std::string("bad file list: ") + e.what()).field(std::string(kFilesKey));
+    throw Error("bad file list: " + describe_json_error(e)).field(std::string(kFilesKey));
   }
 }
 

@@ -179,6 +179,12 @@ using GeneratorProgress = ProgressReporter::Callback;
 GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionFactory& factory,
                                  const GeneratorProgress& progress = {});
 
+// The end of a run into `root`: assembles root/manifest.jsonl over the whole plan from the
+// complete sequences' records, computes the quality figures from it and writes root/summary.json
+// (generate_dataset's last step; `dataset merge` ends with it too).
+GeneratorResult finish_dataset(const std::filesystem::path& root, const DatasetPlan& plan,
+                               GeneratorSummary summary);
+
 // The summary.json text of a summary (what generate_dataset writes).
 std::string summary_json(const GeneratorSummary& summary);
 

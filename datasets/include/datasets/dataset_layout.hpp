@@ -80,9 +80,15 @@ struct SequencePaths {
 SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKey& key);
 
 struct ShardSpec {
+  ShardSpec() = default;
+  ShardSpec(int i, int n) : index(i), count(n) {}
   int index = 0;  // I, 0-based
   int count = 1;  // N ≥ 1
-  // Parses "I/N"; anything else (non-digits, N = 0, I ≥ N) is a usage error on field "shard".
+  // Where I and N came from when a scheduler gave them ("Slurm array job 81 task 3 of 0-3");
+  // empty when they were given as I/N.
+  std::string origin;
+  // Parses "I/N", or "auto" / "auto/N" for the task's scheduler index (scheduler_shard.hpp);
+  // anything else (non-digits, N = 0, I ≥ N) is a usage error on field "shard".
   static ShardSpec parse(std::string_view text);
   bool owns(std::size_t position) const {
     return position % std::size_t(count) == std::size_t(index);

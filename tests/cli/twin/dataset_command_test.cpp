@@ -1,6 +1,7 @@
-// `icub-twin dataset verify DIR` on a tiny real dataset (one sequence of two frames): a sound
-// dataset passes, a byte changed without changing the size is found by the checksum (not by
-// --sizes-only), a deleted frame by both, and a folder that is not a dataset is a usage error.
+// `icub-twin dataset verify DIR` on a tiny real dataset (shard 0 of 28: one sequence of two
+// frames): the shard passes, a byte changed without changing the size is found by the checksum
+// (not by --sizes-only), a deleted frame by both; the whole plan lists the other shards'
+// sequences as pending; a folder that is not a dataset is a usage error.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -22,12 +23,12 @@ TEST(DatasetVerifyCommand, FindsDamagedSequencesByChecksumOrSize) {
   const auto generated = run_command(
       cli + " generate --preset hello-icubworld --frames 2 --shard 0/28 --out " + root.string());
   ASSERT_EQ(generated.exit_code, 0) << generated.err;
-  const std::string verify = cli + " dataset verify " + root.string();
+  const std::string verify = cli + " dataset verify --shard 0/28 " + root.string();
 
   const auto sound = run_command(verify);
   EXPECT_EQ(sound.exit_code, 0) << sound.err;
   EXPECT_NE(sound.out.find("1 complete sequences checked (sizes and checksums): 0 damaged, 0 "
-                           "incomplete"),
+                           "pending, 0 extra files, manifest and summary consistent"),
             std::string::npos)
       << sound.out;
 
@@ -41,7 +42,8 @@ TEST(DatasetVerifyCommand, FindsDamagedSequencesByChecksumOrSize) {
                                "00000.png: checksum "),
             std::string::npos)
       << corrupted.out;
-  EXPECT_NE(corrupted.err.find("1 damaged and 0 incomplete sequences"), std::string::npos)
+  EXPECT_NE(corrupted.err.find("the dataset is not whole: 1 damaged; run the same generate"),
+            std::string::npos)
       << corrupted.err;
   EXPECT_EQ(run_command(verify + " --sizes-only").exit_code, 0);
 
@@ -51,6 +53,13 @@ TEST(DatasetVerifyCommand, FindsDamagedSequencesByChecksumOrSize) {
   EXPECT_NE(deleted.out.find("frames/human/train/bananas/00001.png: No such file or directory"),
             std::string::npos)
       << deleted.out;
+
+  // The whole plan: the 27 sequences of the other shards are pending.
+  const auto whole = run_command(cli + " dataset verify " + root.string());
+  EXPECT_EQ(whole.exit_code, 1);
+  EXPECT_NE(whole.out.find("pending: human/train/bottle (not started)"), std::string::npos)
+      << whole.out;
+  EXPECT_NE(whole.err.find("27 pending"), std::string::npos) << whole.err;
 
   EXPECT_EQ(run_command(cli + " dataset verify " + (root / "frames").string()).exit_code, 2);
   fs::remove_all(root);

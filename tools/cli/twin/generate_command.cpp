@@ -12,6 +12,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/path_checks.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
 
@@ -145,6 +146,9 @@ void run_generate(const GenerateArguments& args) {
     std::tie(options.width, options.height) = parse_resolution(args.resolution);
   datasets::DatasetPlan plan;
   args.flags->checked([&] { plan = datasets::plan_dataset(options); });  // checks every option
+  if (!options.shard.origin.empty())
+    spdlog::info("shard {}/{} from the {}", options.shard.index, options.shard.count,
+                 options.shard.origin);
   if (args.dry_run) {
     print_plan(options, plan);
     return;
@@ -191,8 +195,10 @@ writes DIR (a lock in DIR; a second run of the same shard, or a whole-plan run b
 refused, naming the first one's pid); different shards may share DIR.
 `icub-twin dataset verify DIR` checks a dataset's sizes and checksums without generating.
 Shards split the sequences (position p goes to shard p mod N); run them on several machines or
-one after the other, then merge the folders and run once more with --resume (no --shard) to
-assemble the manifest.
+one after the other, into one shared DIR (then run once more with --resume, no --shard, to
+assemble the manifest) or each into its own DIR (then `icub-twin dataset merge OUT DIR...`).
+`--shard auto` takes I and N from a Slurm array task (sbatch --array=0-<N-1>), `--shard auto/N`
+from a Kubernetes Indexed Job (JOB_COMPLETION_INDEX); tools/cluster/ has ready job files.
 
 Examples:
   icub-twin generate --preset hello-icubworld --out hello --dry-run
@@ -212,7 +218,7 @@ void register_generate_command(CLI::App& app) {
       *command, datasets::GeneratorOptions::table(), datasets::GeneratorOptions{},
       std::vector<FlagAlias>{}, kFields);
   args->flags->option("preset")->required();
-  args->flags->option("out")->required();
+  args->flags->option("out")->required()->check(output_directory());
   args->flags->add_rename("width", "--resolution");
   args->flags->add_rename("height", "--resolution");
   command->add_option("--resolution", args->resolution,
@@ -220,7 +226,8 @@ void register_generate_command(CLI::App& app) {
                       "transformations); crops scale with the width");
   command->add_flag("--dry-run", args->dry_run,
                     "Print the plan (sequences, frames, disk estimate) and write nothing");
-  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)");
+  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)")
+      ->check(input_file());
   command->callback([args] { run_generate(*args); });
 }
 

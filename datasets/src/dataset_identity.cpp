@@ -1,0 +1,114 @@
+#include "datasets/dataset_identity.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/fnv1a.hpp"
+#include "common/json_errors.hpp"
+#include "datasets/sequence_record.hpp"
+
+namespace icub::datasets {
+namespace fs = std::filesystem;
+namespace {
+
+// The version of the on-disk format: 2 adds the records' file lists and this file's inputs.
+constexpr int kFormatVersion = 2;
+
+// The inputs are compared in this order; the first that differs is the one reported.
+constexpr const char* kIdentityKeys[] = {
+    "preset",          "seed",         "frames", "resolution", "scene",
+    "png_compression", "jpeg_quality", "format", "sequences",  "generator_version"};
+
+nlohmann::json scene_identity(const fs::path& scene) {
+  if (scene.empty()) return "none";
+  std::ifstream in(scene, std::ios::binary);
+  std::stringstream content;
+  content << in.rdbuf();
+  if (!in) throw Error("cannot read the scene file").file(scene.string()).field("scene");
+  return {{"path", scene.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(content.str()))}};
+}
+
+std::string describe(const std::string& key, const nlohmann::json& value) {
+  if (key == "scene" && value.is_object())
+    return value.value("path", "?") + " (hash " + value.value("fnv1a64", "?") + ")";
+  if (key == "resolution" && value.is_array() && value.size() == 2)
+    return value[0].dump() + "x" + value[1].dump();
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+bool same_input(const std::string& key, const nlohmann::json& existing,
+                const nlohmann::json& wanted) {
+  if (key == "scene" && existing.is_object() && wanted.is_object())
+    return existing.value("fnv1a64", "") == wanted.value("fnv1a64", "");
+  return existing == wanted;
+}
+
+}  // namespace
+
+nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
+  const PlannedSequence& first = plan.sequences.front();
+  return {{"format", kFormatVersion},
+          {"generator_version", ICUB_TWIN_VERSION},
+          {"preset", std::string(preset_name(options.preset))},
+          {"seed", options.seed},
+          {"frames", first.frames},
+          {"resolution", {first.outputs.width, first.outputs.height}},
+          {"scene", scene_identity(options.scene)},
+          {"png_compression", options.images.png_compression},
+          {"jpeg_quality", options.images.jpeg_quality},
+          {"sequences", plan.sequences.size()}};
+}
+
+std::optional<nlohmann::json> read_dataset_identity(const fs::path& directory) {
+  const fs::path path = directory / "generator.json";
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  nlohmann::json identity;
+  try {
+    identity = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("not JSON: " + describe_json_error(e)).file(path.string());
+  }
+  if (!identity.is_object()) throw Error("expected a JSON object").file(path.string());
+  return identity;
+}
+
+std::optional<std::string> identity_difference(const nlohmann::json& existing,
+                                               const nlohmann::json& wanted) {
+  for (const char* key : kIdentityKeys) {
+    if (!existing.contains(key) || !wanted.contains(key) ||
+        same_input(key, existing[key], wanted[key]))
+      continue;
+    return std::string(key) + "=" + describe(key, existing[key]) + ", not " +
+           describe(key, wanted[key]);
+  }
+  return std::nullopt;
+}
+
+bool identity_predates_file_lists(const nlohmann::json& identity) {
+  return !identity.contains("format");
+}
+
+GeneratorOptions options_from_identity(const nlohmann::json& identity, const std::string& source) {
+  GeneratorOptions options;
+  try {
+    options.preset = parse_preset(identity.at("preset").get<std::string>());
+    options.seed = identity.at("seed").get<std::uint64_t>();
+    options.frames = identity.at("frames").get<int>();
+    const auto& resolution = identity.at("resolution");
+    options.width = resolution.at(0).get<int>();
+    options.height = resolution.at(1).get<int>();
+    if (identity.contains("png_compression"))
+      options.images.png_compression = identity.at("png_compression").get<int>();
+    if (identity.contains("jpeg_quality"))
+      options.images.jpeg_quality = identity.at("jpeg_quality").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("generator.json: " + describe_json_error(e)).file(source);
+  } catch (Error& e) {
+    throw e.file(source);
+  }
+  return options;
+}
+
+}  // namespace icub::datasets

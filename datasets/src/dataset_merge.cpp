@@ -147,12 +147,16 @@ void copy_file(const fs::path& from, const fs::path& to, const RecordedFile& rec
 }
 
 // Links (or copies) one file into OUT; returns whether it was copied.
-bool place_file(const fs::path& from, const fs::path& to, const RecordedFile& recorded) {
+bool place_file(const fs::path& from, const fs::path& to, const RecordedFile& recorded, bool copy) {
   std::error_code error;
   fs::create_directories(to.parent_path(), error);
   if (error)
     throw Error("cannot create the folder: " + error.message()).file(to.parent_path().string());
   fs::remove(to, error);  // left by a merge cut short: replaced, not trusted
+  if (copy) {
+    copy_file(from, to, recorded);
+    return true;
+  }
   if (::link(from.c_str(), to.c_str()) == 0) return false;
   const int reason = errno;
   if (reason != EXDEV && reason != EPERM && reason != EMLINK && reason != EOPNOTSUPP)
@@ -181,14 +185,14 @@ void sync_file_system(const fs::path& directory) {
   ::close(fd);
 }
 
-void place_sequence(const Source& source, const fs::path& out, MergeResult& result) {
+void place_sequence(const Source& source, const fs::path& out, bool copy, MergeResult& result) {
   const SequenceKey& key = source.sequence->key;
   const SequencePaths from = sequence_paths(source.shard->root, key);
   const SequencePaths to = sequence_paths(out, key);
   const SequenceRecord record = read_sequence_record(from.manifest);
   bool copied_any = false;
   for (const RecordedFile& file : *record.files) {
-    const bool copied = place_file(source.shard->root / file.path, out / file.path, file);
+    const bool copied = place_file(source.shard->root / file.path, out / file.path, file, copy);
     copied_any = copied_any || copied;
     ++(copied ? result.files_copied : result.files_linked);
   }
@@ -245,7 +249,7 @@ MergeResult merge_datasets(const MergeOptions& options) {
       ++result.sequences_already;
       continue;
     }
-    place_sequence(source, options.out, result);
+    place_sequence(source, options.out, options.copy, result);
   }
   if (options.notice)
     options.notice("merge: " + std::to_string(result.sequences_placed) + " sequences placed (" +

@@ -30,6 +30,7 @@ struct MergeOptions {
   std::filesystem::path out;
   std::vector<std::filesystem::path> shards;
   bool verify = false;  // read every file to compare its checksum (copies always are)
+  bool copy = false;    // copy even where a hard link could be made
   std::function<void(const std::string& line)> notice;  // one line per shard and at the end
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -62,6 +63,43 @@ TEST(DatasetVerifyCommand, FindsDamagedSequencesByChecksumOrSize) {
   EXPECT_NE(whole.err.find("27 pending"), std::string::npos) << whole.err;
 
   EXPECT_EQ(run_command(cli + " dataset verify " + (root / "frames").string()).exit_code, 2);
+  fs::remove_all(root);
+}
+
+// A merge that fails while writing (here a file-size limit: the write fails as on a full disk)
+// is one line naming the file, leaves no temporary and no record behind, and the next merge
+// completes what it began.
+TEST(DatasetMergeCommand, AWriteFailureLosesNothingAndTheMergeResumes) {
+  const fs::path root =
+      fs::temp_directory_path() / ("icub-dataset-merge-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const fs::path shard = root / "shard", out = root / "out";
+  const auto generated = run_command(cli + " -q generate --preset hello-icubworld --frames 2 " +
+                                     "--shard 0/28 --out " + shard.string());
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const std::string merge = cli + " dataset merge --copy " + out.string() + " " + shard.string();
+
+  // SIGXFSZ ignored: a write past the limit then fails with EFBIG instead of killing the process.
+  const auto failed = run_command("sh -c \"trap '' XFSZ; ulimit -f 4; exec " + merge + "\"");
+  EXPECT_EQ(failed.exit_code, 1) << failed.err;
+  EXPECT_NE(failed.err.find(out.string() + "/frames/human/train/bananas/"), std::string::npos)
+      << failed.err;
+  EXPECT_NE(failed.err.find("File too large"), std::string::npos) << failed.err;
+  EXPECT_EQ(std::count(failed.err.begin(), failed.err.end(), '\n'), 1) << failed.err;
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  EXPECT_FALSE(fs::exists(out / "sequences/human/train/bananas.jsonl"));
+
+  const auto resumed = run_command(merge);
+  EXPECT_EQ(resumed.exit_code, 1);  // the other 27 sequences are in no shard
+  EXPECT_NE(resumed.err.find("27 planned sequences are in no shard yet"), std::string::npos)
+      << resumed.err;
+  EXPECT_NE(resumed.out.find("merged 1 sequences"), std::string::npos) << resumed.out;
+  for (const char* file : {"sequences/human/train/bananas.jsonl",
+                           "frames/human/train/bananas/00001.png", "generator.json"})
+    EXPECT_EQ(icub::testing::read_text_file((out / file).string()),
+              icub::testing::read_text_file((shard / file).string()))
+        << file;
   fs::remove_all(root);
 }
 

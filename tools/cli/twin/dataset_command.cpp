@@ -65,6 +65,7 @@ struct MergeArguments {
   std::string out;
   std::vector<std::string> shards;
   bool verify = false;
+  bool copy = false;
 };
 
 void run_merge(const MergeArguments& args) {
@@ -72,6 +73,7 @@ void run_merge(const MergeArguments& args) {
   options.out = args.out;
   for (const std::string& shard : args.shards) options.shards.emplace_back(shard);
   options.verify = args.verify;
+  options.copy = args.copy;
   options.notice = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const datasets::MergeResult result = datasets::merge_datasets(options);
   std::printf(
@@ -133,6 +135,9 @@ Examples:
       ->check(input_directory());
   merge->add_flag("--verify", merge_args->verify,
                   "Read every file to compare its checksum before placing it (copies always are)");
+  merge->add_flag("--copy", merge_args->copy,
+                  "Copy every file, also where a hard link could be made (OUT then shares no "
+                  "inode with the shards)");
   merge->callback([merge_args] { run_merge(*merge_args); });
 }
 

@@ -8,3 +8,4 @@ target_include_directories(scenarios PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(scenarios PUBLIC sim perception recognition PRIVATE opencv_imgcodecs)
 icub_twin_target_defaults(scenarios)
+target_compile_definitions(scenarios PRIVATE ICUB_TWIN_VERSION="${PROJECT_VERSION}")

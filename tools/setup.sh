@@ -16,6 +16,8 @@ packages=(
   libegl-dev libopengl-dev
   # optimised BLAS (run-time CPU dispatch) for the recognition coders' matrix products
   libopenblas-pthread-dev
+  # the Python example recognizer (examples/recognizers/) and the fake recognizers of the tests
+  python3 python3-opencv python3-numpy
   # video for scenario reports
   ffmpeg
   # a single-node Slurm for the array-job tests (tools/cluster/slurm-local.sh starts it)

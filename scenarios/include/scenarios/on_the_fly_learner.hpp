@@ -1,5 +1,5 @@
-// OnTheFlyLearner — the recognition side of the teacher's commands (`train`, `name`, `forget`,
-// `what`), over recognition::Pipeline's learning on the fly.
+// OnTheFlyLearner — the built-in Recognizer (recognizer.hpp): the teacher's commands (`train`,
+// `name`, `forget`, `what`) over recognition::Pipeline's learning on the fly.
 //
 // The pipeline needs a dictionary (and, for MLCW/MWL, a fitted pooler) before it can represent
 // anything, and a classifier needs two classes to mean anything. So the first crops are kept
@@ -23,44 +23,28 @@
 #include "recognition/coder.hpp"
 #include "recognition/dense_sift.hpp"
 #include "recognition/pipeline.hpp"
+#include "scenarios/recognizer.hpp"
 
 namespace icub::scenarios {
 
-struct LearnerUpdate {
-  std::string what;  // "fit", "add_class", "add_examples", "forget", "deferred"
-  std::string label;
-  int examples = 0;       // crops in this update (fit: all crops)
-  int classes_after = 0;  // classes the classifier knows afterwards
-  double wall_ms = 0;
-};
-
-struct LearnerAnswer {
-  std::string label;
-  int index = -1;                 // in labels()
-  Eigen::VectorXf scores;         // in labels() order
-  recognition::Representation z;  // the pooled representation
-  recognition::StageTimes times;  // wall ms per stage
-};
-
-class OnTheFlyLearner {
+class OnTheFlyLearner : public Recognizer {
  public:
   explicit OnTheFlyLearner(recognition::PipelineOptions options);
 
-  // Teaches `label` from crops (a new label or more examples of a known one).
-  LearnerUpdate teach(const std::string& label, const std::vector<cv::Mat>& crops);
-  // Forgets one label, or every label with "all". Unknown labels throw icub::Error.
-  LearnerUpdate forget(const std::string& label);
+  LearnerUpdate teach(const std::string& label, const std::vector<cv::Mat>& crops) override;
+  LearnerUpdate forget(const std::string& label) override;
   // Fits now if not fitted yet and two classes are taught; true if questions can be answered.
-  bool prepare();
+  bool prepare() override;
   // Prepares first; none while fewer than two classes are taught.
-  std::optional<LearnerAnswer> classify(const cv::Mat& crop);
-  // The codes of a crop over the fitted dictionary (shift-stability metrics); needs a fit.
-  recognition::Codes codes(const cv::Mat& crop) const;
+  std::optional<LearnerAnswer> classify(const cv::Mat& crop) override;
+  // The codes of a crop over the fitted dictionary (shift-stability metrics); none before a fit.
+  std::optional<recognition::Codes> codes(const cv::Mat& crop) const override;
+  // Taught labels (classifier order once fitted).
+  std::vector<std::string> labels() const override;
+  RecognizerDescription describe() const override;
+  const std::vector<LearnerUpdate>& updates() const override { return updates_; }
 
   bool fitted() const { return pipeline_ && pipeline_->trained(); }
-  std::vector<std::string> labels() const;  // taught labels (classifier order once fitted)
-  int classes() const { return static_cast<int>(labels().size()); }
-  const std::vector<LearnerUpdate>& updates() const { return updates_; }
   const recognition::PipelineOptions& options() const { return options_; }
 
  private:

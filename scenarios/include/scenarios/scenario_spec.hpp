@@ -122,6 +122,13 @@ struct CriterionSpec {
   int line = 0;
 };
 
+// `recognizer:` — the system under test, when it is not the built-in pipeline: a process the
+// twin starts and talks to over docs/recognizer-protocol.md.
+struct ExternalRecognizerSpec {
+  std::vector<std::string> command;  // argv (no shell); empty: the built-in pipeline
+  int timeout_ms = 10000;            // the longest wait for one reply, [1, 600000]
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string source_file;  // the YAML file it came from
@@ -130,6 +137,7 @@ struct ScenarioSpec {
   bool realtime = false;
   WorldOptions world;
   recognition::PipelineOptions pipeline;
+  ExternalRecognizerSpec recognizer;
   nlohmann::json pipeline_keys = nlohmann::json::object();  // the pipeline keys as written
   VotingOptions voting;
   double train_seconds = 8;  // defaults.train_seconds

@@ -6,7 +6,7 @@
 
 #include "runner/runner_context.hpp"
 #include "scenarios/answer_voting.hpp"
-#include "scenarios/on_the_fly_learner.hpp"
+#include "scenarios/recognizer.hpp"
 #include "scenarios/scenario_metrics.hpp"
 #include "scenarios/scenario_report.hpp"
 #include "sim/exploration/exploration_session.hpp"
@@ -25,7 +25,11 @@ std::string format(double value, int decimals = 2) {
 class ExplorationRunner {
  public:
   explicit ExplorationRunner(RunContext& context)
-      : c_(context), learner_(context.spec.pipeline), voter_(context.spec.voting) {}
+      : c_(context), recognizer_(make_recognizer(context.spec)), voter_(context.spec.voting) {
+    const RecognizerDescription described = recognizer_->describe();
+    c_.result.versions["recognizer"] =
+        described.name + (described.version.empty() ? "" : " " + described.version);
+  }
 
   void run() {
     for (std::size_t i = 0; i < c_.spec.script.size(); ++i) {
@@ -114,7 +118,7 @@ class ExplorationRunner {
     c_.clock += command.seconds;
     LearnerUpdate update;
     try {
-      update = learner_.teach(command.label, crops);
+      update = recognizer_->teach(command.label, crops);
     } catch (const Error& e) {
       c_.fail(command, e.message());
     }
@@ -127,7 +131,7 @@ class ExplorationRunner {
   void forget(const ScenarioCommand& command) {
     c_.event(c_.clock, "command", "forget " + command.label);
     try {
-      const LearnerUpdate update = learner_.forget(command.label);
+      const LearnerUpdate update = recognizer_->forget(command.label);
       c_.event(c_.clock, "learn",
                "forgot " + command.label + ", " + std::to_string(update.classes_after) +
                    " classes left");
@@ -140,14 +144,14 @@ class ExplorationRunner {
     c_.event(c_.clock, "command",
              "what (" + command.object + " shown, expected " + command.expect + ")");
     c_.log("what: showing " + command.object + ", expecting " + command.expect);
-    const std::size_t updates_before = learner_.updates().size();
+    const std::size_t updates_before = recognizer_->updates().size();
     try {
-      learner_.prepare();
+      recognizer_->prepare();
     } catch (const Error& e) {
       c_.fail(command, e.message());
     }
-    for (std::size_t i = updates_before; i < learner_.updates().size(); ++i) {
-      const LearnerUpdate& u = learner_.updates()[i];
+    for (std::size_t i = updates_before; i < recognizer_->updates().size(); ++i) {
+      const LearnerUpdate& u = recognizer_->updates()[i];
       c_.event(c_.clock, "learn",
                "fit (dictionary, pooler, classifier) on " + std::to_string(u.examples) +
                    " crops of " + std::to_string(u.classes_after) + " classes in " +
@@ -156,7 +160,7 @@ class ExplorationRunner {
     RequestRecord request;
     request.t_request = c_.clock;
     request.expected = command.expect;
-    request.classes_known = learner_.classes();
+    request.classes_known = recognizer_->classes();
     voter_.reset();
     std::optional<std::string> announced;
     std::optional<recognition::Codes> previous_codes;
@@ -174,7 +178,7 @@ class ExplorationRunner {
       } else if (c_.realtime && t < busy_until) {
         ++dropped_;  // the pipeline is still busy with an earlier frame
       } else {
-        const auto answer = learner_.classify(frame.crop);
+        const auto answer = recognizer_->classify(frame.crop);
         if (!answer) {
           voter_.push("");
         } else {
@@ -187,15 +191,15 @@ class ExplorationRunner {
           ++request.frames;
           request.frames_right += answer->label == command.expect;
           voter_.push(answer->label);
-          recognition::Codes codes = learner_.codes(frame.crop);
-          if (previous_codes && previous_codes->cols() == codes.cols()) {
-            const CodePairStability s = compare_consecutive_codes(*previous_codes, codes);
-            const double cosine = cosine_similarity(previous_z, answer->z);
+          std::optional<recognition::Codes> codes = recognizer_->codes(frame.crop);
+          if (codes && answer->z && previous_codes && previous_codes->cols() == codes->cols()) {
+            const CodePairStability s = compare_consecutive_codes(*previous_codes, *codes);
+            const double cosine = cosine_similarity(previous_z, *answer->z);
             c_.result.stability.push_back({t, s.msd, s.support_overlap, cosine});
             normalized_msd_sum_ += s.normalized_msd;
           }
           previous_codes = std::move(codes);
-          previous_z = answer->z;
+          if (answer->z) previous_z = *answer->z;
         }
       }
       const auto said = voter_.current();
@@ -257,11 +261,11 @@ class ExplorationRunner {
             static_cast<double>(counts.first) / counts.second;
       }
     }
-    add_training_metrics(learner_.updates(), result);
+    add_training_metrics(recognizer_->updates(), result);
   }
 
   RunContext& c_;
-  OnTheFlyLearner learner_;
+  std::unique_ptr<Recognizer> recognizer_;
   AnswerVoter voter_;
   LatencyTally latency_;
   std::vector<RequestRecord> requests_;

@@ -141,7 +141,7 @@ std::optional<LearnerAnswer> OnTheFlyLearner::classify(const cv::Mat& crop) {
   LearnerAnswer answer;
   answer.z = pipeline_->represent(crop, &answer.times);
   const auto start = Clock::now();
-  answer.scores = pipeline_->classifier().scores(answer.z);
+  answer.scores = pipeline_->classifier().scores(*answer.z);
   Eigen::Index best = 0;
   answer.scores.maxCoeff(&best);
   answer.times.classify_ms = elapsed_ms(start);
@@ -150,9 +150,13 @@ std::optional<LearnerAnswer> OnTheFlyLearner::classify(const cv::Mat& crop) {
   return answer;
 }
 
-recognition::Codes OnTheFlyLearner::codes(const cv::Mat& crop) const {
-  if (!coder_) throw Error("no dictionary yet: nothing was fitted").field("learner");
+std::optional<recognition::Codes> OnTheFlyLearner::codes(const cv::Mat& crop) const {
+  if (!coder_) return std::nullopt;
   return coder_->encode(sift_->compute(crop).values);
+}
+
+RecognizerDescription OnTheFlyLearner::describe() const {
+  return {"icub-twin pipeline", ICUB_TWIN_VERSION, recognition::to_json(options_)};
 }
 
 }  // namespace icub::scenarios

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "runner/runner_context.hpp"
-#include "scenarios/on_the_fly_learner.hpp"
+#include "scenarios/recognizer.hpp"
 #include "scenarios/scenario_metrics.hpp"
 #include "scenarios/scenario_report.hpp"
 #include "scenarios/tabletop_session.hpp"
@@ -15,7 +15,13 @@ namespace {
 class TabletopRunner {
  public:
   explicit TabletopRunner(RunContext& context)
-      : c_(context), learner_(context.spec.pipeline), table_(session_options(context.spec)) {}
+      : c_(context),
+        recognizer_(make_recognizer(context.spec)),
+        table_(session_options(context.spec)) {
+    const RecognizerDescription described = recognizer_->describe();
+    c_.result.versions["recognizer"] =
+        described.name + (described.version.empty() ? "" : " " + described.version);
+  }
 
   void run() {
     const auto objects = table_.object_names();
@@ -108,7 +114,7 @@ class TabletopRunner {
           annotated_picture(view.frame, rec, "name " + command.label + ": the view it learns"));
     }
     try {
-      const LearnerUpdate update = learner_.teach(command.label, {view.crop});
+      const LearnerUpdate update = recognizer_->teach(command.label, {view.crop});
       c_.event(table_.time(), "learn", command.label + ": one view, " + update.what);
     } catch (const Error& e) {
       c_.fail(command, e.message());
@@ -119,7 +125,7 @@ class TabletopRunner {
   void forget(const ScenarioCommand& command) {
     c_.event(c_.clock, "command", "forget " + command.label);
     try {
-      learner_.forget(command.label);
+      recognizer_->forget(command.label);
     } catch (const Error& e) {
       c_.fail(command, e.message());
     }
@@ -131,7 +137,7 @@ class TabletopRunner {
 
   std::optional<LearnerAnswer> classify(const ScenarioCommand& command, const cv::Mat& crop) {
     try {
-      auto answer = learner_.classify(crop);
+      auto answer = recognizer_->classify(crop);
       if (answer) latency_.add(answer->times);
       return answer;
     } catch (const Error& e) {
@@ -146,7 +152,7 @@ class TabletopRunner {
     RequestRecord request;
     request.t_request = c_.clock;
     request.expected = command.expect;
-    request.classes_known = learner_.classes();
+    request.classes_known = recognizer_->classes();
     const auto candidate = pointed_at(object);
     if (candidate) {
       const View view = table_.look_at(*candidate);
@@ -176,7 +182,7 @@ class TabletopRunner {
       const View view = table_.look_at(candidate);
       const auto answer = classify(command, view.crop);
       if (!answer) return std::nullopt;
-      const auto labels = learner_.labels();
+      const auto labels = recognizer_->labels();
       const auto at = std::find(labels.begin(), labels.end(), label) - labels.begin();
       if (at >= static_cast<long>(labels.size())) c_.fail(command, "'" + label + "' is not known");
       record_view(view, candidate.true_object, answer->label);
@@ -243,11 +249,11 @@ class TabletopRunner {
     m["action_requests"] = total;
     result.stage_latency_ms = latency_.mean_ms();
     for (const auto& [stage, ms] : result.stage_latency_ms) m["latency_ms." + stage] = ms;
-    add_training_metrics(learner_.updates(), result);
+    add_training_metrics(recognizer_->updates(), result);
   }
 
   RunContext& c_;
-  OnTheFlyLearner learner_;
+  std::unique_ptr<Recognizer> recognizer_;
   TabletopSession table_;
   std::map<std::string, std::string> named_;  // label → scene object the teacher named
   std::vector<RequestRecord> requests_;

@@ -300,16 +300,21 @@ nlohmann::json to_json(const ScenarioSpec& spec) {
     world["test_day"] = {{"index", spec.world.test_day->index},
                          {"seed", spec.world.test_day->seed}};
   }
-  nlohmann::json json = {{"name", spec.name},
-                         {"file", spec.source_file},
-                         {"mode", to_string(spec.mode)},
-                         {"seed", spec.seed},
-                         {"realtime", spec.realtime},
-                         {"world", world},
-                         {"pipeline", recognition::to_json(spec.pipeline)},
-                         {"voting", {{"buffer", spec.voting.buffer}, {"share", spec.voting.share}}},
-                         {"script", script},
-                         {"criteria", criteria}};
+  nlohmann::json json = {
+      {"name", spec.name},
+      {"file", spec.source_file},
+      {"mode", to_string(spec.mode)},
+      {"seed", spec.seed},
+      {"realtime", spec.realtime},
+      {"world", world},
+      {"pipeline", recognition::to_json(spec.pipeline)},
+      {"recognizer", spec.recognizer.command.empty()
+                         ? nlohmann::json("built-in")
+                         : nlohmann::json{{"command", spec.recognizer.command},
+                                          {"timeout_ms", spec.recognizer.timeout_ms}}},
+      {"voting", {{"buffer", spec.voting.buffer}, {"share", spec.voting.share}}},
+      {"script", script},
+      {"criteria", criteria}};
   if (spec.mode == ScenarioMode::stability) {
     std::vector<std::string> coders;
     for (const auto type : spec.stability.coders) coders.push_back(recognition::to_string(type));

@@ -199,6 +199,17 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     read_pipeline(n, context, spec);
   else
     read_pipeline(YAML::Load("{}"), context, spec);
+  if (auto n = map.take("recognizer"); n) {
+    MapReader recognizer(n, "recognizer", context);
+    const auto command = recognizer.take("command");
+    if (!command) context.fail(n, "recognizer.command", "missing (the program and its arguments)");
+    spec.recognizer.command = as_strings(command, "recognizer.command", context);
+    if (spec.recognizer.command.empty() || spec.recognizer.command.front().empty())
+      context.fail(command, "recognizer.command", "needs at least the program");
+    if (auto t = recognizer.take("timeout_ms"); t)
+      spec.recognizer.timeout_ms = as_int(t, "recognizer.timeout_ms", context, 1, 600000);
+    recognizer.finish();
+  }
   if (auto n = map.take("voting"); n) spec.voting = read_voting(n, context);
   if (auto n = map.take("defaults"); n) {
     MapReader defaults(n, "defaults", context);

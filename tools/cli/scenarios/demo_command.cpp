@@ -21,6 +21,7 @@ struct DemoArguments {
   std::string scenario;  // empty: the shipped on-the-fly-human scenario
   std::optional<std::uint64_t> seed;
   bool realtime = false;
+  std::string recognizer_command;
   std::string video;
 };
 
@@ -46,7 +47,8 @@ void run_demo(const DemoArguments& arguments) {
                                   "on-the-fly-human.yaml")
                                      .string()
                                : arguments.scenario;
-  const scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(path);
+  scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(path);
+  use_recognizer_command(arguments.recognizer_command, spec);
   spdlog::info("demo: a demonstrator shows the iCub twin {} objects; it learns each on the fly",
                spec.world.objects.size());
   spdlog::info("(dense SIFT, {} coding, {} pooling, incremental classifier), then names them",
@@ -95,6 +97,9 @@ void register_demo_command(CLI::App& app) {
                    "Another scenario file (default: the shipped on-the-fly-human)")
       ->check(input_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
+  command->add_option("--recognizer-command", arguments->recognizer_command,
+                      "Test this recognizer instead of the scenario's: a shell command that "
+                      "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
   command->add_flag("--realtime", arguments->realtime, "Real-time mode (drops frames)");
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());

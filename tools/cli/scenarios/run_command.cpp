@@ -25,11 +25,13 @@ struct RunArguments {
   std::string junit;
   std::string video;
   bool realtime = false;
+  std::string recognizer_command;
   std::optional<std::uint64_t> seed;
 };
 
 void run(const RunArguments& arguments) {
-  const scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
+  scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
+  use_recognizer_command(arguments.recognizer_command, spec);
   // Read before the run, so that a malformed baseline is refused before the work starts.
   std::optional<scenarios::Baseline> baseline;
   if (!arguments.baseline.empty()) baseline = scenarios::read_baseline(arguments.baseline);
@@ -99,6 +101,9 @@ void register_run_command(CLI::App& app) {
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
+  command->add_option("--recognizer-command", arguments->recognizer_command,
+                      "Test this recognizer instead of the scenario's: a shell command that "
+                      "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }
 

@@ -1,0 +1,61 @@
+// The shipped on-the-fly-human scenario with recognizers outside the twin's process: through
+// `serve-recognizer` (the built-in pipeline behind the protocol) every metric equals the
+// in-process run's except the compute timings; with the Python example (colour histograms + HOG)
+// the scenario runs end to end and the example, which learns only what it is taught, names the
+// objects far above chance.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/run_command.hpp"
+
+namespace icub::testing {
+namespace {
+
+const std::string cli = ICUB_TWIN_CLI;
+const std::string source = ICUB_TWIN_SOURCE_DIR;
+
+nlohmann::json run_on_the_fly_human(const std::string& name, const std::string& flags) {
+  const std::string report = ::testing::TempDir() + "external-" + name;
+  std::filesystem::remove_all(report);
+  const auto result =
+      run_command(cli + " -q run " + source + "/scenarios/on-the-fly-human.yaml --report " +
+                  report + " " + flags);
+  EXPECT_EQ(result.exit_code, 0) << result.err << result.out;
+  return nlohmann::json::parse(read_text_file(report + "/report.json"));
+}
+
+// Timings, and how the built-in learner counts its updates (one deferred fit), depend on where
+// the recognizer runs; nothing else may.
+bool depends_on_the_process(const std::string& metric) {
+  for (const char* word : {"ms", "latency", "wall", "fit", "training"})
+    if (metric.find(word) != std::string::npos) return true;
+  return false;
+}
+
+TEST(ExternalRecognizer, TheProxyGivesTheInProcessMetricsAndThePythonExampleLearns) {
+  const nlohmann::json in_process = run_on_the_fly_human("in-process", "");
+  const nlohmann::json proxy =
+      run_on_the_fly_human("proxy", "--recognizer-command '" + cli + " serve-recognizer'");
+  EXPECT_EQ(proxy["versions"]["recognizer"], "icub-twin pipeline (serve-recognizer) 0.1.0");
+  std::size_t compared = 0;
+  for (const auto& [metric, value] : in_process["metrics"].items()) {
+    if (depends_on_the_process(metric)) continue;
+    ASSERT_TRUE(proxy["metrics"].contains(metric)) << metric;
+    EXPECT_EQ(proxy["metrics"][metric], value) << metric;
+    ++compared;
+  }
+  EXPECT_GE(compared, 10u);
+  EXPECT_TRUE(proxy["metrics"].contains("code_msd_mean"));  // codes came over the protocol
+
+  const nlohmann::json python = run_on_the_fly_human(
+      "python", "--recognizer-command " + source + "/examples/recognizers/colour_histogram.py");
+  EXPECT_EQ(python["versions"]["recognizer"], "colour-histogram-hog 1.0");
+  EXPECT_GE(python["metrics"]["frame_accuracy"].get<double>(), 0.5);  // four objects: chance 0.25
+  EXPECT_FALSE(python["metrics"].contains("code_msd_mean"));          // no codes: the metric is n/a
+}
+
+}  // namespace
+}  // namespace icub::testing

@@ -28,6 +28,7 @@ add_subdirectory(sim)
 add_subdirectory(datasets)
 add_subdirectory(scenarios)
 add_subdirectory(tools)
+add_subdirectory(examples)
 
 if(ICUB_TWIN_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,6 @@ add_library(icub_twin::scenarios ALIAS scenarios)
 target_include_directories(scenarios PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(scenarios PUBLIC sim perception recognition PRIVATE opencv_imgcodecs)
+target_link_libraries(scenarios PUBLIC sim perception recognition PRIVATE opencv_imgcodecs ${CMAKE_DL_LIBS})
 icub_twin_target_defaults(scenarios)
 target_compile_definitions(scenarios PRIVATE ICUB_TWIN_VERSION="${PROJECT_VERSION}")

@@ -36,9 +36,10 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE
     ICUB_TWIN_SHARED_DIR="${ICUB_TWIN_SHARED_DIR}"
     ICUB_TWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ICUB_TWIN_CLI="$<TARGET_FILE:icub-twin>")
+    ICUB_TWIN_CLI="$<TARGET_FILE:icub-twin>"
+    ICUB_TWIN_EXAMPLE_PLUGIN="$<TARGET_FILE:tiny_image_recognizer>")
   icub_twin_target_defaults(${name})
-  add_dependencies(${name} icub-twin)
+  add_dependencies(${name} icub-twin tiny_image_recognizer)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 ENVIRONMENT "${test_environment}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()

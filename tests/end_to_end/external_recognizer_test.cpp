@@ -2,7 +2,7 @@
 // `serve-recognizer` (the built-in pipeline behind the protocol) every metric equals the
 // in-process run's except the compute timings; with the Python example (colour histograms + HOG)
 // the scenario runs end to end and the example, which learns only what it is taught, names the
-// objects far above chance.
+// objects far above chance, and so does the example C++ plugin (16×16 thumbnails).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,6 +55,11 @@ TEST(ExternalRecognizer, TheProxyGivesTheInProcessMetricsAndThePythonExampleLear
   EXPECT_EQ(python["versions"]["recognizer"], "colour-histogram-hog 1.0");
   EXPECT_GE(python["metrics"]["frame_accuracy"].get<double>(), 0.5);  // four objects: chance 0.25
   EXPECT_FALSE(python["metrics"].contains("code_msd_mean"));          // no codes: the metric is n/a
+
+  const nlohmann::json plugin = run_on_the_fly_human(
+      "plugin", std::string("--recognizer-plugin ") + ICUB_TWIN_EXAMPLE_PLUGIN);
+  EXPECT_EQ(plugin["versions"]["recognizer"], "tiny-image (plugin example) 1.0");
+  EXPECT_GE(plugin["metrics"]["frame_accuracy"].get<double>(), 0.5);
 }
 
 }  // namespace

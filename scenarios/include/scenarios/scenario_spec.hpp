@@ -127,6 +127,7 @@ struct CriterionSpec {
 struct ExternalRecognizerSpec {
   std::vector<std::string> command;  // argv (no shell); empty: the built-in pipeline
   int timeout_ms = 10000;            // the longest wait for one reply, [1, 600000]
+  std::string plugin;  // or a shared library (recognizer_plugin.hpp); not with command
 };
 
 struct ScenarioSpec {

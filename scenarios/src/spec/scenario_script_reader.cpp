@@ -308,7 +308,9 @@ nlohmann::json to_json(const ScenarioSpec& spec) {
       {"realtime", spec.realtime},
       {"world", world},
       {"pipeline", recognition::to_json(spec.pipeline)},
-      {"recognizer", spec.recognizer.command.empty()
+      {"recognizer", !spec.recognizer.plugin.empty()
+                         ? nlohmann::json{{"plugin", spec.recognizer.plugin}}
+                     : spec.recognizer.command.empty()
                          ? nlohmann::json("built-in")
                          : nlohmann::json{{"command", spec.recognizer.command},
                                           {"timeout_ms", spec.recognizer.timeout_ms}}},

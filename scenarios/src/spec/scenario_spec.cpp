@@ -202,10 +202,19 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   if (auto n = map.take("recognizer"); n) {
     MapReader recognizer(n, "recognizer", context);
     const auto command = recognizer.take("command");
-    if (!command) context.fail(n, "recognizer.command", "missing (the program and its arguments)");
-    spec.recognizer.command = as_strings(command, "recognizer.command", context);
-    if (spec.recognizer.command.empty() || spec.recognizer.command.front().empty())
-      context.fail(command, "recognizer.command", "needs at least the program");
+    const auto plugin = recognizer.take("plugin");
+    if (!command == !plugin)
+      context.fail(n, "recognizer", "give either command (a program) or plugin (a shared library)");
+    if (plugin) {
+      spec.recognizer.plugin = as_string(plugin, "recognizer.plugin", context);
+      const std::filesystem::path path(spec.recognizer.plugin);
+      if (path.is_relative() && path.has_parent_path() && !base_directory.empty())
+        spec.recognizer.plugin = (std::filesystem::path(base_directory) / path).string();
+    } else {
+      spec.recognizer.command = as_strings(command, "recognizer.command", context);
+      if (spec.recognizer.command.empty() || spec.recognizer.command.front().empty())
+        context.fail(command, "recognizer.command", "needs at least the program");
+    }
     if (auto t = recognizer.take("timeout_ms"); t)
       spec.recognizer.timeout_ms = as_int(t, "recognizer.timeout_ms", context, 1, 600000);
     recognizer.finish();

@@ -22,6 +22,7 @@ struct DemoArguments {
   std::optional<std::uint64_t> seed;
   bool realtime = false;
   std::string recognizer_command;
+  std::string recognizer_plugin;
   std::string video;
 };
 
@@ -49,6 +50,10 @@ void run_demo(const DemoArguments& arguments) {
                                : arguments.scenario;
   scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(path);
   use_recognizer_command(arguments.recognizer_command, spec);
+  if (!arguments.recognizer_plugin.empty()) {
+    spec.recognizer = {};
+    spec.recognizer.plugin = arguments.recognizer_plugin;
+  }
   spdlog::info("demo: a demonstrator shows the iCub twin {} objects; it learns each on the fly",
                spec.world.objects.size());
   spdlog::info("(dense SIFT, {} coding, {} pooling, incremental classifier), then names them",
@@ -100,6 +105,12 @@ void register_demo_command(CLI::App& app) {
   command->add_option("--recognizer-command", arguments->recognizer_command,
                       "Test this recognizer instead of the scenario's: a shell command that "
                       "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
+  command
+      ->add_option(
+          "--recognizer-plugin", arguments->recognizer_plugin,
+          "Test this recognizer plugin (a shared library: scenarios/recognizer_plugin.hpp)")
+      ->check(input_file())
+      ->excludes("--recognizer-command");
   command->add_flag("--realtime", arguments->realtime, "Real-time mode (drops frames)");
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());

@@ -26,12 +26,17 @@ struct RunArguments {
   std::string video;
   bool realtime = false;
   std::string recognizer_command;
+  std::string recognizer_plugin;
   std::optional<std::uint64_t> seed;
 };
 
 void run(const RunArguments& arguments) {
   scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
   use_recognizer_command(arguments.recognizer_command, spec);
+  if (!arguments.recognizer_plugin.empty()) {
+    spec.recognizer = {};
+    spec.recognizer.plugin = arguments.recognizer_plugin;
+  }
   // Read before the run, so that a malformed baseline is refused before the work starts.
   std::optional<scenarios::Baseline> baseline;
   if (!arguments.baseline.empty()) baseline = scenarios::read_baseline(arguments.baseline);
@@ -104,6 +109,12 @@ void register_run_command(CLI::App& app) {
   command->add_option("--recognizer-command", arguments->recognizer_command,
                       "Test this recognizer instead of the scenario's: a shell command that "
                       "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
+  command
+      ->add_option(
+          "--recognizer-plugin", arguments->recognizer_plugin,
+          "Test this recognizer plugin (a shared library: scenarios/recognizer_plugin.hpp)")
+      ->check(input_file())
+      ->excludes("--recognizer-command");
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }
 

@@ -20,7 +20,7 @@ void HandControllerOptions::check() const {
 
 HandController::HandController(const mjModel& model, const Robot& robot, Side side,
                                HandControllerOptions options)
-    : model_(&model), robot_(&robot), side_(side), options_(options) {
+    : model_(&model), robot_(&robot), options_(options) {
   options_.check();
   const std::string p = side_prefix(side) + "_hand_";
   thumb_opposition_ = p + "thumb_0";

@@ -72,7 +72,6 @@ class HandController {
 
   const mjModel* model_;
   const Robot* robot_;
-  Side side_;
   HandControllerOptions options_;
   std::string thumb_opposition_;
   std::vector<FingerChain> fingers_;  // thumb, index, middle, ring(+little)

@@ -57,6 +57,12 @@ class Cursor {
     position_ += length;
     return text;
   }
+  // rows × cols, if that many floats remain (no overflow: each factor is checked alone first).
+  std::uint64_t float_count(std::uint64_t rows, std::uint64_t cols, const char* what) {
+    const std::uint64_t available = (end_ - position_) / sizeof(float);
+    if (rows > available || cols > available || (rows != 0 && cols > available / rows)) fail(what);
+    return rows * cols;
+  }
   void get_floats(float* out, std::uint64_t count, const char* what) {
     if (count > (end_ - position_) / sizeof(float)) fail(what);
     std::memcpy(out, bytes_.data() + position_, count * sizeof(float));
@@ -149,8 +155,11 @@ ArchiveReader ArchiveReader::read(const std::string& path, const std::string& ki
     const auto rows = cursor.get<std::int64_t>("blob rows");
     const auto cols = cursor.get<std::int64_t>("blob cols");
     if (rows < 0 || cols < 0) throw Error("negative matrix size in blob " + name).file(path);
+    // Checked before allocating: a few corrupt bytes can declare a matrix of exabytes.
+    const auto count = cursor.float_count(static_cast<std::uint64_t>(rows),
+                                          static_cast<std::uint64_t>(cols), "blob data");
     Eigen::MatrixXf matrix(rows, cols);
-    cursor.get_floats(matrix.data(), static_cast<std::uint64_t>(rows * cols), "blob data");
+    cursor.get_floats(matrix.data(), count, "blob data");
     reader.blobs_.emplace(name, std::move(matrix));
   }
   if (cursor.position() != body) throw Error("trailing bytes in the model file").file(path);

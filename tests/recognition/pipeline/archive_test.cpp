@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "common/error.hpp"
+#include "common/fnv1a.hpp"
 
 namespace {
 
@@ -84,6 +86,24 @@ TEST(Archive, CorruptTruncatedOrForeignFilesAreRefused) {
   expect_error_naming(path, "thing", 3, "magic");
   std::remove(path.c_str());
   expect_error_naming(path, "thing", 3, "cannot open");
+}
+
+TEST(Archive, AHugeDeclaredBlobIsRefusedBeforeItIsAllocated) {
+  // A blob header declaring 2^40 × 2^40 floats in a file of a few bytes, with a valid checksum.
+  const std::string path = write_sample("archive_huge_blob.bin");
+  std::string bytes = read_bytes(path);
+  const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+  const std::size_t rows_at = body - 3 * 2 * sizeof(float) - 2 * sizeof(std::int64_t);
+  const std::int64_t huge = std::int64_t(1) << 40;
+  std::memcpy(bytes.data() + rows_at, &huge, sizeof huge);
+  std::memcpy(bytes.data() + rows_at + sizeof huge, &huge, sizeof huge);
+  const std::uint64_t checksum =  // the archive's FNV-1a basis (archive.cpp)
+      icub::fnv1a64(std::span(reinterpret_cast<const unsigned char*>(bytes.data()), body),
+                    1469598103934665603ULL);
+  std::memcpy(bytes.data() + body, &checksum, sizeof checksum);
+  write_bytes(path, bytes);
+  expect_error_naming(path, "thing", 3, "truncated or corrupt (while reading blob data)");
+  std::remove(path.c_str());
 }
 
 TEST(Archive, WriteLeavesNoTemporaryFileBehind) {

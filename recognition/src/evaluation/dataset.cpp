@@ -61,7 +61,11 @@ std::vector<cv::Mat> load_images(const ImageFolder& folder, int threads) {
   std::vector<cv::Mat> images(folder.items.size());
   parallel_for(images.size(), threads, [&](std::size_t i) {
     check_declared_image_size(folder.items[i].path);
-    images[i] = cv::imread(folder.items[i].path, cv::IMREAD_COLOR);
+    try {
+      images[i] = cv::imread(folder.items[i].path, cv::IMREAD_COLOR);
+    } catch (const cv::Exception&) {
+      // A header OpenCV refuses by throwing: left empty, so it is listed as unreadable below.
+    }
   });
   std::vector<std::string> bad;
   for (std::size_t i = 0; i < images.size(); ++i)

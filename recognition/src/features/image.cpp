@@ -138,7 +138,13 @@ void check_declared_image_size(const std::string& path) {
 
 cv::Mat read_image(const std::string& path) {
   check_declared_image_size(path);
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    // OpenCV throws, rather than returning no image, for some headers it refuses (a BMP's size).
+    throw Error("cannot read image (OpenCV refused its header or data)").file(path);
+  }
   if (image.empty())
     throw Error("cannot read image (missing, unreadable or not an image)").file(path);
   return image;

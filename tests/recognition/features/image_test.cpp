@@ -77,5 +77,25 @@ TEST(ReadImage, AHugeDeclaredImageIsRefusedBeforeDecoding) {
   std::filesystem::remove(path);
 }
 
+TEST(ReadImage, AHeaderOpenCvRefusesIsOurErrorNamingTheFile) {
+  // A BMP header declaring 4 × 2^29 pixels: OpenCV throws its own exception for it.
+  std::string bytes = "BM";
+  const auto u32 = [&](std::uint32_t v) {
+    for (int shift = 0; shift < 32; shift += 8) bytes += static_cast<char>(v >> shift & 0xFF);
+  };
+  for (const std::uint32_t v : {102u, 0u, 54u, 40u, 4u, 1u << 29}) u32(v);
+  bytes += std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0') + std::string(48, '\x7f');
+  const std::string path = temp_file("tall.bmp");
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_image(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file().value_or(""), path);
+    EXPECT_NE(e.message().find("cannot read image"), std::string::npos) << e.message();
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace icub::recognition

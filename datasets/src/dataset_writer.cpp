@@ -11,6 +11,7 @@
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
+#include "common/json_integer.hpp"
 #include "datasets/sequence_record.hpp"
 
 namespace icub::datasets {
@@ -32,8 +33,14 @@ const json& member(const json& object, const char* key) {
 
 template <typename T>
 T value(const json& object, const char* key) {
+  const json& j = member(object, key);
   try {
-    return member(object, key).get<T>();
+    if constexpr (std::is_integral_v<T>)
+      return json_integer<T>(j);
+    else
+      return j.get<T>();
+  } catch (const Error& e) {
+    throw Error("bad value: " + e.message()).field(std::string("manifest.") + key);
   } catch (const json::exception& e) {
     throw Error(std::string("bad value: ") + e.what()).field(std::string("manifest.") + key);
   }

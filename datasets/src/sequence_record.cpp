@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
+#include "common/json_integer.hpp"
 #include "datasets/dataset_writer.hpp"
 
 namespace icub::datasets {
@@ -26,14 +27,24 @@ std::uint64_t parse_hex(const std::string& text) {
   return value;
 }
 
+template <typename T>
+T whole_number(const json& j, const char* field) {
+  try {
+    return json_integer<T>(j);
+  } catch (const Error& e) {
+    throw Error("bad file list: " + e.message()).field(field);
+  }
+}
+
 std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t& frames) {
   try {
     const json j = json::parse(line);
     std::vector<RecordedFile> files;
     for (const json& entry : j.at(kFilesKey))
-      files.push_back({entry.at("path").get<std::string>(), entry.at("bytes").get<std::uint64_t>(),
+      files.push_back({entry.at("path").get<std::string>(),
+                       whole_number<std::uint64_t>(entry.at("bytes"), "sequence_files.bytes"),
                        parse_hex(entry.at("fnv1a64").get<std::string>())});
-    frames = j.at(kFramesKey).get<std::size_t>();
+    frames = whole_number<std::size_t>(j.at(kFramesKey), "sequence_frames");
     return files;
   } catch (const json::exception& e) {
     throw Error(std::string("bad file list: ") + e.what()).field(std::string(kFilesKey));

@@ -91,6 +91,26 @@ class VerificationTest : public ::testing::Test {
   SequencePaths paths_;
 };
 
+TEST(SequenceRecord, AFileListWithFractionalOrNegativeCountsIsAnErrorNamingTheLine) {
+  // Read with a plain cast these were undefined behaviour (UBSan) or a wrapped-round count.
+  const fs::path path = fs::path(::testing::TempDir()) / "fractional_record.jsonl";
+  for (const std::string list :
+       {R"({"sequence_files":[{"bytes":1e300,"fnv1a64":"00000000000000ff","path":"a.png"}],)"
+        R"("sequence_frames":0})",
+        R"({"sequence_files":[],"sequence_frames":-1})",
+        R"({"sequence_files":[],"sequence_frames":2.5})"}) {
+    write(path, list + "\n");
+    try {
+      read_sequence_record(path);
+      ADD_FAILURE() << "no error for " << list;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.line().value_or(0), 1) << list;
+      EXPECT_TRUE(contains(e.message(), "whole number")) << e.message();
+    }
+  }
+  fs::remove(path);
+}
+
 TEST_F(VerificationTest, ARecordListsEveryFileWithItsSizeAndChecksum) {
   const SequenceRecord record = read_sequence_record(paths_.manifest);
   EXPECT_EQ(record.manifest_lines.size(), 3u);

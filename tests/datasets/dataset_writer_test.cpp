@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "common/error.hpp"
 #include "common/progress_reporter.hpp"
@@ -223,6 +225,20 @@ TEST(Manifest, MalformedLinesNameTheField) {
   EXPECT_EQ(bad_mode.field().value_or(""), "manifest.mode");
   EXPECT_EQ(bad_mode.kind(), Error::Kind::failure);  // a bad file, not a bad request
   EXPECT_NE(bad_mode.message().find("'alien'"), std::string::npos) << bad_mode.message();
+}
+
+TEST(Manifest, WholeNumberFieldsRefuseFractionsAndOutOfRangeNumbers) {
+  // Read with a plain cast these were undefined behaviour (UBSan) or a wrapped-round value.
+  for (const auto& [what, by, field] : std::vector<std::array<std::string, 3>>{
+           {"\"seed\":18446744073709551557", "\"seed\":1.8446744073709552e19", "manifest.seed"},
+           {"\"seed\":18446744073709551557", "\"seed\":-1", "manifest.seed"},
+           {"\"day\":2,", "\"day\":1e300,", "manifest.day"},
+           {"\"day\":2,", "\"day\":2.5,", "manifest.day"},
+           {"\"day\":2,", "\"day\":4294967298,", "manifest.day"}}) {
+    const Error error = error_of_line_with(what, by);
+    EXPECT_EQ(error.field().value_or(""), field) << by;
+    EXPECT_NE(error.message().find("whole number"), std::string::npos) << error.message();
+  }
 }
 
 TEST_F(TempDir, SequenceWriterWritesImagesManifestAndImgInfo) {

@@ -26,6 +26,7 @@
 
 #include "common/enum_names.hpp"
 #include "common/error.hpp"
+#include "common/json_integer.hpp"
 #include "common/strict_yaml.hpp"
 
 namespace icub {
@@ -44,6 +45,12 @@ template <typename T>
 using OptionCheck = std::function<void(const T&)>;
 
 namespace option_values {
+
+template <typename T>
+inline constexpr bool is_integer_list = false;
+template <typename Item>
+inline constexpr bool is_integer_list<std::vector<Item>> =
+    std::is_integral_v<Item> && !std::is_same_v<Item, bool>;
 
 template <typename T>
 std::string text_of(const T& value) {
@@ -149,7 +156,18 @@ OptionCodec<T> default_codec() {
   namespace v = option_values;
   OptionCodec<T> codec;
   codec.to_json = [](const T& value) { return nlohmann::json(value); };
-  codec.from_json = [](const nlohmann::json& json) { return json.get<T>(); };
+  codec.from_json = [](const nlohmann::json& json) {
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      return json_integer<T>(json);
+    } else if constexpr (option_values::is_integer_list<T>) {
+      if (!json.is_array()) throw Error("expected a list of whole numbers");
+      T values;
+      for (const auto& item : json) values.push_back(json_integer<typename T::value_type>(item));
+      return values;
+    } else {
+      return json.get<T>();
+    }
+  };
   if constexpr (std::is_same_v<T, bool>) {
     codec.kind = "true | false";
     codec.parse = v::parse_bool;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "atom_search/coding_kernels.hpp"
+#include "common/json_integer.hpp"
 #include "common/option_table.hpp"
 #include "recognition/classifier.hpp"
 #include "recognition/coder.hpp"
@@ -30,7 +31,8 @@ OptionCodec<std::vector<PyramidGrid>> grid_codec() {
   };
   codec.from_json = [](const nlohmann::json& json) {
     Grids grids;
-    for (const auto& g : json) grids.push_back({g.at(0).get<int>(), g.at(1).get<int>()});
+    for (const auto& g : json)
+      grids.push_back({json_integer<int>(g.at(0)), json_integer<int>(g.at(1))});
     return grids;
   };
   codec.parse = [](std::string_view text) {

@@ -155,6 +155,28 @@ TEST(PipelineOptionNames, OldModelFilesWithBceApproximateStillLoad) {
   }
 }
 
+TEST(PipelineOptionNames, ModelFileIntegersRefuseFractionsAndOutOfRangeNumbers) {
+  // Read with a plain cast these were undefined behaviour (UBSan) or silently truncated.
+  const auto field_of = [](const nlohmann::json& json) {
+    try {
+      pipeline_options_from_json(json);
+    } catch (const Error& e) {
+      EXPECT_NE(e.message().find("whole number"), std::string::npos) << e.what();
+      return e.field().value_or("");
+    }
+    ADD_FAILURE() << "no error for " << json.dump();
+    return std::string();
+  };
+  nlohmann::json bad = to_json(PipelineOptions{});
+  bad["dictionary"]["size"] = 64.5;
+  EXPECT_EQ(field_of(bad), "dictionary.size");
+  bad["dictionary"]["size"] = 1e300;
+  EXPECT_EQ(field_of(bad), "dictionary.size");
+  bad = to_json(PipelineOptions{});
+  bad["pooling"]["grids"] = nlohmann::json::array({nlohmann::json::array({1.5, 1})});
+  EXPECT_EQ(field_of(bad), "pooling.grids");
+}
+
 TEST(PipelineOptionNames, CheckErrorsNameTheDottedFieldAndTheRange) {
   const auto error_of = [](const PipelineOptions& o) {
     try {

@@ -1,6 +1,7 @@
 // Reading a YAML file's text with a size limit (see strict_yaml.hpp).
 #include "common/strict_yaml.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -24,6 +25,55 @@ std::string read_yaml_file(const std::string& path, const std::string& what,
   if (in.gcount() != static_cast<std::streamsize>(bytes))
     throw Error("cannot read the " + what).file(path);
   return text;
+}
+
+namespace {
+
+// The offset of the first byte that does not belong to a well-formed UTF-8 sequence (overlong
+// forms, surrogates and code points above U+10FFFF included), or text.size().
+std::size_t invalid_utf8_offset(const std::string& text) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const unsigned char lead = bytes[at];
+    std::size_t length = 1;
+    unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+    if (lead < 0x80) {
+      ++at;
+      continue;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) low = 0xA0;
+      if (lead == 0xED) high = 0x9F;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) low = 0x90;
+      if (lead == 0xF4) high = 0x8F;
+    } else {
+      return at;
+    }
+    if (at + length > text.size() || bytes[at + 1] < low || bytes[at + 1] > high) return at;
+    for (std::size_t i = 2; i < length; ++i)
+      if (bytes[at + i] < 0x80 || bytes[at + i] > 0xBF) return at;
+    at += length;
+  }
+  return at;
+}
+
+}  // namespace
+
+YAML::Node load_yaml(const std::string& text, const std::string& source) {
+  if (const std::size_t bad = invalid_utf8_offset(text); bad < text.size()) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(bad), '\n');
+    throw Error("not UTF-8 text (byte " + std::to_string(bad) + ")").file(source).line(int(line));
+  }
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error("YAML syntax error: " + e.msg).file(source).line(e.mark.line + 1);
+  }
 }
 
 }  // namespace icub::yaml

@@ -205,4 +205,15 @@ inline constexpr std::uintmax_t kMaxYamlFileBytes = 1u << 20;
 std::string read_yaml_file(const std::string& path, const std::string& what,
                            std::uintmax_t max_bytes = kMaxYamlFileBytes);
 
+// Parses YAML text; a syntax error, or text that is not UTF-8 (YAML is Unicode, and the values
+// end up in JSON reports, which must be UTF-8), is an icub::Error naming `source` and the line.
+YAML::Node load_yaml(const std::string& text, const std::string& source);
+
+// A mapping key as text; a key that is itself a list or a mapping is an error naming `field`.
+inline std::string key_text(const YAML::Node& key, const std::string& field,
+                            const YamlContext& context) {
+  if (!key.IsScalar()) context.fail(key, field, "expected a key");
+  return key.Scalar();
+}
+
 }  // namespace icub::yaml

@@ -54,7 +54,7 @@ void read_pipeline(const YAML::Node& node, const YamlContext& context, ScenarioS
   std::map<std::string, YAML::Node> value_of;  // dotted name → the value that set it
   std::map<std::string, std::string> key_of;   // dotted name → the key it was written as
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_text(entry.first, "pipeline.?", context);
     const std::string where = "pipeline." + key;
     const auto alias = pipeline_key_aliases().find(key);
     const std::string name = alias == pipeline_key_aliases().end() ? key : alias->second;
@@ -175,7 +175,7 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
     if (words >> extra)
       context.fail(item, field, "expected '<command> <label>', got '" + item.Scalar() + "'");
   } else if (item.IsMap() && item.size() == 1) {
-    word = item.begin()->first.as<std::string>();
+    word = key_text(item.begin()->first, field, context);
     const YAML::Node value = item.begin()->second;
     if (value.IsMap()) {
       body = value;

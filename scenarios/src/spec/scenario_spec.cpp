@@ -170,12 +170,7 @@ void check_catalogue_object(const std::string& name, const YAML::Node& node,
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& source_name,
                                  const std::string& base_directory) {
   const YamlContext context{source_name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error("YAML syntax error: " + e.msg).file(source_name).line(e.mark.line + 1);
-  }
+  const YAML::Node root = yaml::load_yaml(yaml_text, source_name);
   ScenarioSpec spec;
   spec.source_file = source_name;
   MapReader map(root, "", context);

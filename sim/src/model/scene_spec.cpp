@@ -315,12 +315,7 @@ void SceneSpec::check() const {
 
 SceneSpec parse_scene_spec(const std::string& yaml_text, const std::string& source_name) {
   const Context context{source_name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error("YAML syntax error: " + e.msg).file(source_name).line(e.mark.line + 1);
-  }
+  const YAML::Node root = yaml::load_yaml(yaml_text, source_name);
   SceneSpec spec = read_scene(root, context);
   try {
     spec.check();

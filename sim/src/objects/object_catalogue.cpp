@@ -58,11 +58,17 @@ struct Reader {
     return {channel(0), channel(1), channel(2)};
   }
 
+  // A key that is itself a list or a mapping would make yaml-cpp throw its own exception.
+  std::string key_text(const YAML::Node& key, const std::string& field) const {
+    if (!key.IsScalar()) fail(key, field.empty() ? "(top)" : field, "expected a key");
+    return key.Scalar();
+  }
+
   void only_keys(const YAML::Node& map, const std::string& field,
                  const std::set<std::string>& allowed) const {
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = key_text(kv.first, field);
       if (!allowed.count(key)) fail(kv.first, field + "." + key, "unknown key '" + key + "'");
       if (!seen.insert(key).second) fail(kv.first, field + "." + key, "the key is given twice");
     }
@@ -115,7 +121,7 @@ struct Reader {
     if (const YAML::Node params = node["params"]) {
       if (!params.IsMap()) fail(params, field + ".params", "expected a map of numbers");
       for (const auto& kv : params) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = key_text(kv.first, field + ".params");
         o.shape_params[key] = scalar<double>(kv.second, field + ".params." + key, "a number");
       }
     }
@@ -187,12 +193,7 @@ ObjectCatalogue ObjectCatalogue::load(const std::string& path) {
 
 ObjectCatalogue ObjectCatalogue::parse(const std::string& yaml_text, const std::string& source) {
   const Reader reader{source};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error("YAML syntax error: " + e.msg).file(source).line(e.mark.line + 1);
-  }
+  const YAML::Node root = yaml::load_yaml(yaml_text, source);
   if (!root.IsMap() || !root["objects"] || !root["objects"].IsSequence())
     reader.fail(root, "objects", "the catalogue needs a top-level 'objects:' list");
   reader.only_keys(root, "", {"objects"});

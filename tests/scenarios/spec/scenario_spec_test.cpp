@@ -208,6 +208,12 @@ TEST(ScenarioSpec, ErrorsNameFileLineAndField) {
       {"name: a\nmode: stability\nstability: {objects: [mug_1], shift: 0}\n", "stability.shift",
        "[1, 16]", 3},
       {"name: a\nmode: human\nseed: 1.5\nscript: [forget all]\n", "seed", "integer", 3},
+      // Keys that are lists, and bytes that are not UTF-8: once yaml-cpp's exception, and JSON
+      // reports that could not be written.
+      {"name: a\nmode: human\npipeline:\n  [coder]: vq\nscript: [forget all]\n", "pipeline",
+       "expected a key", 4},
+      {"name: a\nmode: human\nscript:\n  - {[train]: mug}\n", "script[0]", "expected a key", 4},
+      {"name: a\nmode: human\nscript: [forget all]\ncriteria: []\n# caf\xe9\n", "", "not UTF-8", 5},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

@@ -150,6 +150,24 @@ TEST(ObjectCatalogue, MalformedYamlIsAnErrorNamingFileLineAndField) {
   EXPECT_THROW(ObjectCatalogue::load("/nonexistent/catalogue.yaml"), Error);
 }
 
+TEST(ObjectCatalogue, KeysThatAreListsAndTextThatIsNotUtf8AreErrorsNamingTheLine) {
+  // Both once escaped as yaml-cpp's exception, or reached the JSON of reports as invalid text.
+  Error object_key =
+      parse_error(replaced(kGoodObject, "friction: 0.8", "friction: 0.8\n    ? [a]\n    : 1"));
+  EXPECT_EQ(object_key.field().value_or(""), "objects[0]");
+  EXPECT_EQ(object_key.line().value_or(0), 11);
+  EXPECT_EQ(object_key.message(), "expected a key");
+  Error texture_key = parse_error(replaced(kGoodObject, "pattern: solid", "[pattern]: solid"));
+  EXPECT_EQ(texture_key.field().value_or(""), "objects[0].texture");
+  EXPECT_EQ(texture_key.message(), "expected a key");
+  Error params_key =
+      parse_error(replaced(kGoodObject, "friction: 0.8", "friction: 0.8\n    params: {[a]: 1}"));
+  EXPECT_EQ(params_key.field().value_or(""), "objects[0].params");
+  Error text = parse_error(replaced(kGoodObject, "thing_1", "thing_\xff"));
+  EXPECT_EQ(text.line().value_or(0), 2);
+  EXPECT_NE(text.message().find("not UTF-8"), std::string::npos) << text.message();
+}
+
 TEST(ObjectShapes, EveryPartIsClosedAndTheObjectFillsItsBoundingBox) {
   for (const ObjectSpec& spec : catalogue().objects()) {
     SCOPED_TRACE(spec.name);

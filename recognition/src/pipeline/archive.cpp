@@ -57,14 +57,15 @@ class Cursor {
     position_ += length;
     return text;
   }
-  // rows × cols, if that many floats remain (no overflow: each factor is checked alone first).
+  // rows × cols, if that many floats remain (divided, not multiplied: no overflow).
   std::uint64_t float_count(std::uint64_t rows, std::uint64_t cols, const char* what) {
     const std::uint64_t available = (end_ - position_) / sizeof(float);
-    if (rows > available || cols > available || (rows != 0 && cols > available / rows)) fail(what);
+    if (rows != 0 && cols != 0 && (rows > available || cols > available / rows)) fail(what);
     return rows * cols;
   }
   void get_floats(float* out, std::uint64_t count, const char* what) {
     if (count > (end_ - position_) / sizeof(float)) fail(what);
+    if (count == 0) return;  // an empty matrix has no data pointer, and memcpy needs one
     std::memcpy(out, bytes_.data() + position_, count * sizeof(float));
     position_ += count * sizeof(float);
   }

@@ -88,6 +88,19 @@ TEST(Archive, CorruptTruncatedOrForeignFilesAreRefused) {
   expect_error_naming(path, "thing", 3, "cannot open");
 }
 
+TEST(Archive, EmptyMatricesRoundTrip) {
+  // No data to copy and no data pointer: memcpy from it was undefined (UBSan, nonnull).
+  const std::string path = temp_path("archive_empty.bin");
+  ArchiveWriter out("thing", 1);
+  out.add("rows", Eigen::MatrixXf(0, 3));
+  out.add("zz_cols", Eigen::MatrixXf(4, 0));  // last in the file: nothing after it
+  out.write(path);
+  const ArchiveReader in = ArchiveReader::read(path, "thing", 1);
+  EXPECT_EQ(in.matrix("rows").cols(), 3);
+  EXPECT_EQ(in.matrix("zz_cols").rows(), 4);
+  std::remove(path.c_str());
+}
+
 TEST(Archive, AHugeDeclaredBlobIsRefusedBeforeItIsAllocated) {
   // A blob header declaring 2^40 × 2^40 floats in a file of a few bytes, with a valid checksum.
   const std::string path = write_sample("archive_huge_blob.bin");

@@ -60,11 +60,14 @@ ImageFolder scan_image_folder(const std::string& root) {
 std::vector<cv::Mat> load_images(const ImageFolder& folder, int threads) {
   std::vector<cv::Mat> images(folder.items.size());
   parallel_for(images.size(), threads, [&](std::size_t i) {
-    check_declared_image_size(folder.items[i].path);
+    const std::string& path = folder.items[i].path;
+    // A file whose size cannot be read (another format, a damaged header) is not decoded, and a
+    // header OpenCV refuses by throwing leaves no image: both are listed as unreadable below.
+    if (!declared_image_size(path)) return;
+    check_declared_image_size(path);
     try {
-      images[i] = cv::imread(folder.items[i].path, cv::IMREAD_COLOR);
+      images[i] = cv::imread(path, cv::IMREAD_COLOR);
     } catch (const cv::Exception&) {
-      // A header OpenCV refuses by throwing: left empty, so it is listed as unreadable below.
     }
   });
   std::vector<std::string> bad;

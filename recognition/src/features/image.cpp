@@ -128,7 +128,13 @@ std::optional<cv::Size> declared_image_size(const std::string& path) {
 
 void check_declared_image_size(const std::string& path) {
   const auto size = declared_image_size(path);
-  if (size && static_cast<std::int64_t>(size->width) * size->height > kMaxImagePixels) {
+  // OpenCV sniffs the format from the bytes, whatever the name, and its own limit is 2^30
+  // pixels: a file whose size is not read here is not handed to it.
+  if (!size)
+    throw Error(
+        "cannot read image (missing, or not a PNG, JPEG or PNM file with a readable header)")
+        .file(path);
+  if (static_cast<std::int64_t>(size->width) * size->height > kMaxImagePixels) {
     throw Error("the image declares " + std::to_string(size->width) + "×" +
                 std::to_string(size->height) + " pixels; at most " +
                 std::to_string(kMaxImagePixels) + " (4096 × 4096) are read")

@@ -77,24 +77,41 @@ TEST(ReadImage, AHugeDeclaredImageIsRefusedBeforeDecoding) {
   std::filesystem::remove(path);
 }
 
-TEST(ReadImage, AHeaderOpenCvRefusesIsOurErrorNamingTheFile) {
-  // A BMP header declaring 4 × 2^29 pixels: OpenCV throws its own exception for it.
-  std::string bytes = "BM";
-  const auto u32 = [&](std::uint32_t v) {
-    for (int shift = 0; shift < 32; shift += 8) bytes += static_cast<char>(v >> shift & 0xFF);
-  };
-  for (const std::uint32_t v : {102u, 0u, 54u, 40u, 4u, 1u << 29}) u32(v);
-  bytes += std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0') + std::string(48, '\x7f');
-  const std::string path = temp_file("tall.bmp");
+// The error read_image gives for a file holding `bytes`.
+Error read_error(const std::string& name, const std::string& bytes) {
+  const std::string path = temp_file(name);
   std::ofstream(path, std::ios::binary) << bytes;
+  Error error("no error");
   try {
     read_image(path);
-    ADD_FAILURE() << "no error";
+    ADD_FAILURE() << "no error for " << name;
   } catch (const Error& e) {
     EXPECT_EQ(e.file().value_or(""), path);
-    EXPECT_NE(e.message().find("cannot read image"), std::string::npos) << e.message();
+    error = e;
   }
   std::filesystem::remove(path);
+  return error;
+}
+
+TEST(ReadImage, AHeaderOpenCvRefusesIsOurErrorNamingTheFile) {
+  // 2,000,000 × 1 pixels passes our limit; OpenCV refuses widths over 2^20 with its exception.
+  const Error wide = read_error("wide.pgm", "P5 2000000 1 255\n" + std::string(64, '\0'));
+  EXPECT_NE(wide.message().find("cannot read image"), std::string::npos) << wide.message();
+}
+
+TEST(ReadImage, FilesWhoseSizeIsNotReadAreNotDecoded) {
+  // OpenCV reads "9999;" as 9999, so it would allocate 3 GB for this 21-byte file; a BMP (any
+  // name) has OpenCV's limit of 2^30 pixels only.
+  const Error pnm = read_error("semicolon.pgm", "P5 9999; 99999 255\n\0\0");
+  EXPECT_NE(pnm.message().find("not a PNG, JPEG or PNM file"), std::string::npos) << pnm.message();
+  std::string bmp = "BM";
+  const auto u32 = [&](std::uint32_t v) {
+    for (int shift = 0; shift < 32; shift += 8) bmp += static_cast<char>(v >> shift & 0xFF);
+  };
+  for (const std::uint32_t v : {102u, 0u, 54u, 40u, 30000u, 30000u}) u32(v);
+  bmp += std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0') + std::string(48, '\x7f');
+  const Error big = read_error("big.png", bmp);
+  EXPECT_NE(big.message().find("not a PNG, JPEG or PNM file"), std::string::npos) << big.message();
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "common/error.hpp"
+#include "common/json_integer.hpp"
 
 namespace icub::recognition {
 
@@ -52,16 +53,32 @@ void Classifier::save(ArchiveWriter& archive, const std::string& prefix) const {
 }
 
 void Classifier::load(const ArchiveReader& archive, const std::string& prefix) {
-  const auto& header = archive.header();
-  if (!header.contains(prefix) || header[prefix].value("type", "") != name())
-    throw Error("model file lacks a '" + name() + "' classifier").file(archive.path());
-  classes_ = header[prefix].at("n_classes").get<int>();
+  const nlohmann::json& header = archive.header();
+  try {
+    if (!header.contains(prefix) || header.at(prefix).value("type", "") != name())
+      throw Error("model file lacks a '" + name() + "' classifier").file(archive.path());
+    classes_ = json_integer<int>(header.at(prefix).at("n_classes"));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("bad classifier header: ") + e.what())
+        .file(archive.path())
+        .field(prefix);
+  } catch (const Error& e) {
+    if (e.file()) throw;
+    throw Error("bad classifier header: " + e.message()).file(archive.path()).field(prefix);
+  }
   model_.weights = archive.matrix(prefix + ".weights");
   model_.bias = archive.matrix(prefix + ".bias");
   examples_ = archive.matrix(prefix + ".examples");
   const Eigen::MatrixXf& labels = archive.matrix(prefix + ".labels");
   labels_.resize(labels.size());
-  for (Eigen::Index i = 0; i < labels.size(); ++i) labels_[i] = static_cast<int>(labels(i));
+  for (Eigen::Index i = 0; i < labels.size(); ++i) {
+    // Checked before the cast: a NaN or a huge float cast to int is undefined.
+    if (!(labels(i) >= 0.0f && labels(i) < static_cast<float>(classes_)))
+      throw Error("a classifier label is not a class index")
+          .file(archive.path())
+          .field(prefix + ".labels");
+    labels_[i] = static_cast<int>(labels(i));
+  }
   if (model_.weights.cols() != classes_ || model_.bias.size() != classes_ ||
       examples_.cols() != labels.size() ||
       (examples_.cols() > 0 && examples_.rows() != model_.weights.rows()))

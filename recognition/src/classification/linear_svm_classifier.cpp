@@ -220,7 +220,13 @@ void LinearSvmClassifier::save(ArchiveWriter& archive, const std::string& prefix
 
 void LinearSvmClassifier::load(const ArchiveReader& archive, const std::string& prefix) {
   Classifier::load(archive, prefix);
-  chosen_c_ = archive.header()[prefix].value("chosen_c", options_.c);
+  try {
+    chosen_c_ = archive.header().at(prefix).value("chosen_c", options_.c);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("bad classifier header: ") + e.what())
+        .file(archive.path())
+        .field(prefix);
+  }
 }
 
 }  // namespace icub::recognition

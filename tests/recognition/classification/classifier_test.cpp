@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include "common/error.hpp"
@@ -212,6 +214,50 @@ TEST(Classifiers, SaveLoadGivesTheSameScores) {
     loaded->load(ArchiveReader::read(path, "classifier-test", 1), "classifier");
     EXPECT_EQ(loaded->scores(train.X.col(3)), trained->scores(train.X.col(3))) << to_string(type);
     EXPECT_EQ(loaded->labels(), trained->labels());
+  }
+  std::remove(path.c_str());
+}
+
+TEST(Classifiers, HeadersAndLabelsOfAModelFileAreCheckedBeforeUse) {
+  // Once nlohmann's exception (a missing or ill-typed key), a truncated n_classes (2.5), or an
+  // undefined float-to-int cast (a label of 1e10, UBSan).
+  const Toy train = blobs({10, 10}, 4, 3.0f, 12);
+  const std::string path = ::testing::TempDir() + "classifier_hostile.icubrec";
+  for (const ClassifierType type : kClassifierTypeNames.values()) {
+    ClassifierOptions options;
+    options.type = type;
+    auto trained = make_classifier(options);
+    trained->fit(train.X, train.labels, 2);
+    ArchiveWriter good("classifier-test", 1);
+    trained->save(good, "classifier");
+    good.write(path);
+    const ArchiveReader saved = ArchiveReader::read(path, "classifier-test", 1);
+    const auto refused = [&](const std::function<void(nlohmann::json&)>& edit,
+                             const std::string& blob, float label, const std::string& words) {
+      ArchiveWriter out("classifier-test", 1);
+      out.header() = saved.header();
+      edit(out.header()["classifier"]);
+      for (const std::string& name : saved.names()) {
+        Eigen::MatrixXf matrix = saved.matrix(name);
+        if (name == blob) matrix(0, 0) = label;
+        out.add(name, matrix);
+      }
+      out.write(path);
+      try {
+        make_classifier(options)->load(ArchiveReader::read(path, "classifier-test", 1),
+                                       "classifier");
+        ADD_FAILURE() << "no error: " << words;
+      } catch (const icub::Error& e) {
+        EXPECT_EQ(e.file().value_or(""), path);
+        EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+      }
+    };
+    const auto none = [](nlohmann::json&) {};
+    refused([](nlohmann::json& j) { j.erase("n_classes"); }, "", 0, "bad classifier header");
+    refused([](nlohmann::json& j) { j["n_classes"] = 2.5; }, "", 0, "whole number");
+    refused([](nlohmann::json& j) { j["type"] = 3; }, "", 0, "bad classifier header");
+    refused(none, "classifier.labels", 1e10f, "not a class index");
+    refused(none, "classifier.labels", std::nanf(""), "not a class index");
   }
   std::remove(path.c_str());
 }

@@ -3,11 +3,13 @@
 #include "recognition/mlcw_pooler.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <limits>
 #include <random>
 
 #include "common/error.hpp"
+#include "common/json_integer.hpp"
 #include "recognition/normalization.hpp"
 
 namespace icub::recognition {
@@ -345,6 +347,20 @@ void MlcwPooler::save(ArchiveWriter& archive, const std::string& prefix) const {
     write_model(archive, prefix + ".fold" + std::to_string(f), fold_models_[f]);
 }
 
+namespace {
+
+// A fingerprint as saved: the decimal digits of a 64-bit number (std::stoull would also take a
+// sign, spaces or trailing text, and throws exceptions of its own).
+std::uint64_t parse_fingerprint(const std::string& text) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw Error("a fingerprint must be a 64-bit decimal number, got '" + text.substr(0, 40) + "'");
+  return value;
+}
+
+}  // namespace
+
 void MlcwPooler::load(const ArchiveReader& archive, const std::string& prefix) {
   try {
     const nlohmann::json& h = archive.header().at(prefix);
@@ -354,21 +370,28 @@ void MlcwPooler::load(const ArchiveReader& archive, const std::string& prefix) {
           .field(prefix);
     full_model_ = read_model(archive, prefix + ".mid_level");
     fold_models_.clear();
-    for (int f = 0; f < h.at("folds").get<int>(); ++f)
+    const int folds = json_integer<int>(h.at("folds"));
+    for (int f = 0; f < folds; ++f)
       fold_models_.push_back(read_model(archive, prefix + ".fold" + std::to_string(f)));
     spatial_weight_ = h.at("spatial_weight").get<double>();
     validation_.clear();
     for (const auto& v : h.at("mkl_validation"))
       validation_.emplace_back(v.at(0).get<double>(), v.at(1).get<double>());
-    training_folds_ = h.at("training_folds").get<std::vector<int>>();
+    training_folds_.clear();
+    for (const auto& fold : h.at("training_folds"))
+      training_folds_.push_back(json_integer<int>(fold));
     fold_by_fingerprint_.clear();
     for (const auto& entry : h.at("fingerprints"))
-      fold_by_fingerprint_[std::stoull(entry.at(0).get<std::string>())] = entry.at(1).get<int>();
-    n_classes_ = h.at("n_classes").get<int>();
+      fold_by_fingerprint_[parse_fingerprint(entry.at(0).get<std::string>())] =
+          json_integer<int>(entry.at(1));
+    n_classes_ = json_integer<int>(h.at("n_classes"));
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("bad MLCW pooler header: ") + e.what())
         .file(archive.path())
         .field(prefix);
+  } catch (const Error& e) {
+    if (e.file()) throw;
+    throw Error("bad MLCW pooler header: " + e.message()).file(archive.path()).field(prefix);
   }
   if (full_model_.n_classes() != n_classes_)
     throw Error("MLCW mid-level model disagrees with its class count")

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -268,6 +269,41 @@ TEST(MlcwPooler, SaveLoadPoolsAlike) {
   EXPECT_TRUE(again.pool(t.encoded[4]).isApprox(mlcw.pool(t.encoded[4])));  // fold model
   EXPECT_TRUE(again.pool(fresh).isApprox(mlcw.pool(fresh)));                // all-data model
   EXPECT_EQ(again.output_dimension(kAtoms), mlcw.output_dimension(kAtoms));
+}
+
+TEST(MlcwPooler, AHeaderWithFractionsOrBadFingerprintsIsOurError) {
+  // Once std::stoull's exceptions ("x"), a silently read "-5", or an undefined cast (1e300).
+  const Training t = make_training(9);
+  const PoolingOptions options = mlcw_options();
+  MlcwPooler mlcw(options, true);
+  mlcw.fit({t.encoded, t.labels, 2, t.sample});
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "icub_mlcw_hostile.icubrec").string();
+  ArchiveWriter good("pooler-test", 1);
+  mlcw.save(good, "pooler");
+  good.write(path);
+  const ArchiveReader saved = ArchiveReader::read(path, "pooler-test", 1);
+  const auto refused = [&](const std::function<void(nlohmann::json&)>& edit) {
+    ArchiveWriter out("pooler-test", 1);
+    out.header() = saved.header();
+    edit(out.header()["pooler"]);
+    for (const std::string& name : saved.names()) out.add(name, saved.matrix(name));
+    out.write(path);
+    try {
+      MlcwPooler(options, true).load(ArchiveReader::read(path, "pooler-test", 1), "pooler");
+      ADD_FAILURE() << "no error for " << out.header()["pooler"].dump().substr(0, 200);
+    } catch (const icub::Error& e) {
+      EXPECT_EQ(e.file().value_or(""), path);
+      EXPECT_NE(e.message().find("bad MLCW pooler header"), std::string::npos) << e.what();
+    }
+  };
+  ASSERT_FALSE(saved.header()["pooler"]["fingerprints"].empty());
+  refused([](nlohmann::json& h) { h["fingerprints"][0][0] = "x"; });
+  refused([](nlohmann::json& h) { h["fingerprints"][0][0] = "-5"; });
+  refused([](nlohmann::json& h) { h["fingerprints"][0][1] = 1e300; });
+  refused([](nlohmann::json& h) { h["n_classes"] = 2.5; });
+  refused([](nlohmann::json& h) { h["folds"] = "three"; });
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -14,9 +14,9 @@ find_package(urdfdom REQUIRED)
 
 include(ImportedTargets)
 
-if(ICUB_TWIN_BUILD_TESTS)
+if(ICUB_TWIN_BUILD_TESTS AND NOT ICUB_TWIN_FUZZ)
   find_package(GTest REQUIRED)
 endif()
-if(ICUB_TWIN_BUILD_BENCHMARKS)
+if(ICUB_TWIN_BUILD_BENCHMARKS AND NOT ICUB_TWIN_FUZZ)
   find_package(benchmark REQUIRED)
 endif()

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang-format
+  # the fuzz suite (tests/fuzz): clang and its libFuzzer / sanitizer runtimes
+  clang libclang-rt-14-dev
   # libraries (see README "Dependencies")
   libmujoco-dev libosmesa6-dev libopencv-dev libeigen3-dev liburdfdom-dev libvlfeat-dev
   liblinear-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev

@@ -1,0 +1,3 @@
+mode: robot
+world: {scene: no-such.yaml}
+script: [train]

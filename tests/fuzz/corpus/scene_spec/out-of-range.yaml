@@ -1,0 +1,4 @@
+table:
+  height: .nan
+robot: {camera: {width: 99999}}
+clutter: {count: 51}

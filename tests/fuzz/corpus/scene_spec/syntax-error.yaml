@@ -1,0 +1,2 @@
+table: {height: 0.6
+room: [

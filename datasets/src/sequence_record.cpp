@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
 #include "common/json_errors.hpp"
+#include "common/json_integer.hpp"
 #include "datasets/dataset_writer.hpp"
 
 namespace icub::datasets {
@@ -28,6 +29,15 @@ std::uint64_t parse_hex(const std::string& text) {
   return value;
 }
 
+template <typename T>
+T whole_number(const json& j, const char* field) {
+  try {
+    return json_integer<T>(j);
+  } catch (const Error& e) {
+    throw Error("bad file list: " + e.message()).field(field);
+  }
+}
+
 std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t& frames) {
   try {
     const json j = json::parse(line);
@@ -40,10 +50,10 @@ std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t&
           std::any_of(relative.begin(), relative.end(),
                       [](const fs::path& part) { return part == ".."; }))
         throw Error("'" + path + "' is not a path inside the dataset").field("sequence_files.path");
-      files.push_back({path, entry.at("bytes").get<std::uint64_t>(),
+      files.push_back({path, whole_number<std::uint64_t>(entry.at("bytes"), "sequence_files.bytes"),
                        parse_hex(entry.at("fnv1a64").get<std::string>())});
     }
-    frames = j.at(kFramesKey).get<std::size_t>();
+    frames = whole_number<std::size_t>(j.at(kFramesKey), "sequence_frames");
     return files;
   } catch (const json::exception& e) {
     throw Error("bad file list: " + describe_json_error(e)).field(std::string(kFilesKey));

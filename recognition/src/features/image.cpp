@@ -66,8 +66,14 @@ std::vector<unsigned char> read_bytes(const std::string& path, std::uintmax_t li
   return bytes;
 }
 
+// OpenCV sniffs the format from the bytes, whatever the name, and its own limit is 2^30 pixels:
+// a file whose size is not read here is not handed to it.
 void check_size(const std::optional<cv::Size>& size, const std::string& path) {
-  if (size && static_cast<std::int64_t>(size->width) * size->height > kMaxImagePixels) {
+  if (!size)
+    throw Error(
+        "cannot read image (missing, or not a PNG, JPEG or PNM file with a readable header)")
+        .file(path);
+  if (static_cast<std::int64_t>(size->width) * size->height > kMaxImagePixels) {
     throw Error("the image declares " + std::to_string(size->width) + "×" +
                 std::to_string(size->height) + " pixels; at most " +
                 std::to_string(kMaxImagePixels) + " (4096 × 4096) are read")
@@ -99,8 +105,9 @@ cv::Mat read_image(const std::string& path) {
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    throw Error("cannot decode the image: " + e.err).file(path);
+  } catch (const cv::Exception&) {
+    // OpenCV throws, rather than returning no image, for some headers it refuses.
+    throw Error("cannot read image (OpenCV refused its header or data)").file(path);
   }
   if (image.empty()) throw Error("cannot read image (not an image OpenCV can decode)").file(path);
   return image;

@@ -10,7 +10,7 @@ namespace icub::datasets {
 namespace {
 
 Error shard_error(const std::string& message) {
-  return usage_error("--shard auto: " + message, "shard");
+  return usage_error("auto: " + message, "shard");
 }
 
 // A non-negative integer variable; none when it is not set.
@@ -32,8 +32,8 @@ ShardSpec from_slurm(std::optional<int> given, const Environment& environment, l
     // The task id is the shard: right for the first submission and for a resubmitted index.
     if (id >= *given)
       throw shard_error("SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
-                        " is not below N = " + std::to_string(*given) +
-                        "; submit the array as --array=0-" + std::to_string(*given - 1));
+                        " is not below N = " + std::to_string(*given) + "; number the array 0 to " +
+                        std::to_string(*given - 1));
     shard.index = static_cast<int>(id);
     shard.count = *given;
     shard.origin = "Slurm array job " + job + " task " + std::to_string(id) + " (N given)";
@@ -55,7 +55,7 @@ ShardSpec from_slurm(std::optional<int> given, const Environment& environment, l
                       std::to_string(count) + " task(s) run from " + std::to_string(first) +
                       " to " + std::to_string(last) +
                       ": a list, a step or a resubmitted index), so it does not tell N; give "
-                      "--shard auto/N");
+                      "the count as auto/N");
   shard.index = static_cast<int>(id);
   shard.count = static_cast<int>(count);
   shard.origin =
@@ -81,7 +81,7 @@ ShardSpec shard_from_scheduler(std::optional<int> count, const Environment& envi
     if (!count)
       throw shard_error(
           "a Kubernetes Indexed Job gives the index (JOB_COMPLETION_INDEX) but not the count; "
-          "give --shard auto/N with N = the Job's completions");
+          "give the count as auto/N, N = the Job's completions");
     if (*index >= *count)
       throw shard_error("JOB_COMPLETION_INDEX=" + std::to_string(*index) +
                         " is not below N = " + std::to_string(*count));
@@ -94,10 +94,10 @@ ShardSpec shard_from_scheduler(std::optional<int> count, const Environment& envi
   if (environment("SLURM_JOB_ID"))
     throw shard_error(
         "this Slurm job is not an array job (no SLURM_ARRAY_TASK_ID); submit it with "
-        "--array=0-<N-1>, or give --shard I/N");
+        "an array numbered 0 to N-1, or give I/N");
   throw shard_error(
       "no scheduler index in the environment (neither Slurm's SLURM_ARRAY_TASK_ID nor "
-      "Kubernetes' JOB_COMPLETION_INDEX); give --shard I/N");
+      "Kubernetes' JOB_COMPLETION_INDEX); give I/N");
 }
 
 }  // namespace icub::datasets

@@ -57,7 +57,7 @@ TEST(SchedulerShard, AResubmittedIndexNeedsTheCountGiven) {
   EXPECT_EQ(shard.index, 3);
   EXPECT_EQ(shard.count, 4);
   EXPECT_EQ(shard.origin, "Slurm array job 81 task 3 (N given)");
-  EXPECT_NE(refusal(std::nullopt, resubmitted).find("give --shard auto/N"), std::string::npos);
+  EXPECT_NE(refusal(std::nullopt, resubmitted).find("give the count as auto/N"), std::string::npos);
   const auto step = slurm_task("2", "0", "6", "4", "2");  // --array=0-6:2
   EXPECT_NE(refusal(std::nullopt, step).find("a list, a step or a resubmitted index"),
             std::string::npos);
@@ -70,7 +70,7 @@ TEST(SchedulerShard, KubernetesIndexedJobNeedsTheCountGiven) {
   EXPECT_EQ(shard.count, 8);
   EXPECT_EQ(shard.origin, "Kubernetes Indexed Job, JOB_COMPLETION_INDEX=5");
   EXPECT_NE(refusal(std::nullopt, {{"JOB_COMPLETION_INDEX", "5"}})
-                .find("give --shard auto/N with N = the Job's completions"),
+                .find("give the count as auto/N, N = the Job's completions"),
             std::string::npos);
   EXPECT_NE(refusal(4, {{"JOB_COMPLETION_INDEX", "5"}}).find("is not below N = 4"),
             std::string::npos);
@@ -87,7 +87,7 @@ TEST(SchedulerShard, EverythingElseIsAClearUsageError) {
             std::string::npos);
   const auto malformed = slurm_task("two", "0", "3", "4");
   EXPECT_EQ(refusal(std::nullopt, malformed),
-            "--shard auto: SLURM_ARRAY_TASK_ID='two' is not a non-negative integer");
+            "auto: SLURM_ARRAY_TASK_ID='two' is not a non-negative integer");
   auto incomplete = kSlurmTask2Of0To3;
   incomplete.erase("SLURM_ARRAY_TASK_COUNT");
   EXPECT_NE(refusal(std::nullopt, incomplete).find("SLURM_ARRAY_TASK_COUNT is not"),

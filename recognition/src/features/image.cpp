@@ -100,8 +100,12 @@ cv::Mat read_image(const std::string& path) {
   if (std::filesystem::file_size(path, error) > kMaxImageFileBytes && !error)
     throw Error("the image file is larger than 256 MiB").file(path);
   const std::vector<unsigned char> bytes = read_bytes(path, kMaxImageFileBytes);
-  check_size(detail::declared_size_of(bytes), path);
+  // A declared size is checked first (the most telling refusal of a hostile header), damage
+  // next: a PNG cut inside its header says so rather than "no readable header".
+  const std::optional<cv::Size> size = detail::declared_size_of(bytes);
+  if (size) check_size(size, path);
   if (const auto damage = detail::damage_of(bytes)) throw Error(*damage).file(path);
+  check_size(size, path);
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -213,7 +213,7 @@ TEST_F(GenerateCommand, UnwritableOrFullDiskIsAClearErrorWithoutPartialFiles) {
   std::ofstream(dir_ / "a-file") << "x";
   const auto blocked = run_command(cli + " generate --preset hello-icubworld --frames 1 --out " +
                                    (dir_ / "a-file" / "data").string());
-  EXPECT_EQ(blocked.exit_code, 1) << blocked.err;
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.err;  // refused up front, as a path flag
   EXPECT_NE(blocked.err.find("a-file/data"), std::string::npos) << blocked.err;
 
   // A 32 kB file-size limit (64 blocks of 512 bytes in dash) stands in for a full disk: the first

@@ -42,7 +42,7 @@ TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
   EXPECT_EQ(set.exit_code, 2);
   const auto catalogue =
       run_command(std::string(ICUB_TWIN_CLI) + " objects --catalogue /nonexistent.yaml");
-  EXPECT_EQ(catalogue.exit_code, 1);
+  EXPECT_EQ(catalogue.exit_code, 2);  // a missing input named on the command line
   EXPECT_NE(catalogue.err.find("/nonexistent.yaml"), std::string::npos) << catalogue.err;
 }
 

@@ -55,6 +55,9 @@ struct ComparisonOptions {
 
 struct MethodResult {
   MethodSpec method;
+  // A row of another recognizer (its name, e.g. "colour-histogram-hog 1.0"): the method's
+  // coder, pooling and levels do not apply.
+  std::string external;
   double accuracy = 0;                // fraction in [0, 1]
   double mean_average_precision = 0;  // VOC-style mAP over the classes
   std::vector<double> per_class_accuracy;

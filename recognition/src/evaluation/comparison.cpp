@@ -138,11 +138,12 @@ void fit_pooler(Pooler& pooler, const Coder& coder, const std::vector<Descriptor
 nlohmann::json to_json(const ComparisonReport& report, bool with_map) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& r : report.rows) {
+    const bool external = !r.external.empty();
     nlohmann::json row = {
         {"group", r.method.group},
-        {"coder", to_string(r.method.coder)},
-        {"pooling", to_string(r.method.pooling)},
-        {"levels", r.method.levels},
+        {"coder", external ? r.external : to_string(r.method.coder)},
+        {"pooling", external ? "" : to_string(r.method.pooling)},
+        {"levels", external ? std::vector<int>{} : r.method.levels},
         {"accuracy", r.accuracy},
         {"timing_ms",
          {{"features", r.times.features_ms},
@@ -176,9 +177,12 @@ std::string to_markdown(const ComparisonReport& report, bool with_map) {
       << " features | coding | pooling | classify | dim |\n";
   out << "|---|---|---|---|---|" << (with_map ? "---|" : "") << "---|---|---|---|---|\n";
   for (const auto& r : report.rows) {
-    out << "| " << r.method.group << " | " << to_string(r.method.coder) << " | "
-        << to_string(r.method.pooling) << " | " << levels_text(r.method.levels) << " | "
-        << std::setprecision(1) << 100 * r.accuracy << " |";
+    const bool external = !r.external.empty();
+    out << "| " << r.method.group << " | "
+        << (external ? r.external : to_string(r.method.coder)) << " | "
+        << (external ? "—" : to_string(r.method.pooling)) << " | "
+        << (external ? "—" : levels_text(r.method.levels)) << " | " << std::setprecision(1)
+        << 100 * r.accuracy << " |";
     if (with_map) out << " " << 100 * r.mean_average_precision << " |";
     out << std::setprecision(2) << " " << r.times.features_ms << " | " << r.times.coding_ms << " | "
         << r.times.pooling_ms << " | " << r.times.classify_ms << " | " << r.representation_dim

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -198,6 +199,23 @@ TEST_F(ComparisonTest, CliWritesJsonAndTable) {
   EXPECT_TRUE(fs::exists(json));
   EXPECT_TRUE(fs::exists(table));
   EXPECT_NE(result.out.find("| combined | bce | mlcw |"), std::string::npos);
+}
+
+// Another recognizer on the same folders is one more row of the same table.
+TEST_F(ComparisonTest, AnExternalRecognizerIsOneMoreRow) {
+  const fs::path json = root_ / "compare-external.json";
+  const auto result = icub::testing::run_command(
+      std::string(ICUB_TWIN_CLI) + " compare --train " + (root_ / "train").string() + " --test " +
+      (root_ / "test").string() + " --dict-size 16 --dict-samples 5000 --mwl-clusters 4 " +
+      "--recognizer-plugin " + ICUB_TWIN_EXAMPLE_PLUGIN + " --json " + json.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("| external | tiny-image (plugin example) 1.0 | — | — |"),
+            std::string::npos)
+      << result.out;
+  const auto report = nlohmann::json::parse(icub::testing::read_text_file(json.string()));
+  const auto& last = report.at("rows").back();
+  EXPECT_EQ(last.at("group"), "external");
+  EXPECT_GE(last.at("accuracy").get<double>(), 0.0);
 }
 
 }  // namespace

@@ -169,6 +169,31 @@ TEST_F(EvaluateCli, HelpTeachesTheDottedFlagsTheirAliasesAndDefaults) {
     EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
 }
 
+// The same folders through another recognizer: the example plugin and the Python example, each
+// taught every training image and asked every test image; the report names the recognizer.
+TEST_F(EvaluateCli, AnExternalRecognizerIsEvaluatedOnTheSameFolders) {
+  const std::string source = ICUB_TWIN_SOURCE_DIR;
+  for (const std::string& flag :
+       {std::string("--recognizer-plugin ") + ICUB_TWIN_EXAMPLE_PLUGIN,
+        "--recognizer-command " + source + "/examples/recognizers/colour_histogram.py"}) {
+    const std::string json_path = (*root_ / "external.json").string();
+    const auto result = run_command(folders() + " " + flag + " --json " + json_path);
+    ASSERT_EQ(result.exit_code, 0) << flag << ": " << result.err;
+    EXPECT_NE(result.out.find("(recognizer "), std::string::npos) << result.out;
+    const auto report = nlohmann::json::parse(read_text_file(json_path));
+    EXPECT_EQ(report.at("n_test"), 8);
+    EXPECT_FALSE(report.at("recognizer").at("name").get<std::string>().empty());
+    // The stripes differ in orientation: HOG sees it; the thumbnails need not.
+    if (flag.find("colour_histogram") != std::string::npos) {
+      EXPECT_GE(report.at("accuracy").get<double>(), 0.75) << result.out;
+    }
+  }
+  const auto model = run_command(folders() + " --recognizer-plugin " + ICUB_TWIN_EXAMPLE_PLUGIN +
+                                 " --model " + (*root_ / "m.icubrec").string());
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.err.find("--model"), std::string::npos) << model.err;
+}
+
 TEST_F(EvaluateCli, MissingFolderAndBadModelFileNameThePath) {
   const auto missing = run_command(cli + " evaluate --train /no/such/dir --test /no/such/dir");
   EXPECT_EQ(missing.exit_code, 2);  // a path named on the command line: bad usage

@@ -10,9 +10,14 @@
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognizer_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/comparison.hpp"
+#include "recognition/dataset.hpp"
+#include "recognition/evaluation.hpp"
+#include "scenarios/recognizer.hpp"
+#include "scenarios/recognizer_evaluation.hpp"
 
 namespace icub::cli {
 namespace {
@@ -27,7 +32,31 @@ struct CompareArguments {
   std::string json;
   std::string table;
   std::shared_ptr<OptionFlags<PipelineOptions>> flags;
+  RecognizerFlags recognizer;
 };
+
+// The row of another recognizer on the same folders: taught the training images, asked the test
+// images, scored as the pipeline's rows are (its time is the round trip, all in classify).
+MethodResult external_row(const CompareArguments& a, const ImageFolder& train,
+                          const ImageFolder& test, int threads) {
+  scenarios::ScenarioSpec spec;
+  a.recognizer.apply(spec);
+  const auto recognizer = scenarios::make_recognizer(spec);
+  const scenarios::RecognizerDescription described = recognizer->describe();
+  const scenarios::RecognizerRun run =
+      scenarios::run_recognizer(*recognizer, load_images(train, threads), train.labels(),
+                                train.class_names, load_images(test, threads));
+  const Evaluation evaluation = evaluate(test.labels(), run.predictions, test.class_names);
+  MethodResult row;
+  row.method.group = "external";
+  row.external = described.name + (described.version.empty() ? "" : " " + described.version);
+  row.accuracy = evaluation.accuracy;
+  row.mean_average_precision = evaluation.mean_average_precision;
+  row.per_class_accuracy = evaluation.per_class_accuracy;
+  row.times = evaluation.mean_times;
+  row.fit_ms = run.teach_ms;
+  return row;
+}
 
 // The pipeline options the comparison takes (the methods fix the coder and pooling types).
 const std::vector<std::string> kFields{"dictionary.size",      "dictionary.max_samples",
@@ -53,10 +82,14 @@ void run_compare(const CompareArguments& a) {
   const ImageFolder test = scan_image_folder(a.test);
   spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
                test.items.size(), train.class_names.size(), options.dictionary.size);
-  const ComparisonReport report = run_comparison(
+  ComparisonReport report = run_comparison(
       train, test, options, [](const std::string& what, std::size_t done, std::size_t total) {
         spdlog::info("compare: {} ({}/{})", what, done, total);
       });
+  if (a.recognizer.given()) {
+    spdlog::info("compare: the external recognizer on the same folders");
+    report.rows.push_back(external_row(a, train, test, options.threads));
+  }
   const std::string table = to_markdown(report, a.map);
   std::cout << table;
   if (!a.json.empty()) icub::write_file_atomically(a.json, to_json(report, a.map).dump(2) + "\n");
@@ -82,6 +115,7 @@ void register_compare_command(CLI::App& app) {
   command->add_flag("--map", a->map, "Also report the mean average precision");
   command->add_option("--json", a->json, "Write the rows as JSON here")->check(output_file());
   command->add_option("--table", a->table, "Write the Markdown table here")->check(output_file());
+  a->recognizer.add_to(*command);
   command->callback([a] { run_compare(*a); });
 }
 

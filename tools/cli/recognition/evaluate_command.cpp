@@ -13,12 +13,15 @@
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognizer_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "recognition/dataset.hpp"
 #include "recognition/evaluation.hpp"
 #include "recognition/mlcw_pooler.hpp"
 #include "recognition/pipeline.hpp"
+#include "scenarios/recognizer.hpp"
+#include "scenarios/recognizer_evaluation.hpp"
 
 namespace icub::cli {
 namespace {
@@ -32,6 +35,7 @@ struct EvaluateArguments {
   bool approximate = false;
   CLI::Option* seed_flag = nullptr;
   std::shared_ptr<OptionFlags<PipelineOptions>> flags;
+  RecognizerFlags recognizer;
 };
 
 // The short flags of the first versions of the command, kept working.
@@ -79,8 +83,51 @@ Progress log_progress() {
   };
 }
 
+// The same folders through another recognizer (--recognizer-command/--recognizer-plugin): every
+// training image taught, every test image asked, scored as the pipeline is.
+void run_evaluate_recognizer(const EvaluateArguments& a, const PipelineOptions& options) {
+  if (!a.model.empty())
+    throw usage_error("saves the built-in pipeline; an external recognizer keeps its own model",
+                      "--model");
+  const ImageFolder train_folder = scan_image_folder(a.train);
+  const ImageFolder test_folder = scan_image_folder(a.test);
+  if (test_folder.class_names != train_folder.class_names)
+    throw usage_error("train and test folders must have the same class folders", "--test");
+  scenarios::ScenarioSpec spec;
+  spec.pipeline = options;
+  a.recognizer.apply(spec);
+  const auto recognizer = scenarios::make_recognizer(spec);
+  const scenarios::RecognizerDescription described = recognizer->describe();
+  const auto train_images = load_images(train_folder, options.threads);
+  const auto test_images = load_images(test_folder, options.threads);
+  const scenarios::RecognizerRun run =
+      scenarios::run_recognizer(*recognizer, train_images, train_folder.labels(),
+                                train_folder.class_names, test_images, log_progress());
+  const Evaluation evaluation =
+      evaluate(test_folder.labels(), run.predictions, test_folder.class_names);
+  std::cout << std::fixed << std::setprecision(4) << "accuracy " << evaluation.accuracy
+            << " (recognizer " << described.name << " " << described.version << ", "
+            << train_folder.items.size() << " train / " << test_folder.items.size()
+            << " test images, mean AP " << evaluation.mean_average_precision << ")\n"
+            << std::setprecision(2) << "ms per image: classify " << evaluation.mean_times.total_ms()
+            << " (round trip, measured here; teaching took " << run.teach_ms / 1000 << " s)\n";
+  for (std::size_t c = 0; c < evaluation.class_names.size(); ++c)
+    std::cout << "  " << std::left << std::setw(16) << evaluation.class_names[c] << std::right
+              << std::setprecision(3) << evaluation.per_class_accuracy[c] << '\n';
+  if (!a.json.empty()) {
+    nlohmann::json report = to_json(evaluation);
+    report["n_train"] = train_folder.items.size();
+    report["recognizer"] = {
+        {"name", described.name}, {"version", described.version}, {"settings", described.settings}};
+    report["teach_seconds"] = run.teach_ms / 1000;
+    icub::write_file_atomically(a.json, report.dump(2) + "\n");
+  }
+  if (!a.confusion.empty()) write_confusion_png(evaluation, a.confusion);
+}
+
 void run_evaluate(const EvaluateArguments& a) {
   const PipelineOptions options = pipeline_options(a);
+  if (a.recognizer.given()) return run_evaluate_recognizer(a, options);
   const ImageFolder train_folder = scan_image_folder(a.train);
   const ImageFolder test_folder = scan_image_folder(a.test);
   if (test_folder.class_names != train_folder.class_names)
@@ -160,6 +207,7 @@ void register_evaluate_command(CLI::App& app) {
   command->add_flag("--approximate", a->approximate, "Same as --coder.type bce-ann");
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases);
+  a->recognizer.add_to(*command);
   command->callback([a] { run_evaluate(*a); });
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognizer_flags.hpp"
 #include "cli/scenarios/run_summary.hpp"
 #include "common/error.hpp"
 #include "scenarios/scenario_spec.hpp"
@@ -21,8 +22,7 @@ struct DemoArguments {
   std::string scenario;  // empty: the shipped on-the-fly-human scenario
   std::optional<std::uint64_t> seed;
   bool realtime = false;
-  std::string recognizer_command;
-  std::string recognizer_plugin;
+  RecognizerFlags recognizer;
   std::string video;
 };
 
@@ -49,11 +49,7 @@ void run_demo(const DemoArguments& arguments) {
                                      .string()
                                : arguments.scenario;
   scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(path);
-  use_recognizer_command(arguments.recognizer_command, spec);
-  if (!arguments.recognizer_plugin.empty()) {
-    spec.recognizer = {};
-    spec.recognizer.plugin = arguments.recognizer_plugin;
-  }
+  arguments.recognizer.apply(spec);
   spdlog::info("demo: a demonstrator shows the iCub twin {} objects; it learns each on the fly",
                spec.world.objects.size());
   spdlog::info("(dense SIFT, {} coding, {} pooling, incremental classifier), then names them",
@@ -102,15 +98,7 @@ void register_demo_command(CLI::App& app) {
                    "Another scenario file (default: the shipped on-the-fly-human)")
       ->check(input_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
-  command->add_option("--recognizer-command", arguments->recognizer_command,
-                      "Test this recognizer instead of the scenario's: a shell command that "
-                      "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
-  command
-      ->add_option(
-          "--recognizer-plugin", arguments->recognizer_plugin,
-          "Test this recognizer plugin (a shared library: scenarios/recognizer_plugin.hpp)")
-      ->check(input_file())
-      ->excludes("--recognizer-command");
+  arguments->recognizer.add_to(*command);
   command->add_flag("--realtime", arguments->realtime, "Real-time mode (drops frames)");
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());

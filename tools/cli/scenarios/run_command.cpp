@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognizer_flags.hpp"
 #include "cli/scenarios/run_summary.hpp"
 #include "cli/version.hpp"
 #include "common/error.hpp"
@@ -25,18 +26,13 @@ struct RunArguments {
   std::string junit;
   std::string video;
   bool realtime = false;
-  std::string recognizer_command;
-  std::string recognizer_plugin;
+  RecognizerFlags recognizer;
   std::optional<std::uint64_t> seed;
 };
 
 void run(const RunArguments& arguments) {
   scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
-  use_recognizer_command(arguments.recognizer_command, spec);
-  if (!arguments.recognizer_plugin.empty()) {
-    spec.recognizer = {};
-    spec.recognizer.plugin = arguments.recognizer_plugin;
-  }
+  arguments.recognizer.apply(spec);
   // Read before the run, so that a malformed baseline is refused before the work starts.
   std::optional<scenarios::Baseline> baseline;
   if (!arguments.baseline.empty()) baseline = scenarios::read_baseline(arguments.baseline);
@@ -106,15 +102,7 @@ void register_run_command(CLI::App& app) {
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
-  command->add_option("--recognizer-command", arguments->recognizer_command,
-                      "Test this recognizer instead of the scenario's: a shell command that "
-                      "speaks docs/recognizer-protocol.md, e.g. 'python3 my_recognizer.py'");
-  command
-      ->add_option(
-          "--recognizer-plugin", arguments->recognizer_plugin,
-          "Test this recognizer plugin (a shared library: scenarios/recognizer_plugin.hpp)")
-      ->check(input_file())
-      ->excludes("--recognizer-command");
+  arguments->recognizer.add_to(*command);
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }
 

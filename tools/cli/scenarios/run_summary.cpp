@@ -45,10 +45,4 @@ void print_criteria(const scenarios::ScenarioResult& result, std::ostream& out) 
       << (result.success() ? "success" : "failure") << "\n";
 }
 
-void use_recognizer_command(const std::string& command, scenarios::ScenarioSpec& spec) {
-  if (command.empty()) return;
-  // exec: the shell becomes the recognizer, so ending its process group ends it.
-  spec.recognizer.command = {"/bin/sh", "-c", "exec " + command};
-}
-
 }  // namespace icub::cli

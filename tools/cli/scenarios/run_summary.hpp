@@ -23,10 +23,6 @@ inline const std::vector<FlagAlias> kReportFlags{{"report_directory", "--report"
                                                  {"baseline_file", "--baseline"},
                                                  {"new_baseline_file", "--write-baseline"}};
 
-// `--recognizer-command CMD`: the scenario tests CMD (run by /bin/sh) instead of its own
-// recognizer; nothing when CMD is empty.
-void use_recognizer_command(const std::string& command, scenarios::ScenarioSpec& spec);
-
 // Runs the scenario (progress lines on stderr unless options.progress is set), adds the CLI's
 // version, writes DIR/report.* if `report_dir` is not empty and the video if `video_file` is not
 // (options.video follows `video_file`).

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <string>
 #include <thread>
@@ -84,6 +85,22 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// Processes (not zombies) whose command line mentions `text`: a fake recognizer's script path.
+int processes_mentioning(const std::string& text) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream cmdline(entry.path() / "cmdline", std::ios::binary);
+    std::string arguments((std::istreambuf_iterator<char>(cmdline)), {});
+    std::ifstream stat(entry.path() / "stat");
+    std::string pid, comm, state;
+    stat >> pid >> comm >> state;
+    if (state != "Z" && arguments.find(text) != std::string::npos) ++count;
+  }
+  return count;
+}
+
 TEST_F(ExternalRecognizerTest, AWellBehavedRecognizerRoundTrips) {
   const ScenarioSpec spec = fake(R"(    elif op == "classify":
         reply.update(label=labels[-1], scores={l: 0.5 for l in labels}, representation=[1, 2])
@@ -120,6 +137,7 @@ TEST_F(ExternalRecognizerTest, AProgramThatDoesNotStartOrExitsEarlyIsNamed) {
   const std::string error = error_of([&] { make_recognizer(early); });
   EXPECT_TRUE(contains(error, "exited with status 3 without answering hello (id 1)")) << error;
   EXPECT_TRUE(contains(error, "its last stderr line: model file missing")) << error;
+  EXPECT_EQ(processes_mentioning("model file missing"), 0);
 }
 
 TEST_F(ExternalRecognizerTest, NonJsonAWrongIdAnUntaughtLabelAndARefusalAreErrors) {
@@ -142,6 +160,7 @@ TEST_F(ExternalRecognizerTest, NonJsonAWrongIdAnUntaughtLabelAndARefusalAreError
     const std::string error = error_of([&] { recognizer->classify(crops(1)[0]); });
     EXPECT_TRUE(contains(error, c.words)) << error;
     EXPECT_TRUE(contains(error, "recognizer '")) << error;
+    EXPECT_EQ(processes_mentioning((dir_ / "fake.py").string()), 0) << "left running: " << error;
   }
 }
 

@@ -18,6 +18,7 @@
 #include "common/option_table.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/objects/object_catalogue.hpp"
+#include "support/dataset_files.hpp"
 #include "support/fake_exploration_session.hpp"
 
 namespace icub::datasets {
@@ -25,19 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return icub::testing::read_bytes(path);
 }
-
-// Every regular file under root (relative path → bytes), without the run-dependent summary.
 std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file() && entry.path().filename() != "summary.json")
-      files[entry.path().lexically_relative(root).generic_string()] = read(entry.path());
-  return files;
+  return icub::testing::dataset_files(root);
 }
 
 using testing_support::FakeFactory;

@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "datasets/dataset_verification.hpp"
 #include "datasets/sequence_record.hpp"
+#include "support/dataset_files.hpp"
 #include "support/fake_exploration_session.hpp"
 
 namespace icub::datasets {
@@ -23,19 +24,10 @@ namespace fs = std::filesystem;
 using testing_support::FakeFactory;
 
 std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return icub::testing::read_bytes(path);
 }
-
-// Every regular file under root (relative path → bytes), without the run-dependent summary.
 std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file() && entry.path().filename() != "summary.json")
-      files[entry.path().lexically_relative(root).generic_string()] = read(entry.path());
-  return files;
+  return icub::testing::dataset_files(root);
 }
 
 bool contains(const std::string& text, const std::string& part) {

@@ -83,6 +83,12 @@ Progress log_progress() {
   };
 }
 
+void print_per_class(const Evaluation& evaluation) {
+  for (std::size_t c = 0; c < evaluation.class_names.size(); ++c)
+    std::cout << "  " << std::left << std::setw(16) << evaluation.class_names[c] << std::right
+              << std::setprecision(3) << evaluation.per_class_accuracy[c] << '\n';
+}
+
 // The same folders through another recognizer (--recognizer-command/--recognizer-plugin): every
 // training image taught, every test image asked, scored as the pipeline is.
 void run_evaluate_recognizer(const EvaluateArguments& a, const PipelineOptions& options) {
@@ -111,9 +117,7 @@ void run_evaluate_recognizer(const EvaluateArguments& a, const PipelineOptions& 
             << " test images, mean AP " << evaluation.mean_average_precision << ")\n"
             << std::setprecision(2) << "ms per image: classify " << evaluation.mean_times.total_ms()
             << " (round trip, measured here; teaching took " << run.teach_ms / 1000 << " s)\n";
-  for (std::size_t c = 0; c < evaluation.class_names.size(); ++c)
-    std::cout << "  " << std::left << std::setw(16) << evaluation.class_names[c] << std::right
-              << std::setprecision(3) << evaluation.per_class_accuracy[c] << '\n';
+  print_per_class(evaluation);
   if (!a.json.empty()) {
     nlohmann::json report = to_json(evaluation);
     report["n_train"] = train_folder.items.size();
@@ -160,9 +164,7 @@ void run_evaluate(const EvaluateArguments& a) {
             << std::setprecision(2) << "ms per image: features " << t.features_ms << ", coding "
             << t.coding_ms << ", pooling " << t.pooling_ms << ", classify " << t.classify_ms
             << " (training took " << train_seconds << " s)\n";
-  for (std::size_t c = 0; c < evaluation.class_names.size(); ++c)
-    std::cout << "  " << std::left << std::setw(16) << evaluation.class_names[c] << std::right
-              << std::setprecision(3) << evaluation.per_class_accuracy[c] << '\n';
+  print_per_class(evaluation);
 
   if (!a.json.empty()) {
     nlohmann::json report = to_json(evaluation);

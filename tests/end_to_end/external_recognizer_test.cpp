@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -60,6 +61,53 @@ TEST(ExternalRecognizer, TheProxyGivesTheInProcessMetricsAndThePythonExampleLear
       "plugin", std::string("--recognizer-plugin ") + ICUB_TWIN_EXAMPLE_PLUGIN);
   EXPECT_EQ(plugin["versions"]["recognizer"], "tiny-image (plugin example) 1.0");
   EXPECT_GE(plugin["metrics"]["frame_accuracy"].get<double>(), 0.5);
+}
+
+// In real-time mode an external recognizer's round trip is its compute latency, as the
+// pipeline's is: a recognizer that takes 150 ms per crop (20 frames/s arrive) makes the twin
+// drop frames while it works, and its latency is in the report.
+TEST(ExternalRecognizer, ItsRoundTripCountsInRealTimeMode) {
+  const std::string dir = ::testing::TempDir() + "external-realtime";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string script = dir + "/slow.py";
+  std::ofstream(script) << R"(#!/usr/bin/python3
+import json, sys, time
+labels = []
+for line in sys.stdin:
+    r = json.loads(line)
+    reply = {"id": r["id"], "ok": True}
+    if r["op"] == "hello":
+        reply["protocol"] = 1
+    elif r["op"] == "teach":
+        labels.append(r["label"])
+    elif r["op"] == "classify":
+        time.sleep(0.15)
+        reply["label"] = labels[0]
+    print(json.dumps(reply), flush=True)
+)";
+  std::filesystem::permissions(script, std::filesystem::perms::owner_all);
+  const std::string scenario = dir + "/tiny.yaml";
+  std::ofstream(scenario) << R"(name: realtime-external
+mode: human
+seed: 3
+world:
+  objects: {mug: mug_2, car: toy_car_1}
+defaults: {train_seconds: 1.5, what_seconds: 2}
+script:
+  - train mug
+  - train car
+  - what mug
+criteria:
+  - {metric: frames_processed, op: ">=", value: 1}
+)";
+  const std::string report = dir + "/report";
+  const auto result = run_command(cli + " -q run " + scenario + " --realtime --report " + report +
+                                  " --recognizer-command " + script);
+  ASSERT_EQ(result.exit_code, 0) << result.err << result.out;
+  const auto metrics = nlohmann::json::parse(read_text_file(report + "/report.json"))["metrics"];
+  EXPECT_GE(metrics["latency_ms.total"].get<double>(), 150.0);
+  EXPECT_GT(metrics["frames_dropped_fraction"].get<double>(), 0.5);  // ~2 of 3 frames dropped
 }
 
 }  // namespace

@@ -160,6 +160,24 @@ TEST_F(MergeTest, ATruncatedFileOrARecordWithoutFilesIsRefusedAndNothingIsPlaced
   EXPECT_TRUE(contains(without_files, "no file list")) << without_files;
 }
 
+// A record is read by verify and merge, which stat, read and link what it lists: a file list
+// pointing outside the dataset makes the sequence damaged, and nothing outside is touched.
+TEST_F(MergeTest, ARecordListingAPathOutsideTheDatasetIsDamaged) {
+  const std::vector<fs::path> roots = shards(2);
+  const fs::path record =
+      sequence_paths(roots[0], plan_dataset(options("plan")).sequences[0].key).manifest;
+  std::string text = read(record);
+  const auto at = text.rfind("\"path\":\"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 8, "../../");
+  std::ofstream(record, std::ios::binary | std::ios::trunc) << text;
+  const VerificationReport report = verify_dataset(roots[0], FileCheck::size, ShardSpec{0, 2});
+  ASSERT_EQ(report.damaged.size(), 1u);
+  EXPECT_TRUE(contains(report.damaged[0], "is not a path inside the dataset")) << report.damaged[0];
+  const std::string refused = merge_error(roots);
+  EXPECT_TRUE(contains(refused, "is not a path inside the dataset")) << refused;
+}
+
 TEST_F(MergeTest, VerifyFindsExtraFilesAStrayRecordAndAStaleManifest) {
   const GeneratorOptions whole = options("whole");
   generate_dataset(whole, FakeFactory{}.factory());

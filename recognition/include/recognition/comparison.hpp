@@ -20,6 +20,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,21 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
 //  "details", ["mean_ap"]}]}
 nlohmann::json to_json(const ComparisonReport& report, bool with_map);
 std::string to_markdown(const ComparisonReport& report, bool with_map);
+
+// One row over repeated comparisons (one report per seed, the same rows in the same order): the
+// mean and sample standard deviation of its accuracy, and of its paired per-seed difference from
+// its reference row — the same coder with max pooling on the same levels (LLC + MLCW against
+// LLC + max) — so that a lift can be told apart from the seeds' noise.
+struct RowSpread {
+  MethodSpec method;
+  std::string external;
+  double mean = 0, std = 0;                   // accuracy, fraction
+  std::optional<double> lift_mean, lift_std;  // against the reference row, when there is one
+  std::string reference;                      // "llc + max" (empty without a reference)
+};
+// icub::Error when the reports do not have the same rows.
+std::vector<RowSpread> accuracy_spread(const std::vector<ComparisonReport>& reports);
+std::string to_markdown(const std::vector<RowSpread>& rows, int seeds);
 
 // Fits a trainable pooler (MWL, MLCW) on training images' descriptors: encodes them with
 // `coder` and hands the pooler the encodings, the labels and at most `sample_cap` of the

@@ -2,9 +2,11 @@
 #include "recognition/comparison.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "common/error.hpp"
 #include "evaluation/comparison_stages.hpp"
@@ -178,15 +180,92 @@ std::string to_markdown(const ComparisonReport& report, bool with_map) {
   out << "|---|---|---|---|---|" << (with_map ? "---|" : "") << "---|---|---|---|---|\n";
   for (const auto& r : report.rows) {
     const bool external = !r.external.empty();
-    out << "| " << r.method.group << " | "
-        << (external ? r.external : to_string(r.method.coder)) << " | "
-        << (external ? "—" : to_string(r.method.pooling)) << " | "
+    out << "| " << r.method.group << " | " << (external ? r.external : to_string(r.method.coder))
+        << " | " << (external ? "—" : to_string(r.method.pooling)) << " | "
         << (external ? "—" : levels_text(r.method.levels)) << " | " << std::setprecision(1)
         << 100 * r.accuracy << " |";
     if (with_map) out << " " << 100 * r.mean_average_precision << " |";
     out << std::setprecision(2) << " " << r.times.features_ms << " | " << r.times.coding_ms << " | "
         << r.times.pooling_ms << " | " << r.times.classify_ms << " | " << r.representation_dim
         << " |\n";
+  }
+  return out.str();
+}
+
+namespace {
+
+// Mean and sample standard deviation (0 for one value).
+std::pair<double, double> mean_and_std(const std::vector<double>& values) {
+  double mean = 0;
+  for (const double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  double squares = 0;
+  for (const double v : values) squares += (v - mean) * (v - mean);
+  const double std =
+      values.size() > 1 ? std::sqrt(squares / static_cast<double>(values.size() - 1)) : 0.0;
+  return {mean, std};
+}
+
+}  // namespace
+
+std::vector<RowSpread> accuracy_spread(const std::vector<ComparisonReport>& reports) {
+  if (reports.empty()) throw Error("no comparison to summarise").field("reports");
+  const std::vector<MethodResult>& first = reports.front().rows;
+  for (const ComparisonReport& report : reports) {
+    if (report.rows.size() != first.size())
+      throw Error("the comparisons do not have the same rows").field("reports");
+    for (std::size_t r = 0; r < first.size(); ++r)
+      if (report.rows[r].method.coder != first[r].method.coder ||
+          report.rows[r].method.pooling != first[r].method.pooling ||
+          report.rows[r].method.levels != first[r].method.levels ||
+          report.rows[r].external != first[r].external)
+        throw Error("the comparisons do not have the same rows").field("reports");
+  }
+  std::vector<RowSpread> spread;
+  for (std::size_t r = 0; r < first.size(); ++r) {
+    RowSpread row;
+    row.method = first[r].method;
+    row.external = first[r].external;
+    std::vector<double> accuracies;
+    for (const ComparisonReport& report : reports) accuracies.push_back(report.rows[r].accuracy);
+    std::tie(row.mean, row.std) = mean_and_std(accuracies);
+    for (std::size_t q = 0; q < first.size() && row.external.empty(); ++q) {
+      const MethodSpec& m = first[q].method;
+      if (q == r || !first[q].external.empty() || m.pooling != PoolingType::max ||
+          m.coder != row.method.coder || m.levels != row.method.levels ||
+          row.method.pooling == PoolingType::max)
+        continue;
+      std::vector<double> lifts;
+      for (const ComparisonReport& report : reports)
+        lifts.push_back(report.rows[r].accuracy - report.rows[q].accuracy);
+      const auto [lift_mean, lift_std] = mean_and_std(lifts);
+      row.lift_mean = lift_mean;
+      row.lift_std = lift_std;
+      row.reference = to_string(m.coder) + " + max";
+      break;
+    }
+    spread.push_back(row);
+  }
+  return spread;
+}
+
+std::string to_markdown(const std::vector<RowSpread>& rows, int seeds) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  out << "Accuracy over " << seeds << " seeds (mean ± sample standard deviation, %); lift: the "
+      << "paired per-seed difference from the same coder with max pooling.\n\n";
+  out << "| group | coder | pooling | levels | accuracy (%) | lift (points) |\n";
+  out << "|---|---|---|---|---|---|\n";
+  for (const RowSpread& r : rows) {
+    const bool external = !r.external.empty();
+    out << "| " << r.method.group << " | " << (external ? r.external : to_string(r.method.coder))
+        << " | " << (external ? "—" : to_string(r.method.pooling)) << " | "
+        << (external ? "—" : levels_text(r.method.levels)) << " | " << 100 * r.mean << " ± "
+        << 100 * r.std << " | ";
+    if (r.lift_mean)
+      out << std::showpos << 100 * *r.lift_mean << std::noshowpos << " ± " << 100 * *r.lift_std
+          << " over " << r.reference;
+    out << " |\n";
   }
   return out.str();
 }

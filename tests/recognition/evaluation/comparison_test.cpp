@@ -201,6 +201,57 @@ TEST_F(ComparisonTest, CliWritesJsonAndTable) {
   EXPECT_NE(result.out.find("| combined | bce | mlcw |"), std::string::npos);
 }
 
+// Repeated comparisons: mean ± sample standard deviation per row, and the paired per-seed lift of
+// a pooling over max pooling with the same coder and levels (a lift that varies less than the
+// accuracies do is told apart from noise).
+TEST(AccuracySpread, MeansDeviationsAndPairedLiftsOverMaxPooling) {
+  const auto report = [](double llc_max, double llc_mlcw, double vq_max) {
+    ComparisonReport r;
+    MethodResult a, b, c;
+    a.method = {"coding", CoderType::llc, PoolingType::max, {0, 1, 2}};
+    b.method = {"pooling", CoderType::llc, PoolingType::mlcw, {0, 1, 2}};
+    c.method = {"coding", CoderType::vq, PoolingType::max, {0, 1, 2}};
+    a.accuracy = llc_max;
+    b.accuracy = llc_mlcw;
+    c.accuracy = vq_max;
+    r.rows = {a, b, c};
+    return r;
+  };
+  const auto spread =
+      accuracy_spread({report(0.60, 0.65, 0.5), report(0.70, 0.74, 0.5), report(0.80, 0.86, 0.5)});
+  ASSERT_EQ(spread.size(), 3u);
+  EXPECT_NEAR(spread[0].mean, 0.70, 1e-12);
+  EXPECT_NEAR(spread[0].std, 0.10, 1e-12);        // sample standard deviation
+  EXPECT_FALSE(spread[0].lift_mean.has_value());  // max pooling is the reference itself
+  ASSERT_TRUE(spread[1].lift_mean.has_value());
+  EXPECT_EQ(spread[1].reference, "llc + max");
+  EXPECT_NEAR(*spread[1].lift_mean, 0.05, 1e-12);  // lifts 0.05, 0.04, 0.06
+  EXPECT_NEAR(*spread[1].lift_std, 0.01, 1e-12);
+  EXPECT_NEAR(spread[2].std, 0.0, 1e-12);
+  const std::string table = to_markdown(spread, 3);
+  EXPECT_NE(
+      table.find("| pooling | llc | mlcw | 0,1,2 | 75.0 ± 10.5 | +5.0 ± 1.0 over llc + max |"),
+      std::string::npos)
+      << table;
+  ComparisonReport shorter = report(0.6, 0.6, 0.6);
+  shorter.rows.pop_back();
+  EXPECT_THROW(accuracy_spread({report(0.6, 0.6, 0.6), shorter}), icub::Error);
+}
+
+TEST_F(ComparisonTest, SeveralSeedsGiveTheSpreadTable) {
+  const fs::path json = root_ / "compare-seeds.json";
+  const auto result = icub::testing::run_command(
+      std::string(ICUB_TWIN_CLI) + " -q compare --train " + (root_ / "train").string() +
+      " --test " + (root_ / "test").string() +
+      " --dict-size 16 --dict-samples 5000 --mwl-clusters 4 --seeds 2 --json " + json.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("Accuracy over 2 seeds"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("over llc + max |"), std::string::npos) << result.out;
+  const auto report = nlohmann::json::parse(icub::testing::read_text_file(json.string()));
+  EXPECT_EQ(report.at("reports").size(), 2u);
+  EXPECT_EQ(report.at("spread").size(), report.at("reports")[0].at("rows").size());
+}
+
 // Another recognizer on the same folders is one more row of the same table.
 TEST_F(ComparisonTest, AnExternalRecognizerIsOneMoreRow) {
   const fs::path json = root_ / "compare-external.json";

@@ -28,6 +28,7 @@ struct CompareArguments {
   std::string train;
   std::string test;
   std::uint64_t seed = 1;
+  int seeds = 1;
   bool map = false;
   std::string json;
   std::string table;
@@ -82,17 +83,44 @@ void run_compare(const CompareArguments& a) {
   const ImageFolder test = scan_image_folder(a.test);
   spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
                test.items.size(), train.class_names.size(), options.dictionary.size);
-  ComparisonReport report = run_comparison(
-      train, test, options, [](const std::string& what, std::size_t done, std::size_t total) {
-        spdlog::info("compare: {} ({}/{})", what, done, total);
-      });
+  // One comparison per seed (dictionary sample, k-means, folds): seed, seed + 1, ...
+  std::vector<ComparisonReport> reports;
+  for (int s = 0; s < a.seeds; ++s) {
+    ComparisonOptions seeded = options;
+    seeded.dictionary.seed = seeded.pooling.seed = a.seed + static_cast<std::uint64_t>(s);
+    if (a.seeds > 1)
+      spdlog::info("compare: seed {} ({} of {})", seeded.dictionary.seed, s + 1, a.seeds);
+    reports.push_back(run_comparison(
+        train, test, seeded, [](const std::string& what, std::size_t done, std::size_t total) {
+          spdlog::info("compare: {} ({}/{})", what, done, total);
+        }));
+  }
   if (a.recognizer.given()) {
     spdlog::info("compare: the external recognizer on the same folders");
-    report.rows.push_back(external_row(a, train, test, options.threads));
+    const MethodResult row = external_row(a, train, test, options.threads);
+    for (ComparisonReport& report : reports) report.rows.push_back(row);
   }
-  const std::string table = to_markdown(report, a.map);
+  std::string table = to_markdown(reports.front(), a.map);
+  nlohmann::json json = to_json(reports.front(), a.map);
+  if (a.seeds > 1) {
+    const std::vector<RowSpread> spread = accuracy_spread(reports);
+    table = to_markdown(spread, a.seeds);
+    json = {{"seeds", a.seeds}, {"first_seed", a.seed}, {"reports", nlohmann::json::array()}};
+    for (const ComparisonReport& report : reports)
+      json["reports"].push_back(to_json(report, a.map));
+    for (const RowSpread& r : spread) {
+      nlohmann::json row = {{"group", r.method.group},
+                            {"coder", r.external.empty() ? to_string(r.method.coder) : r.external},
+                            {"pooling", r.external.empty() ? to_string(r.method.pooling) : ""},
+                            {"accuracy_mean", r.mean},
+                            {"accuracy_std", r.std}};
+      if (r.lift_mean)
+        row["lift"] = {{"over", r.reference}, {"mean", *r.lift_mean}, {"std", *r.lift_std}};
+      json["spread"].push_back(row);
+    }
+  }
   std::cout << table;
-  if (!a.json.empty()) icub::write_file_atomically(a.json, to_json(report, a.map).dump(2) + "\n");
+  if (!a.json.empty()) icub::write_file_atomically(a.json, json.dump(2) + "\n");
   if (!a.table.empty()) icub::write_file_atomically(a.table, table);
 }
 
@@ -110,6 +138,12 @@ void register_compare_command(CLI::App& app) {
       ->required()
       ->check(input_directory());
   command->add_option("--seed", a->seed, "Seed of sampling, k-means, folds")->capture_default_str();
+  command
+      ->add_option("--seeds", a->seeds,
+                   "Repeat with seeds seed, seed+1, ...: accuracy as mean ± standard deviation and "
+                   "each pooling's paired lift over max pooling")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases, kFields);
   command->add_flag("--map", a->map, "Also report the mean average precision");

@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <fstream>
 #include <set>
-#include <span>
 
 #include "common/error.hpp"
-#include "common/fnv1a.hpp"
 #include "datasets/dataset_generator.hpp"
 #include "datasets/dataset_identity.hpp"
 #include "datasets/dataset_writer.hpp"
@@ -65,20 +63,6 @@ void account_for_files(const fs::path& record, std::set<std::string>& accounted)
   }
 }
 
-std::uint64_t file_hash(const fs::path& path, bool& readable) {
-  std::ifstream in(path, std::ios::binary);
-  readable = static_cast<bool>(in);
-  std::vector<char> buffer(1 << 20);
-  std::uint64_t hash = kFnv1a64OffsetBasis;
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    hash = fnv1a64(std::span(reinterpret_cast<const unsigned char*>(buffer.data()),
-                             static_cast<std::size_t>(in.gcount())),
-                   hash);
-  }
-  return hash;
-}
-
 void check_consistency(const fs::path& root, const DatasetPlan& plan, VerificationReport& report) {
   const fs::path manifest = root / "manifest.jsonl";
   if (!fs::exists(manifest)) {
@@ -92,10 +76,9 @@ void check_consistency(const fs::path& root, const DatasetPlan& plan, Verificati
   bool same = false;
   try {
     assembled = assemble_manifest(root, plan.keys(), assembled_path);
-    bool readable_a = false, readable_b = false;
-    same = fs::file_size(manifest) == fs::file_size(assembled_path) &&
-           file_hash(manifest, readable_a) == file_hash(assembled_path, readable_b) && readable_a &&
-           readable_b;
+    const auto expected = file_checksum(assembled_path), found = file_checksum(manifest);
+    same = expected && found && *expected == *found &&
+           fs::file_size(manifest) == fs::file_size(assembled_path);
   } catch (const Error& e) {
     fs::remove(assembled_path);
     report.inconsistent.push_back(std::string("the records do not assemble: ") + e.what());

@@ -60,20 +60,6 @@ std::vector<RecordedFile> parse_files_line(const std::string& line, std::size_t&
   }
 }
 
-// Hashes a file in chunks; none if it cannot be read.
-std::optional<std::uint64_t> file_checksum(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::uint64_t hash = kFnv1a64OffsetBasis;
-  std::vector<unsigned char> buffer(1 << 16);
-  while (in) {
-    in.read(reinterpret_cast<char*>(buffer.data()), std::streamsize(buffer.size()));
-    hash = fnv1a64(std::span(buffer.data(), std::size_t(in.gcount())), hash);
-  }
-  if (in.bad()) return std::nullopt;
-  return hash;
-}
-
 // A record without a file list: its frame count, and the images and crops its lines name.
 std::optional<std::string> older_record_damage(const fs::path& root, const std::string& name,
                                                const SequenceRecord& record,
@@ -95,6 +81,19 @@ std::optional<std::string> older_record_damage(const fs::path& root, const std::
 }
 
 }  // namespace
+
+std::optional<std::uint64_t> file_checksum(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::uint64_t hash = kFnv1a64OffsetBasis;
+  std::vector<unsigned char> buffer(1 << 16);
+  while (in) {
+    in.read(reinterpret_cast<char*>(buffer.data()), std::streamsize(buffer.size()));
+    hash = fnv1a64(std::span(buffer.data(), std::size_t(in.gcount())), hash);
+  }
+  if (in.bad()) return std::nullopt;
+  return hash;
+}
 
 std::string fnv1a64_hex(std::uint64_t hash) {
   char text[17];

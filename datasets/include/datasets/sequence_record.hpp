@@ -28,6 +28,8 @@ namespace icub::datasets {
 
 // Checksums are FNV-1a 64 (common/fnv1a.hpp), written as 16 lower-case hex digits.
 std::string fnv1a64_hex(std::uint64_t hash);
+// The checksum of a file, read in chunks; none if it cannot be read.
+std::optional<std::uint64_t> file_checksum(const std::filesystem::path& path);
 
 struct RecordedFile {
   std::string path;  // relative to the dataset root

@@ -20,10 +20,6 @@ inline constexpr std::int64_t kMaxImagePixels = 4096LL * 4096;
 // decoding; empty for another format or a header that cannot be parsed.
 std::optional<cv::Size> declared_image_size(const std::string& path);
 
-// Throws icub::Error naming the path when the file declares more than kMaxImagePixels pixels, or
-// declares no size (missing, another format, a damaged header): only checked files are decoded.
-void check_declared_image_size(const std::string& path);
-
 // Reads an image file (png, jpg, jpeg, ppm, pgm) as 8-bit BGR. Throws icub::Error naming the path
 // when the file is missing, unreadable, empty, of another format than PNG, JPEG or PNM, larger
 // than kMaxImagePixels or 256 MiB, damaged (a PNG chunk that fails its checksum or runs past the

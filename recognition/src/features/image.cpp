@@ -66,16 +66,10 @@ std::vector<unsigned char> read_bytes(const std::string& path, std::uintmax_t li
   return bytes;
 }
 
-// OpenCV sniffs the format from the bytes, whatever the name, and its own limit is 2^30 pixels:
-// a file whose size is not read here is not handed to it.
-void check_size(const std::optional<cv::Size>& size, const std::string& path) {
-  if (!size)
-    throw Error(
-        "cannot read image (missing, or not a PNG, JPEG or PNM file with a readable header)")
-        .file(path);
-  if (static_cast<std::int64_t>(size->width) * size->height > kMaxImagePixels) {
-    throw Error("the image declares " + std::to_string(size->width) + "×" +
-                std::to_string(size->height) + " pixels; at most " +
+void check_size(const cv::Size& size, const std::string& path) {
+  if (static_cast<std::int64_t>(size.width) * size.height > kMaxImagePixels) {
+    throw Error("the image declares " + std::to_string(size.width) + "×" +
+                std::to_string(size.height) + " pixels; at most " +
                 std::to_string(kMaxImagePixels) + " (4096 × 4096) are read")
         .file(path);
   }
@@ -91,10 +85,6 @@ std::optional<cv::Size> declared_image_size(const std::string& path) {
   }
 }
 
-void check_declared_image_size(const std::string& path) {
-  check_size(declared_image_size(path), path);
-}
-
 cv::Mat read_image(const std::string& path) {
   std::error_code error;
   if (std::filesystem::file_size(path, error) > kMaxImageFileBytes && !error)
@@ -103,9 +93,14 @@ cv::Mat read_image(const std::string& path) {
   // A declared size is checked first (the most telling refusal of a hostile header), damage
   // next: a PNG cut inside its header says so rather than "no readable header".
   const std::optional<cv::Size> size = detail::declared_size_of(bytes);
-  if (size) check_size(size, path);
+  if (size) check_size(*size, path);
   if (const auto damage = detail::damage_of(bytes)) throw Error(*damage).file(path);
-  check_size(size, path);
+  // OpenCV sniffs the format from the bytes, whatever the name, and its own limit is 2^30 pixels:
+  // a file whose size is not read here is not handed to it.
+  if (!size)
+    throw Error(
+        "cannot read image (missing, or not a PNG, JPEG or PNM file with a readable header)")
+        .file(path);
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -150,16 +150,19 @@ nlohmann::json ExternalRecognizer::request(nlohmann::json message, double* wall_
   return reply;
 }
 
-std::string ExternalRecognizer::write_crop(const cv::Mat& crop) {
-  const fs::path path = folder_ / ("crop-" + std::to_string(next_crop_++) + ".png");
-  if (!cv::imwrite(path.string(), crop))
-    throw Error("cannot write a crop for the recognizer").file(path.string());
-  return path.string();
+ExternalRecognizer::CropFiles::CropFiles(ExternalRecognizer& owner,
+                                         const std::vector<cv::Mat>& crops) {
+  for (const cv::Mat& crop : crops) {
+    const fs::path path = owner.folder_ / ("crop-" + std::to_string(owner.next_crop_++) + ".png");
+    if (!cv::imwrite(path.string(), crop))
+      throw Error("cannot write a crop for the recognizer").file(path.string());
+    paths_.push_back(path.string());
+  }
 }
 
-void ExternalRecognizer::remove_crop(const std::string& path) {
+ExternalRecognizer::CropFiles::~CropFiles() {
   std::error_code error;
-  fs::remove(path, error);
+  for (const std::string& path : paths_) fs::remove(path, error);
 }
 
 LearnerUpdate ExternalRecognizer::teach(const std::string& label,
@@ -171,15 +174,8 @@ LearnerUpdate ExternalRecognizer::teach(const std::string& label,
   update.examples = static_cast<int>(crops.size());
   update.what = crops.empty() ? "nothing to learn" : "teach";
   if (!crops.empty()) {
-    std::vector<std::string> paths;
-    for (const cv::Mat& crop : crops) paths.push_back(write_crop(crop));
-    try {
-      request({{"op", "teach"}, {"label", label}, {"crops", paths}}, &update.wall_ms);
-    } catch (...) {
-      for (const auto& path : paths) remove_crop(path);
-      throw;
-    }
-    for (const auto& path : paths) remove_crop(path);
+    const CropFiles files(*this, crops);
+    request({{"op", "teach"}, {"label", label}, {"crops", files.paths()}}, &update.wall_ms);
     if (std::find(labels_.begin(), labels_.end(), label) == labels_.end()) labels_.push_back(label);
   }
   update.classes_after = classes();
@@ -206,16 +202,12 @@ LearnerUpdate ExternalRecognizer::forget(const std::string& label) {
 std::optional<LearnerAnswer> ExternalRecognizer::classify(const cv::Mat& crop) {
   last_codes_.reset();
   if (labels_.empty()) return std::nullopt;
-  const std::string path = write_crop(crop);
   double wall_ms = 0;
   nlohmann::json reply;
-  try {
-    reply = request({{"op", "classify"}, {"crop", path}}, &wall_ms);
-  } catch (...) {
-    remove_crop(path);
-    throw;
+  {
+    const CropFiles file(*this, {crop});
+    reply = request({{"op", "classify"}, {"crop", file.paths().front()}}, &wall_ms);
   }
-  remove_crop(path);
   const std::string what = "the reply to classify (id " + std::to_string(next_id_ - 1) + ")";
   if (!reply.contains("label") || reply["label"].is_null()) return std::nullopt;
   if (!reply["label"].is_string()) fail(what + ": 'label' is not a string or null");

@@ -40,8 +40,18 @@ class ExternalRecognizer : public Recognizer {
   // id, "ok": true); the round trip in ms goes to `wall_ms`.
   nlohmann::json request(nlohmann::json message, double* wall_ms = nullptr);
   [[noreturn]] void fail(const std::string& what);
-  std::string write_crop(const cv::Mat& crop);
-  void remove_crop(const std::string& path);
+  // The PNG files of one request's crops, removed when the request is over, however it ends.
+  class CropFiles {
+   public:
+    CropFiles(ExternalRecognizer& owner, const std::vector<cv::Mat>& crops);
+    ~CropFiles();
+    CropFiles(const CropFiles&) = delete;
+    CropFiles& operator=(const CropFiles&) = delete;
+    const std::vector<std::string>& paths() const { return paths_; }
+
+   private:
+    std::vector<std::string> paths_;
+  };
 
   ExternalRecognizerSpec spec_;
   std::filesystem::path folder_;  // private (0700): crops and the child's stderr

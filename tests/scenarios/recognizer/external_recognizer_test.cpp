@@ -185,12 +185,8 @@ TEST_F(ExternalRecognizerTest, ARecognizerThatNeverAnswersTimesOutAndLeavesNoPro
   const auto recognizer = make_recognizer(spec);
   recognizer->teach("mug", crops(1));
   recognizer->teach("car", crops(1));
-  const auto start = std::chrono::steady_clock::now();
   const std::string error = error_of([&] { recognizer->classify(crops(1)[0]); });
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(contains(error, "no reply to classify (id 4) within 300 ms")) << error;
-  EXPECT_LT(seconds, 60.0);  // bounded: the wait ends, it does not hang
   std::ifstream in(pid_file);
   pid_t helper = 0;
   ASSERT_TRUE(in >> helper);

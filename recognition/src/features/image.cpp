@@ -53,6 +53,7 @@ namespace {
 // Image files larger than this are refused before they are read: the largest accepted image,
 // 4096 × 4096 × 16-bit RGB stored uncompressed, takes 96 MiB.
 constexpr std::uintmax_t kMaxImageFileBytes = 256ULL << 20;
+constexpr std::int64_t kMaxJpegScanPixels = 16LL * 4096 * 4096;
 
 std::vector<unsigned char> read_bytes(const std::string& path, std::uintmax_t limit) {
   std::error_code error;
@@ -94,6 +95,16 @@ cv::Mat read_image(const std::string& path) {
   // next: a PNG cut inside its header says so rather than "no readable header".
   const std::optional<cv::Size> size = detail::declared_size_of(bytes);
   if (size) check_size(*size, path);
+  // Decoding costs about one pass over the image per scan; a real progressive JPEG has about
+  // ten. The budget admits 16 scans of the largest image read, more of smaller ones.
+  if (const int scans = detail::jpeg_scan_count(bytes);
+      size && static_cast<std::int64_t>(scans) * size->width * size->height > kMaxJpegScanPixels) {
+    throw Error("the JPEG has " + std::to_string(scans) + " scans of " +
+                std::to_string(size->width) + "×" + std::to_string(size->height) +
+                " pixels; at most " + std::to_string(kMaxJpegScanPixels) +
+                " scan-pixels are decoded")
+        .file(path);
+  }
   if (const auto damage = detail::damage_of(bytes)) throw Error(*damage).file(path);
   // OpenCV sniffs the format from the bytes, whatever the name, and its own limit is 2^30 pixels:
   // a file whose size is not read here is not handed to it.

@@ -109,6 +109,34 @@ std::optional<std::string> jpeg_damage(std::span<const unsigned char> bytes) {
 
 }  // namespace
 
+int jpeg_scan_count(std::span<const unsigned char> bytes) {
+  if (!is_jpeg(bytes)) return 0;
+  int scans = 0;
+  std::size_t at = 2;
+  while (at + 4 <= bytes.size()) {
+    if (bytes[at] != 0xFF) return scans;
+    const int type = bytes[at + 1];
+    if (type == 0xFF) {  // a fill byte
+      ++at;
+      continue;
+    }
+    if (type == 0xD9) return scans;                        // end of image
+    if (type == 0x01 || (type >= 0xD0 && type <= 0xD7)) {  // markers without a length
+      at += 2;
+      continue;
+    }
+    at += 2 + big_endian(&bytes[at + 2], 2);
+    if (type != 0xDA) continue;
+    ++scans;
+    // The entropy-coded data runs to the next marker: 0xFF not followed by 0x00 (a stuffed
+    // byte) or a restart marker.
+    while (at + 1 < bytes.size() && !(bytes[at] == 0xFF && bytes[at + 1] != 0x00 &&
+                                      (bytes[at + 1] < 0xD0 || bytes[at + 1] > 0xD7)))
+      ++at;
+  }
+  return scans;
+}
+
 std::optional<cv::Size> declared_size_of(std::span<const unsigned char> bytes) {
   if (auto size = png_size(bytes)) return size;
   if (auto size = pnm_size(bytes)) return size;

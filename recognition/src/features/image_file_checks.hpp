@@ -19,4 +19,9 @@ std::optional<cv::Size> declared_size_of(std::span<const unsigned char> bytes);
 // format is not one of these).
 std::optional<std::string> damage_of(std::span<const unsigned char> bytes);
 
+// The number of scans (start-of-scan segments) of a JPEG, 0 for another format. libjpeg runs over
+// the whole image once per scan of a progressive file, so a small file with hundreds of scans of
+// a large image takes minutes to decode.
+int jpeg_scan_count(std::span<const unsigned char> bytes);
+
 }  // namespace icub::recognition::detail

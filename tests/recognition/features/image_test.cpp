@@ -9,6 +9,7 @@
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
+#include <vector>
 
 #include "common/error.hpp"
 
@@ -124,6 +125,31 @@ TEST(ReadImage, DamagedPngAndJpegFilesAreRefusedInOurWords) {
     }
     std::filesystem::remove(path);
   }
+}
+
+// libjpeg passes over the whole image once per scan: a progressive JPEG with its last scan
+// repeated hundreds of times is a small file that takes minutes to decode, so it is refused;
+// the same image with its own scans is read.
+TEST(ReadImage, AJpegWithTooManyScansIsRefusedBeforeDecoding) {
+  cv::Mat image(2048, 2048, CV_8UC3);
+  cv::randu(image, 0, 255);
+  std::vector<unsigned char> encoded;
+  ASSERT_TRUE(cv::imencode(".jpg", image, encoded, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}));
+  const std::string bytes(encoded.begin(), encoded.end());
+  const std::string path = temp_file("progressive.jpg");
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(message_of_read(path), "no error");
+  // The last scan runs from the last start-of-scan marker to the end-of-image marker.
+  const std::size_t last_scan = bytes.rfind("\xFF\xDA");
+  ASSERT_NE(last_scan, std::string::npos);
+  const std::string scan = bytes.substr(last_scan, bytes.size() - 2 - last_scan);
+  std::string bomb = bytes.substr(0, bytes.size() - 2);
+  for (int k = 0; k < 100; ++k) bomb += scan;
+  std::ofstream(path, std::ios::binary) << bomb + "\xFF\xD9";
+  const std::string message = message_of_read(path);
+  EXPECT_EQ(message.rfind("the JPEG has ", 0), 0u) << message;
+  EXPECT_NE(message.find(" scans of 2048×2048 pixels"), std::string::npos) << message;
+  std::filesystem::remove(path);
 }
 
 // The error read_image gives for a file holding `bytes`.

@@ -12,6 +12,15 @@ find_package(spdlog 1.10 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(ZLIB REQUIRED)
+# The rehearsal's live view (CivetWeb: HTTP + WebSocket) and prompt (libedit), for the CLI only.
+# Debian 12's civetweb CMake config also names the civetweb program (another package), so the
+# library is found directly.
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+add_library(civetweb::civetweb UNKNOWN IMPORTED)
+set_target_properties(civetweb::civetweb PROPERTIES IMPORTED_LOCATION ${CIVETWEB_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${CIVETWEB_INCLUDE_DIR})
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 include(ImportedTargets)
 

@@ -51,3 +51,16 @@ add_test(NAME cluster_slurm_array_job
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array_test.sh $<TARGET_FILE:icub-twin>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cluster_slurm_array_job PROPERTIES LABELS cluster TIMEOUT 1200 RUN_SERIAL TRUE)
+
+# Label `scenario`: `icub-twin rehearse` driven through a pseudo-terminal, its saved session
+# replayed with `icub-twin run` (Debian's python3, standard library only).
+add_test(NAME rehearse_pty_session_replays
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rehearse/rehearse_pty_test.py
+                 $<TARGET_FILE:icub-twin> ${CMAKE_CURRENT_BINARY_DIR}/rehearse_pty)
+set_tests_properties(rehearse_pty_session_replays PROPERTIES LABELS scenario TIMEOUT 1200)
+
+# Label `scenario`: the rehearsal's live view in headless Chromium (Selenium, chromium-driver).
+add_test(NAME rehearse_live_view_in_a_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rehearse/live_view_browser_test.py
+                 $<TARGET_FILE:icub-twin> ${CMAKE_CURRENT_BINARY_DIR}/rehearse_browser)
+set_tests_properties(rehearse_live_view_in_a_browser PROPERTIES LABELS scenario TIMEOUT 900)

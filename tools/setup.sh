@@ -24,6 +24,10 @@ packages=(
   ffmpeg
   # a single-node Slurm for the array-job tests (tools/cluster/slurm-local.sh starts it)
   slurmctld slurmd slurm-client munge
+  # icub-twin rehearse: its live view's HTTP/WebSocket server and its prompt
+  libcivetweb-dev libedit-dev
+  # the live view's browser test: headless Chromium driven by Selenium
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

@@ -30,6 +30,10 @@
 //     - name: {label: mug, object: mug}      # table-top: the teacher names a scene object
 //     - where mug                            # table-top: which candidate is the mug?
 //     - push mug                             # point | touch | push | grasp
+//     - place mug at 0.35 -0.1               # table-top: move a scene object (world x y, m)
+//     - remove mug                           # table-top: take it off the table
+//     - wait 0.5                             # table-top: let the twin run (s)
+//     - push: {label: mug, outcome: success} # what happened when it was recorded
 //   stability: {coders: [sc, llc, bce], shift: 2, objects: [mug_2], seconds: 3}
 //   criteria:
 //     - {metric: voted_accuracy, op: ">=", value: 0.8, units: fraction}
@@ -61,7 +65,20 @@ inline std::string to_string(ScenarioMode mode) {
   return kScenarioModeNames.print(mode);
 }
 
-enum class CommandKind { train, forget, what, name, where, point, touch, push, grasp };
+enum class CommandKind {
+  train,
+  forget,
+  what,
+  name,
+  where,
+  point,
+  touch,
+  push,
+  grasp,
+  place,
+  remove,
+  wait
+};
 inline constexpr auto kCommandKindNames =
     enum_names<CommandKind>("command", {{CommandKind::train, "train"},
                                         {CommandKind::forget, "forget"},
@@ -71,7 +88,10 @@ inline constexpr auto kCommandKindNames =
                                         {CommandKind::point, "point"},
                                         {CommandKind::touch, "touch"},
                                         {CommandKind::push, "push"},
-                                        {CommandKind::grasp, "grasp"}});
+                                        {CommandKind::grasp, "grasp"},
+                                        {CommandKind::place, "place"},
+                                        {CommandKind::remove, "remove"},
+                                        {CommandKind::wait, "wait"}});
 inline std::string to_string(CommandKind kind) {
   return kCommandKindNames.print(kind);
 }
@@ -83,8 +103,12 @@ struct ScenarioCommand {
   std::string label;   // train/forget/name/where/point...: the class label ("all" for forget)
   std::string object;  // train/what: catalogue object shown; name/what (table-top): scene object
   std::string expect;  // what: the expected answer (a label)
-  double seconds = 0;  // train/what (human, robot): how long the object is shown
+  double seconds = 0;  // train/what (human, robot): how long the object is shown; wait: how long
   std::optional<int> day;  // train/what: acquisition-day override (1 = world.day, 2 = test_day)
+  double x = 0, y = 0;     // place (table-top): where the object's centre goes on the table (m)
+  // What happened when the script was recorded (what: the label said; table-top where and
+  // actions: the scene object chosen, "success"/"failure"); a replay counts those that differ.
+  std::optional<std::string> outcome;
 };
 
 struct WorldOptions {
@@ -154,6 +178,11 @@ ScenarioSpec load_scenario_spec(const std::string& path);
 // directory). `source_name` is used in messages and stored as source_file.
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& source_name,
                                  const std::string& base_directory = "");
+
+// One script command as typed (`name mug`, `place mug at 0.3 0.1`, `what: {object: mug}`), read
+// as a script item of `spec`'s mode would be; errors name `source_name`.
+ScenarioCommand parse_script_command(const std::string& text, const ScenarioSpec& spec,
+                                     const std::string& source_name);
 
 // Replaces the scenario's seed (`icub-twin run --seed N`) and every seed derived from it.
 void set_seed(ScenarioSpec& spec, std::uint64_t seed);

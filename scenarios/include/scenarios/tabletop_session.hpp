@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include "perception/image_box.hpp"
+#include "sim/runtime/camera_renderer.hpp"
 
 namespace icub::scenarios {
 
@@ -98,7 +100,28 @@ class TabletopSession {
   // Performs the action on the candidate, judges it physically, then returns the arm home.
   ActionResult act(Action action, const Candidate& candidate);
   std::vector<std::string> object_names() const;  // scene objects (for scoring/reports)
-  double time() const;                            // simulated seconds
+
+  // Rehearsal edits of the table (scenarios/rehearsal.hpp), also script commands. `place` stands
+  // a scene object upright with its centre at (x, y) on the table top and lets it settle;
+  // `remove` takes it off the table (parked on the floor behind the robot). Both throw
+  // icub::Error (bad_usage) for an unknown object or a point off the table. `wait` runs the
+  // twin for the given simulated seconds.
+  void place(const std::string& object, double x, double y);
+  void remove(const std::string& object);
+  void wait(double seconds);
+  // The table top's extent in the floor plane (m): x from min.x() to max.x(), y likewise.
+  Eigen::AlignedBox2d table_extent() const;
+  // The live eye images (BGR), each candidate of the last find_candidates() boxed and labelled
+  // with `labels[id]` where given, and a free camera's view when `free_camera` is set.
+  struct LiveImages {
+    cv::Mat left, right, free;
+    double time = 0;
+  };
+  LiveImages live_images(const std::vector<std::string>& labels,
+                         const std::optional<sim::LookAtCamera>& free_camera);
+  // Called after every simulation step (a live view); it must not change the state.
+  void set_step_observer(std::function<void()> observer);
+  double time() const;  // simulated seconds
   // The last overview frame (BGR), and a copy with the candidates' blobs, boxes and ids
   // drawn on it (for reports); the table plane's estimated height (m).
   const cv::Mat& overview_frame() const;

@@ -2,6 +2,7 @@
 // (scenarios/scenario_spec.hpp), and echoing a spec as JSON.
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "common/option_table.hpp"
 #include "recognition/coder.hpp"
@@ -160,6 +161,46 @@ double read_seconds(MapReader* map, double fallback, const YamlContext& context)
   return seconds;
 }
 
+// The seconds of `wait <seconds>`; 0 (refused by the caller) when the word is not a number.
+double seconds_of(const std::string& word) {
+  std::istringstream in(word);
+  double seconds = 0;
+  std::string rest;
+  if (!(in >> seconds) || (in >> rest)) return 0;
+  return seconds;
+}
+
+// `place <object> at <x> <y>` / `place: {object: o, x: 0.3, y: 0.1}`, `remove <object>`.
+void read_table_edit(ScenarioCommand& command, MapReader* map,
+                     const std::vector<std::string>& place_at, const YAML::Node& item,
+                     const std::string& where, const YamlContext& context) {
+  const bool place = command.kind == CommandKind::place;
+  if (map) {
+    if (!command.label.empty()) context.fail(item, where + ".label", "use object: <scene object>");
+    const auto n = map->take("object");
+    if (n) command.object = as_string(n, map->field("object"), context);
+    for (const char* axis : {"x", "y"}) {
+      if (!place) break;
+      const auto v = map->take(axis);
+      if (!v) context.fail(item, where, std::string("needs ") + axis + " (m, world frame)");
+      (axis[0] == 'x' ? command.x : command.y) = as_number(v, map->field(axis), context);
+    }
+  } else {
+    command.object = command.label;
+    std::vector<std::string> words = place_at;
+    if (!words.empty() && words.front() == "at") words.erase(words.begin());
+    if (place) {
+      std::istringstream in(words.size() == 2 ? words[0] + " " + words[1] : "");
+      std::string rest;
+      if (!(in >> command.x >> command.y) || (in >> rest)) {
+        context.fail(item, where, "expected 'place <object> at <x> <y>' (world metres)");
+      }
+    }
+  }
+  command.label = "";
+  if (command.object.empty()) context.fail(item, where, "missing the scene object");
+}
+
 ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
                              const YamlContext& context, const ScenarioSpec& spec) {
   ScenarioCommand command;
@@ -168,11 +209,12 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
   YAML::Node body;  // the mapping of the long form (has_body), unused in the short forms
   bool has_body = false;
   std::string argument;
+  std::vector<std::string> place_at;  // the short form's `at x y` (place)
   if (item.IsScalar()) {
     std::istringstream words(item.Scalar());
     words >> word >> argument;
-    std::string extra;
-    if (words >> extra)
+    for (std::string extra; words >> extra;) place_at.push_back(extra);
+    if (!place_at.empty() && word != "place")
       context.fail(item, field, "expected '<command> <label>', got '" + item.Scalar() + "'");
   } else if (item.IsMap() && item.size() == 1) {
     word = key_text(item.begin()->first, field, context);
@@ -203,12 +245,14 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
 
   const bool exploration = spec.mode == ScenarioMode::human || spec.mode == ScenarioMode::robot;
   const bool tabletop = spec.mode == ScenarioMode::tabletop;
+  const bool table_edit = command.kind == CommandKind::place ||
+                          command.kind == CommandKind::remove || command.kind == CommandKind::wait;
   if (spec.mode == ScenarioMode::stability) {
     context.fail(item, field, "the stability mode has no script (use the stability: section)");
   }
   if ((command.kind == CommandKind::train && !exploration) ||
       ((command.kind == CommandKind::name || command.kind == CommandKind::where ||
-        is_action(command.kind)) &&
+        is_action(command.kind) || table_edit) &&
        !tabletop)) {
     context.fail(item, where,
                  "'" + word + "' is not a command of the " + to_string(spec.mode) + " mode");
@@ -243,8 +287,24 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
       command.object = take_string("object");
       if (command.object.empty()) command.object = command.label;
       break;
+    case CommandKind::place:
+    case CommandKind::remove:
+      read_table_edit(command, map ? &*map : nullptr, place_at, item, where, context);
+      break;
+    case CommandKind::wait:
+      command.seconds = map ? read_seconds(&*map, 0, context) : seconds_of(argument);
+      if (!(command.seconds > 0 && command.seconds <= 600))
+        context.fail(item, where, "needs the seconds to wait, in (0, 600]");
+      command.label = "";
+      break;
     default:
       break;
+  }
+  if (map && ((tabletop && (command.kind == CommandKind::what ||
+                            command.kind == CommandKind::where || is_action(command.kind))) ||
+              (exploration && command.kind == CommandKind::what))) {
+    if (auto n = map->take("outcome"); n)
+      command.outcome = as_string(n, map->field("outcome"), context);
   }
   if (map && (command.kind == CommandKind::train || command.kind == CommandKind::what)) {
     if (auto n = map->take("day"); n) {
@@ -258,13 +318,26 @@ ScenarioCommand read_command(const YAML::Node& item, const std::string& field,
     }
   }
   if (map) map->finish();
-  if (command.label.empty() && command.kind != CommandKind::what) {
+  if (command.label.empty() && command.kind != CommandKind::what && !table_edit) {
     context.fail(item, where, "missing the label");
   }
   return command;
 }
 
 }  // namespace
+
+ScenarioCommand parse_script_command(const std::string& text, const ScenarioSpec& spec,
+                                     const std::string& source_name) {
+  const YamlContext context{source_name};
+  YAML::Node item;
+  try {
+    item = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error("not a command: " + e.msg).file(source_name);
+  }
+  if (!item.IsDefined() || item.IsNull()) throw Error("empty command").file(source_name);
+  return read_command(item, "command", context, spec);
+}
 
 void read_script(const YAML::Node& node, const YamlContext& context, ScenarioSpec& spec) {
   if (!node.IsSequence()) context.fail(node, "script", "expected a list of commands");
@@ -283,6 +356,8 @@ nlohmann::json to_json(const ScenarioSpec& spec) {
     if (!c.expect.empty()) command["expect"] = c.expect;
     if (c.seconds > 0) command["seconds"] = c.seconds;
     if (c.day) command["day"] = *c.day;
+    if (c.kind == CommandKind::place) command["at"] = {c.x, c.y};
+    if (c.outcome) command["outcome"] = *c.outcome;
     script.push_back(command);
   }
   nlohmann::json criteria = nlohmann::json::array();

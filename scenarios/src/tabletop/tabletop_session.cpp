@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "perception/image_crop.hpp"
@@ -163,6 +164,11 @@ struct TabletopSession::Impl {
     return it == object_of_id.end() ? "" : it->second;
   }
 
+  void forget_candidates() {  // the table changed: the last overview's candidates are stale
+    candidates.clear();
+    candidate_labels.clear();
+  }
+
   ActionTarget target_of(const Candidate& c) const {
     return {c.position, c.bounds.sizes(), table.offset};
   }
@@ -265,6 +271,104 @@ ActionResult TabletopSession::act(Action action, const Candidate& candidate) {
   for (const Candidate& c : s.candidates)
     if ((c.position - candidate.position).norm() > 1e-6) others.push_back(s.target_of(c));
   return s.actor.perform(action, s.target_of(candidate), others, candidate.true_object);
+}
+
+namespace {
+
+constexpr double kTableMargin = 0.03;  // a placed object's centre stays this far inside the top (m)
+
+void check_object(const sim::World& world, const std::string& object) {
+  const auto names = world.object_names();
+  if (std::find(names.begin(), names.end(), object) != names.end() && world.object(object).free)
+    return;
+  std::string known;
+  for (const auto& name : names) known += (known.empty() ? "" : ", ") + name;
+  throw usage_error("no movable scene object '" + object + "' (the scene has: " + known + ")",
+                    "object");
+}
+
+}  // namespace
+
+Eigen::AlignedBox2d TabletopSession::table_extent() const {
+  const sim::TableSpec& table = impl_->world.spec().table;
+  return {table.position - 0.5 * table.size, table.position + 0.5 * table.size};
+}
+
+void TabletopSession::place(const std::string& object, double x, double y) {
+  Impl& s = *impl_;
+  check_object(s.world, object);
+  const Eigen::AlignedBox2d top = table_extent();
+  const Eigen::Vector2d margin(kTableMargin, kTableMargin);
+  const Eigen::AlignedBox2d inside(top.min() + margin, top.max() - margin);
+  if (!s.world.spec().table.enabled || !inside.contains(Eigen::Vector2d(x, y))) {
+    std::ostringstream text;
+    text.precision(3);
+    text << "(" << x << ", " << y << ") is off the table: x in [" << inside.min().x() << ", "
+         << inside.max().x() << "], y in [" << inside.min().y() << ", " << inside.max().y()
+         << "] m";
+    throw usage_error(text.str(), "at");
+  }
+  const Eigen::Matrix3d R = s.world.object_pose(object).rotation.toRotationMatrix();
+  sim::Pose pose;
+  pose.position = {x, y, s.world.spec().table.height + 0.002};
+  pose.rotation = Eigen::AngleAxisd(std::atan2(R(1, 0), R(0, 0)), Eigen::Vector3d::UnitZ());
+  s.world.set_object_pose(object, pose);
+  s.world.forward();
+  s.world.step_for(0.5);  // let it settle
+  s.forget_candidates();
+}
+
+void TabletopSession::remove(const std::string& object) {
+  Impl& s = *impl_;
+  check_object(s.world, object);
+  const auto names = s.world.object_names();
+  const auto index = std::find(names.begin(), names.end(), object) - names.begin();
+  // On the floor behind the robot, out of the eyes' view, one parking place per object.
+  sim::Pose pose;
+  pose.position = {-1.2, -1.5 + 0.35 * static_cast<double>(index % 9), 0.002};
+  s.world.set_object_pose(object, pose);
+  s.world.forward();
+  s.world.step_for(0.2);
+  s.forget_candidates();
+}
+
+void TabletopSession::wait(double seconds) {
+  impl_->world.step_for(seconds);
+}
+
+void TabletopSession::set_step_observer(std::function<void()> observer) {
+  impl_->world.set_step_observer(std::move(observer));
+}
+
+TabletopSession::LiveImages TabletopSession::live_images(
+    const std::vector<std::string>& labels, const std::optional<sim::LookAtCamera>& free_camera) {
+  Impl& s = *impl_;
+  sim::RenderRequest request;
+  request.width = s.options.width;
+  request.height = s.options.height;
+  LiveImages live;
+  live.time = s.world.time();
+  cv::Mat* eyes[] = {&live.left, &live.right};
+  const char* names[] = {"left_eye", "right_eye"};
+  for (int e = 0; e < 2; ++e) {
+    const sim::CameraImage image = s.renderer.render(names[e], request);
+    cv::Mat picture = image.rgb.clone();
+    for (const Candidate& c : s.candidates) {
+      const perception::ImageBox box = project_bounds(image, c.bounds);
+      if (box.width < 1 || box.height < 1) continue;
+      const std::string text =
+          std::to_string(c.id) + (c.id < static_cast<int>(labels.size()) && !labels[c.id].empty()
+                                      ? " " + labels[c.id]
+                                      : "");
+      const cv::Scalar colour(60, 220, 60);
+      cv::rectangle(picture, cv::Rect2d(box.x, box.y, box.width, box.height), colour, 1);
+      cv::putText(picture, text, {static_cast<int>(box.x) + 2, static_cast<int>(box.y) + 11},
+                  cv::FONT_HERSHEY_SIMPLEX, 0.38, colour, 1, cv::LINE_AA);
+    }
+    *eyes[e] = picture;
+  }
+  if (free_camera) live.free = s.renderer.render(*free_camera, request).rgb;
+  return live;
 }
 
 std::vector<std::string> TabletopSession::object_names() const {

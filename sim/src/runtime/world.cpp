@@ -64,6 +64,7 @@ void World::step(int steps) {
   for (int i = 0; i < steps; ++i) {
     if (robot_) robot_->compensate_gravity(*model_, *data_);
     mj_step(model_.get(), data_.get());
+    if (step_observer_) step_observer_();
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -80,8 +81,11 @@ class World {
   // built in; without it the position servos sag below their targets, sim/runtime/robot.hpp).
   void step(int steps = 1);
   void step_for(double seconds);  // whole steps, at least the given time
-  void forward();                 // recompute positions etc. after editing the state (mj_forward)
-  void reset();                   // back to the initial state (time 0, initial joints, objects)
+  // Called after every step, e.g. by a live view that paces the twin to the wall clock and
+  // shows the robot mid-action; it must not change the state. Empty: none.
+  void set_step_observer(std::function<void()> observer) { step_observer_ = std::move(observer); }
+  void forward();  // recompute positions etc. after editing the state (mj_forward)
+  void reset();    // back to the initial state (time 0, initial joints, objects)
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
 
@@ -138,6 +142,7 @@ class World {
   std::vector<int> joint_actuator_;       // per joint, -1: none
   std::unordered_map<std::string, size_t> object_index_;
   std::unique_ptr<Robot> robot_;
+  std::function<void()> step_observer_;
 };
 
 }  // namespace icub::sim

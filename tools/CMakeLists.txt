@@ -11,7 +11,7 @@ add_executable(icub-twin ${cli_sources})
 target_include_directories(icub-twin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(icub-twin PRIVATE scenarios datasets recognition sim perception CLI11::CLI11 spdlog::spdlog
                       nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc Threads::Threads
-                      civetweb::civetweb PkgConfig::LIBEDIT)
+                      civetweb::civetweb PkgConfig::LIBEDIT ${CMAKE_DL_LIBS})
 icub_twin_target_defaults(icub-twin)
 install(TARGETS icub-twin RUNTIME DESTINATION bin)
 

@@ -80,8 +80,11 @@ try:
     box.send_keys("name bottle", Keys.ENTER)
     wait_for(lambda: "learn: bottle" in browser.find_element(By.ID, "log").text,
              "the answer to 'name bottle'")
+    box.send_keys("name can", Keys.ENTER)
+    wait_for(lambda: "learn: can" in browser.find_element(By.ID, "log").text,
+             "the answer to 'name can'")
     box.send_keys("where bottle", Keys.ENTER)
-    wait_for(lambda: "answer: where bottle" in browser.find_element(By.ID, "log").text,
+    wait_for(lambda: "answer: where bottle → candidate" in browser.find_element(By.ID, "log").text,
              "the answer to 'where bottle'")
     box.send_keys("nmae can", Keys.ENTER)
     wait_for(lambda: "did you mean 'name'" in browser.find_element(By.ID, "log").text,

@@ -229,12 +229,16 @@ std::optional<Candidate> TabletopRunner::find(const ScenarioCommand& command,
                                               const std::string& label) {
   std::optional<Candidate> best;
   float best_score = -std::numeric_limits<float>::infinity();
+  unanswered_ = false;
   const std::vector<Candidate> candidates = table_.find_candidates();
   candidate_answers_.assign(candidates.size(), "");
   for (const Candidate& candidate : candidates) {
     const View view = table_.look_at(candidate);
     const auto answer = classify(command, view.crop);
-    if (!answer) return std::nullopt;
+    if (!answer) {  // e.g. a learner that answers from two labels on
+      unanswered_ = true;
+      return std::nullopt;
+    }
     const auto labels = recognizer_->labels();
     const auto at = std::find(labels.begin(), labels.end(), label) - labels.begin();
     if (at >= static_cast<long>(labels.size())) c_.fail(command, "'" + label + "' is not known");
@@ -262,7 +266,7 @@ std::string TabletopRunner::where(const ScenarioCommand& command) {
          << chosen->position.x() << ", " << chosen->position.y()
          << ") m: " << (right ? "right" : "wrong, it is " + chosen->true_object);
   } else {
-    text << "where " << command.label << " → no candidate";
+    text << "where " << command.label << " → " << no_choice_reason();
   }
   c_.event(table_.time(), "answer", text.str());
   return chosen ? chosen->true_object : "";
@@ -274,7 +278,7 @@ std::string TabletopRunner::act(const ScenarioCommand& command) {
   const std::string target = object_named(command, command.label);
   const auto chosen = find(command, command.label);
   bool success = false;
-  std::string detail = "no candidate";
+  std::string detail = no_choice_reason();
   if (chosen) {
     const ActionResult result = table_.act(parse_action(action_name), *chosen);
     const bool right_object = chosen->true_object == target;
@@ -288,6 +292,12 @@ std::string TabletopRunner::act(const ScenarioCommand& command) {
            action_name + " " + command.label + ": " + (success ? "success" : "failure") + " (" +
                detail + ")");
   return success ? "success" : "failure";
+}
+
+std::string TabletopRunner::no_choice_reason() const {
+  if (!unanswered_) return "no candidate";
+  return "no answer from the recognizer (it knows " + std::to_string(recognizer_->classes()) +
+         " label(s))";
 }
 
 void TabletopRunner::finish() {

@@ -46,6 +46,7 @@ class TabletopRunner {
   std::string where(const ScenarioCommand& command);
   std::string act(const ScenarioCommand& command);
   void edit_table(const ScenarioCommand& command);
+  std::string no_choice_reason() const;  // why find() chose no candidate
 
   RunContext& c_;
   std::unique_ptr<Recognizer> recognizer_;
@@ -55,6 +56,7 @@ class TabletopRunner {
   std::map<std::string, std::pair<int, int>> actions_;  // action → (successes, requests)
   int where_right_ = 0, where_total_ = 0;
   int outcomes_recorded_ = 0, outcomes_matched_ = 0;
+  bool unanswered_ = false;  // the last find() got no answer from the recognizer
   std::vector<std::string> candidate_answers_;
   LatencyTally latency_;
 };

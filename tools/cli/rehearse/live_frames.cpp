@@ -33,8 +33,9 @@ Orbit orbit_of(const std::string& scene_path) {
   return orbit;
 }
 
-LiveFrame live_frame(scenarios::Rehearsal& rehearsal, const Orbit& orbit) {
-  const auto images = rehearsal.live_images(orbit.camera());
+LiveFrame live_frame(scenarios::Rehearsal& rehearsal, const Orbit& orbit, bool free_camera) {
+  const auto images =
+      rehearsal.live_images(free_camera ? std::optional(orbit.camera()) : std::nullopt);
   LiveFrame frame;
   frame.time = images.time;
   frame.pictures = {{'L', jpeg(images.left)}, {'R', jpeg(images.right)}};

@@ -24,9 +24,13 @@ struct Orbit {
 Orbit orbit_of(const std::string& scene_path);
 
 struct LiveFrame {
-  std::vector<LivePicture> pictures;  // 'L', 'R', 'F'
+  std::vector<LivePicture> pictures;  // 'L', 'R' and, when asked for, 'F'
   double time = 0;                    // simulated seconds
 };
-LiveFrame live_frame(scenarios::Rehearsal& rehearsal, const Orbit& orbit);
+LiveFrame live_frame(scenarios::Rehearsal& rehearsal, const Orbit& orbit, bool free_camera);
+
+// The free camera is refreshed every kFreeCameraEvery-th live frame: it sees the whole scene
+// (nothing to cull), so it costs as much as both eyes together.
+inline constexpr int kFreeCameraEvery = 2;
 
 }  // namespace icub::cli

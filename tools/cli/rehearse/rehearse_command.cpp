@@ -216,7 +216,7 @@ class RehearsalLoop {
     const auto now = Clock::now();
     if (now - last_frame_ < std::chrono::duration<double>(1.0 / a_.live_fps)) return;
     last_frame_ = now;
-    LiveFrame frame = live_frame(rehearsal_, orbit_);
+    LiveFrame frame = live_frame(rehearsal_, orbit_, frames_sent_++ % kFreeCameraEvery == 0);
     server_->publish(std::move(frame.pictures),
                      nlohmann::json{{"type", "status"},
                                     {"time", frame.time},
@@ -232,6 +232,7 @@ class RehearsalLoop {
   Clock::time_point anchor_wall_ = Clock::now();
   double anchor_sim_ = 0;
   Clock::time_point last_frame_{};
+  long frames_sent_ = 0;
 };
 
 void rehearse(const RehearseArguments& a) {

@@ -5,8 +5,10 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/corpus ${WORK}/artifacts)
 file(COPY ${SEEDS}/ DESTINATION ${WORK}/corpus)
 
-set(arguments -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
-              -artifact_prefix=${WORK}/artifacts/)
+# A fixed seed: the same mutations in the same order on every run (how far they get depends on
+# the machine's speed), so a finding in CI can be replayed.
+set(arguments -seed=1 -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048
+              -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
 if(DICTIONARY)
   list(APPEND arguments -dict=${DICTIONARY})
 endif()

@@ -113,8 +113,13 @@ nlohmann::json ExternalRecognizer::request(nlohmann::json message, double* wall_
   message["id"] = id;
   const std::string what = describe_request(message);
   const auto start = Clock::now();
-  if (!child_->send_line(message.dump()))
-    fail("it stopped reading before " + what + " (it " + child_->exit_description() + ")");
+  if (!child_->send_line(message.dump())) {
+    // The same words as a process that read the request and then exited: which of the two
+    // happens to a program that exits at once depends on the scheduler.
+    child_->finish(100);
+    fail("it " + child_->exit_description() + " without answering " + what +
+         " (it stopped reading)");
+  }
   std::string line;
   const auto status = child_->read_line(line, spec_.timeout_ms, kMaxReplyBytes);
   const double ms = elapsed_ms(start);

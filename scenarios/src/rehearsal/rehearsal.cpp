@@ -162,9 +162,14 @@ struct Rehearsal::Impl {
     idle_remainder = 0;
     shown.reset();
     taught.clear();
+    last_frame.release();
+    frame_time = 0;
   }
 
-  double now() const { return tabletop() ? table->table().time() : context->clock; }
+  // Simulated seconds; in an exploration session, the time of its latest frame.
+  double now() const {
+    return tabletop() ? table->table().time() : std::max(context->clock, frame_time);
+  }
 
   std::vector<std::string> labels() const {
     return tabletop() ? table->named_labels() : exploration->recognizer().labels();

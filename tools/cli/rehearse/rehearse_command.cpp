@@ -153,7 +153,7 @@ class RehearsalLoop {
             orbit_.distance = std::clamp(message.distance, 0.3, 6.0);
           } else {
             std::cout << "\n[page] " << message.text << std::endl;
-            if (execute(message.text, "page")) std::cout << "(quit is typed at the terminal)\n";
+            execute(message.text, "page");
             reader.set_completions(rehearsal_.completions());
           }
         }
@@ -170,22 +170,23 @@ class RehearsalLoop {
   }
 
  private:
-  // Runs one line; true for quit (from the terminal).
+  // Runs one line; true for quit (from the terminal; a page cannot end the session).
   bool execute(const std::string& line, const std::string& from) {
     anchor_wall_ = Clock::now();
     anchor_sim_ = rehearsal_.time();
-    const scenarios::RehearsalReply reply = rehearsal_.execute(line);
+    scenarios::RehearsalReply reply = rehearsal_.execute(line);
     if (reply.quit && from == "terminal") return true;
+    if (reply.quit) reply = {{"quit is typed at the terminal"}, false, false};
     for (const std::string& text : reply.lines) std::cout << text << "\n";
     std::cout.flush();
     if (server_ != nullptr) {
-      server_->broadcast(nlohmann::json{
-          {"type", "reply"},
-          {"command", line},
-          {"from", from},
-          {"ok", reply.ok},
-          {"lines",
-           reply.lines}}.dump());
+      const nlohmann::json message{{"type", "reply"},
+                                   {"command", line},
+                                   {"from", from},
+                                   {"ok", reply.ok},
+                                   {"lines", reply.lines}};
+      // A line typed in another encoding must not end the session: bad bytes become U+FFFD.
+      server_->broadcast(message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
     if (reply.ok && !reply.lines.empty()) save_recording();
     publish_if_due(false);
@@ -222,7 +223,7 @@ class RehearsalLoop {
                                     {"time", frame.time},
                                     {"activity", idle ? "idle" : rehearsal_.activity()},
                                     {"paused", rehearsal_.paused()}}
-                         .dump());
+                         .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   }
 
   const RehearseArguments& a_;

@@ -49,16 +49,7 @@ std::string ExplorationRunner::execute(const ScenarioCommand& command, std::size
     default:
       c_.fail(command, "not a command of the " + to_string(c_.spec.mode) + " mode");
   }
-  if (command.outcome) {
-    ++outcomes_recorded_;
-    if (*command.outcome == outcome) {
-      ++outcomes_matched_;
-    } else {
-      c_.event(c_.clock, "replay",
-               "what " + command.object + ": '" + outcome + "' where the recording had '" +
-                   *command.outcome + "'");
-    }
-  }
+  outcomes_.check(c_, c_.clock, command, "what " + command.object, outcome);
   return outcome;
 }
 
@@ -275,10 +266,7 @@ void ExplorationRunner::finish() {
           static_cast<double>(counts.first) / counts.second;
     }
   }
-  if (outcomes_recorded_ > 0) {
-    m["outcomes_recorded"] = outcomes_recorded_;
-    m["outcomes_matched"] = outcomes_matched_;
-  }
+  outcomes_.add_metrics(result);
   add_training_metrics(recognizer_->updates(), result);
 }
 

@@ -48,7 +48,7 @@ class ExplorationRunner {
   std::vector<RequestRecord> requests_;
   double iou_sum_ = 0, normalized_msd_sum_ = 0;
   int iou_count_ = 0, processed_ = 0, dropped_ = 0;
-  int outcomes_recorded_ = 0, outcomes_matched_ = 0;
+  OutcomeTally outcomes_;
   double last_latency_ms_ = 0;
 };
 

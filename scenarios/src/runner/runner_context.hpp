@@ -32,6 +32,29 @@ struct RunContext {
   }
 };
 
+// Recorded outcomes (ScenarioCommand::outcome) against what this run did: a difference is a
+// `replay` event naming the command (`what`: "push mug", "what mug_2").
+struct OutcomeTally {
+  int recorded = 0, matched = 0;
+
+  void check(RunContext& c, double t, const ScenarioCommand& command, const std::string& what,
+             const std::string& outcome) {
+    if (!command.outcome) return;
+    ++recorded;
+    if (*command.outcome == outcome) {
+      ++matched;
+      return;
+    }
+    c.event(t, "replay",
+            what + ": '" + outcome + "' where the recording had '" + *command.outcome + "'");
+  }
+  void add_metrics(ScenarioResult& result) const {
+    if (recorded == 0) return;
+    result.metrics["outcomes_recorded"] = recorded;
+    result.metrics["outcomes_matched"] = matched;
+  }
+};
+
 inline double wall_ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();

@@ -77,16 +77,8 @@ std::string TabletopRunner::execute(const ScenarioCommand& command) {
     default:
       c_.fail(command, "not a command of the table-top mode");
   }
-  if (command.outcome) {
-    ++outcomes_recorded_;
-    if (*command.outcome == outcome) {
-      ++outcomes_matched_;
-    } else {
-      c_.event(table_.time(), "replay",
-               to_string(command.kind) + " " + command.label + ": '" + outcome +
-                   "' where the recording had '" + *command.outcome + "'");
-    }
-  }
+  outcomes_.check(c_, table_.time(), command, to_string(command.kind) + " " + command.label,
+                  outcome);
   c_.clock = table_.time();
   return outcome;
 }
@@ -313,10 +305,7 @@ void TabletopRunner::finish() {
   }
   if (total > 0) m["action_success_rate"] = static_cast<double>(right) / total;
   m["action_requests"] = total;
-  if (outcomes_recorded_ > 0) {
-    m["outcomes_recorded"] = outcomes_recorded_;
-    m["outcomes_matched"] = outcomes_matched_;
-  }
+  outcomes_.add_metrics(result);
   result.stage_latency_ms = latency_.mean_ms();
   for (const auto& [stage, ms] : result.stage_latency_ms) m["latency_ms." + stage] = ms;
   add_training_metrics(recognizer_->updates(), result);

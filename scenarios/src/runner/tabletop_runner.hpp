@@ -55,7 +55,7 @@ class TabletopRunner {
   std::vector<RequestRecord> requests_;
   std::map<std::string, std::pair<int, int>> actions_;  // action → (successes, requests)
   int where_right_ = 0, where_total_ = 0;
-  int outcomes_recorded_ = 0, outcomes_matched_ = 0;
+  OutcomeTally outcomes_;
   bool unanswered_ = false;  // the last find() got no answer from the recognizer
   std::vector<std::string> candidate_answers_;
   LatencyTally latency_;

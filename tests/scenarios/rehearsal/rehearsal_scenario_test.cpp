@@ -47,6 +47,26 @@ std::vector<std::string> said(const std::vector<RehearsalReply>& replies) {
   return lines;
 }
 
+// Types lines into a rehearsal as the prompt does, keeping the replies of the accepted ones.
+struct Teacher {
+  Rehearsal& rehearsal;
+  std::vector<RehearsalReply> replies;
+
+  RehearsalReply run(const std::string& line) {
+    const RehearsalReply reply = rehearsal.execute(line);
+    EXPECT_TRUE(reply.ok) << line << " → " << joined(reply);
+    replies.push_back(reply);
+    return reply;
+  }
+  // A refused line: its one line of help.
+  std::string refused(const std::string& line) {
+    const RehearsalReply reply = rehearsal.execute(line);
+    EXPECT_FALSE(reply.ok) << line;
+    EXPECT_EQ(reply.lines.size(), 1u) << joined(reply);
+    return reply.lines.empty() ? std::string() : reply.lines.front();
+  }
+};
+
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
           ("icub-rehearsal-" + std::to_string(::getpid()) + "-" + name))
@@ -57,19 +77,9 @@ TEST(Rehearsal, TableTopSessionReplaysToTheSameAnswersAndActionResults) {
   ScenarioSpec spec = load_scenario_spec(shipped_scenarios_directory() + "/table-top.yaml");
   spec.world.table_objects = 2;  // bottle and can
   Rehearsal rehearsal(spec);
-  std::vector<RehearsalReply> replies;
-  auto run = [&](const std::string& line) {
-    const RehearsalReply reply = rehearsal.execute(line);
-    EXPECT_TRUE(reply.ok) << line << " → " << joined(reply);
-    replies.push_back(reply);
-    return reply;
-  };
-  auto refused = [&](const std::string& line) {
-    const RehearsalReply reply = rehearsal.execute(line);
-    EXPECT_FALSE(reply.ok) << line;
-    EXPECT_EQ(reply.lines.size(), 1u) << joined(reply);
-    return reply.lines.empty() ? std::string() : reply.lines.front();
-  };
+  Teacher teacher{rehearsal, {}};
+  auto run = [&](const std::string& line) { return teacher.run(line); };
+  auto refused = [&](const std::string& line) { return teacher.refused(line); };
 
   EXPECT_TRUE(says(run("name bottle"), "learn: bottle: one view"));
   EXPECT_TRUE(says(run("name can"), "learn: can: one view"));
@@ -95,7 +105,7 @@ TEST(Rehearsal, TableTopSessionReplaysToTheSameAnswersAndActionResults) {
   EXPECT_TRUE(says(run("place can at 0.36 0.18"), "table: placed can at (0.360, 0.180) m"));
   EXPECT_TRUE(says(run("where can"), "answer: where can → candidate"));
   EXPECT_TRUE(says(run("point bottle"), "action: point bottle: "));
-  const std::vector<std::string> rehearsed = said(replies);
+  const std::vector<std::string> rehearsed = said(teacher.replies);
   ASSERT_EQ(rehearsed.size(), 2u);
 
   const std::string file = temp_path("table-top.yaml");
@@ -138,13 +148,8 @@ TEST(Rehearsal, HumanModeShowTrainWhatReplays) {
   spec.train_seconds = 3;
   spec.what_seconds = 2;
   Rehearsal rehearsal(spec);
-  std::vector<RehearsalReply> replies;
-  auto run = [&](const std::string& line) {
-    const RehearsalReply reply = rehearsal.execute(line);
-    EXPECT_TRUE(reply.ok) << line << " → " << joined(reply);
-    replies.push_back(reply);
-    return reply;
-  };
+  Teacher teacher{rehearsal, {}};
+  auto run = [&](const std::string& line) { return teacher.run(line); };
   EXPECT_FALSE(rehearsal.execute("train cup").ok);  // nothing shown yet, no world.objects entry
   EXPECT_NE(joined(rehearsal.execute("show mgu_2")).find("no catalogue object 'mgu_2'"),
             std::string::npos);
@@ -154,7 +159,7 @@ TEST(Rehearsal, HumanModeShowTrainWhatReplays) {
   run("show toy_car_1");
   EXPECT_TRUE(says(run("train car"), "learn: car"));
   run("what cup");  // the object taught as cup
-  const std::vector<std::string> rehearsed = said(replies);
+  const std::vector<std::string> rehearsed = said(teacher.replies);
   ASSERT_EQ(rehearsed.size(), 3u);
 
   const std::string file = temp_path("human.yaml");

@@ -8,6 +8,7 @@ usage: live_view_browser_test.py ICUB_TWIN WORK_DIR [SCREENSHOT.png]
 """
 import os
 import re
+import socket
 import shutil
 import subprocess
 import sys
@@ -49,6 +50,23 @@ def fail(message):
 
 
 url = read_line_matching(r"live view: (http://127\.0\.0\.1:\d+/)").group(1)
+host = url[len("http://"):-1]
+
+
+def handshake_status(origin):
+    """The status line the server answers a WebSocket upgrade from `origin` with."""
+    with socket.create_connection(host.split(":"), timeout=10) as s:
+        s.sendall(("GET /live HTTP/1.1\r\nHost: %s\r\nUpgrade: websocket\r\n"
+                   "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                   "Sec-WebSocket-Version: 13\r\nOrigin: %s\r\n\r\n" % (host, origin)).encode())
+        return s.recv(4096).decode("latin-1").split("\r\n")[0]
+
+
+# Another site's page may not drive the twin (a command can write files); our own page may.
+if " 101 " in handshake_status("http://evil.example"):
+    fail("a WebSocket from another origin was accepted")
+if " 101 " not in handshake_status("http://" + host):
+    fail("a WebSocket from the page's own origin was refused")
 
 options = webdriver.ChromeOptions()
 for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",

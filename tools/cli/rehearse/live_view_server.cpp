@@ -23,8 +23,14 @@ int serve_page(mg_connection* connection, void* /*data*/) {
   return 200;
 }
 
-int accept_socket(const mg_connection* /*connection*/, void* /*data*/) {
-  return 0;  // 0: accept
+// Only our own page may connect: a browser lets any site open a WebSocket to 127.0.0.1, and a
+// command such as `save FILE` writes files. The page's origin is the address it was loaded from,
+// which is the Host it sends (also through an SSH tunnel).
+int accept_socket(const mg_connection* connection, void* /*data*/) {
+  const char* origin = mg_get_header(connection, "Origin");
+  const char* host = mg_get_header(connection, "Host");
+  if (origin == nullptr) return 0;  // not a browser (0: accept)
+  return host != nullptr && std::string(origin) == "http://" + std::string(host) ? 0 : 1;
 }
 
 void socket_ready(mg_connection* connection, void* data) {

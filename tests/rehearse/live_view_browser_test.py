@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Opens the live view of `icub-twin rehearse --serve` in headless Chromium (Selenium and
 chromium-driver from Debian): both eye images must update, a command typed into the page's box
-must come back with its answer in the page's log, and the rehearsal must go on after the browser
-has gone. Saves a screenshot of the page.
+must come back with its answer in the page's log, only the page's own origin may connect, the
+rehearsal must go on after the browser has gone, and the watched session must replay to the same
+outcomes. Saves a screenshot of the page.
 
 usage: live_view_browser_test.py ICUB_TWIN WORK_DIR [SCREENSHOT.png]
 """
@@ -116,8 +117,16 @@ finally:
 twin.stdin.write("where bottle\n")
 twin.stdin.flush()
 read_line_matching(r"answer: where bottle")
-twin.stdin.write("quit\n")
+twin.stdin.write("save session.yaml\nquit\n")
 twin.stdin.flush()
+read_line_matching(r"saved \d+ commands")
 if twin.wait(timeout=120) != 0:
     fail("rehearse exited with %d" % twin.returncode)
-print("live view updated, answered from the page, and the twin outlived the browser")
+# Watching changes nothing: the session, live view, real-time idling and all, replays to the
+# same outcomes (the saved criteria hold them).
+replay = subprocess.run([exe, "run", os.path.join(work, "session.yaml")], capture_output=True,
+                        text=True)
+if replay.returncode != 0:
+    fail("the watched session did not replay:\n" + replay.stdout + replay.stderr)
+print("live view updated, answered from the page, the twin outlived the browser, and the "
+      "session replays")

@@ -110,6 +110,16 @@ RehearsalReply refused(const std::string& message) {
   return reply;
 }
 
+// A label as a YAML double-quoted scalar, so that what was typed stays one value.
+std::string yaml_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 bool is_action(CommandKind kind) {
   return kind == CommandKind::point || kind == CommandKind::touch || kind == CommandKind::push ||
          kind == CommandKind::grasp;
@@ -235,8 +245,9 @@ struct Rehearsal::Impl {
               " or use " + word + ": {label: " + argument + ", object: <catalogue object>}";
       return std::nullopt;
     }
-    return word == "train" ? "train: {label: " + argument + ", object: " + *object + "}"
-                           : "what: {object: " + *object + ", expect: " + argument + "}";
+    return word == "train"
+               ? "train: {label: " + yaml_quoted(argument) + ", object: " + *object + "}"
+               : "what: {object: " + *object + ", expect: " + yaml_quoted(argument) + "}";
   }
 
   RehearsalReply script_command(const std::string& typed) {
@@ -270,8 +281,9 @@ struct Rehearsal::Impl {
         command.kind == CommandKind::what ||
         (tabletop() && (command.kind == CommandKind::where || is_action(command.kind)));
     if (!has_outcome) command.outcome.reset();
-    if (command.kind == CommandKind::wait)
-      command.seconds = static_cast<double>(std::lround(command.seconds / timestep)) * timestep;
+    if (command.kind == CommandKind::wait) {  // the whole steps the twin ran (World::step_for)
+      command.seconds = std::ceil(command.seconds / timestep - 1e-9) * timestep;
+    }
     command.line = 0;
     recorded.push_back(command);
     RehearsalReply reply;

@@ -80,24 +80,10 @@ std::string first_word(const std::string& line) {
 
 // The closest known word, for "did you mean".
 std::string closest(const std::string& word, const std::vector<std::string>& known) {
-  auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-      size_t diagonal = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j) {
-        const size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-        diagonal = above;
-      }
-    }
-    return row[b.size()];
-  };
   std::string best;
   size_t best_distance = 3;  // more than two edits away is no suggestion
   for (const auto& candidate : known) {
-    const size_t d = distance(word, candidate);
+    const auto d = static_cast<size_t>(sim::edit_distance(word, candidate));
     if (d < best_distance) best = candidate, best_distance = d;
   }
   return best;

@@ -87,6 +87,9 @@ class ObjectCatalogue {
   std::vector<ObjectSpec> objects_;
 };
 
+// Levenshtein distance: the fewest insertions, deletions and substitutions from a to b.
+int edit_distance(const std::string& a, const std::string& b);
+
 // Names in `candidates` closest to `name` (edit distance, then shared prefix), at most `count`.
 std::vector<std::string> close_names(const std::string& name,
                                      const std::vector<std::string>& candidates, int count = 5);

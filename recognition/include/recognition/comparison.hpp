@@ -41,6 +41,12 @@ struct MethodSpec {
 // bce + mlcw; llc + max and mwl on level 0 only, llc + mlcw-fsr.
 std::vector<MethodSpec> paper_comparison_methods();
 
+// The methods of a `--methods` text: "paper" (paper_comparison_methods), "lift" (llc and bce,
+// each with max and mlcw: the rows of the MLCW lift) or a comma list of coder+pooling
+// ("llc+max,llc+mlcw"), on levels 0,1,2 (mlcw-fsr: none). icub::Error (bad_usage) naming the
+// unknown coder or pooling.
+std::vector<MethodSpec> parse_methods(const std::string& text);
+
 struct ComparisonOptions {
   DenseSiftOptions sift;               // step 4, patch 16 (paper §4)
   DictionaryOptions dictionary;        // k-means, K = 1024 (paper §4 for iCubWorld)

@@ -23,12 +23,13 @@
 // = 1; the pipeline's later l2 then leaves z unchanged; a power exponent α ≠ 1 applied after
 // turns the weights into d^α). combine "concat": d_S = d_P = ½ (equal weights). combine "mkl":
 // d_S is LEARNED by a validated grid over {0.1, 0.3, 0.5, 0.7, 0.9} — for each candidate, a
-// stratified k-fold (k = mlcw_folds) cross-validation of one-vs-all linear SVMs (C = 1) on the
+// grouped k-fold (k = mlcw_folds) cross-validation of one-vs-all linear SVMs (C = 1) on the
 // training representations, best mean per-class accuracy wins (ties: closer to ½). That is a
 // grid approximation of two-kernel MKL, NOT SimpleMKL [73].
 //
 // No leak of training scores (cross-fitting): the training images are dealt into F =
-// mlcw_folds stratified folds (seeded by pooling.seed); the weights of an image in fold f come
+// mlcw_folds folds by group (grouped_folds.hpp: a sequence, an instance or an image with its
+// flip stays in one fold; seeded by pooling.seed); the weights of an image in fold f come
 // from mid-level SVMs trained on the other folds only, while every other image (test images,
 // images added later) uses the SVMs trained on all training images. The pipeline re-pools the
 // training images through the ordinary `pool`, so the pooler recognises them by a 64-bit
@@ -43,9 +44,11 @@
 //   Representation z = mlcw.pool(encoded);                     // K·(21 + N) entries
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <unordered_map>
 
 #include "recognition/classifier.hpp"
+#include "recognition/grouped_folds.hpp"
 #include "recognition/pooling.hpp"
 
 namespace icub::recognition {
@@ -55,15 +58,24 @@ inline float mlcw_confidence(float score) {
   return std::min(1.0f, std::max(0.0f, 0.5f * (score + 1.0f)));
 }
 
-// Stratified fold of each item: every class's items shuffled (seeded) and dealt round-robin over
-// `folds` folds, so each item is in exactly one fold and the classes are spread evenly.
-std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
-                                  std::uint64_t seed);
-
 // Ψ (eq. 14) for codes whose descriptors lie in the cells of `grid`, given the confidences
 // `weights` (N × cells): Ψ_p(j) = max_i weights(p, cell(i)) · u_i(j). Exposed for tests.
 Representation weighted_feature_space_pool(const EncodedImage& encoded, const PyramidGrid& grid,
                                            const Eigen::MatrixXf& weights);
+
+// How well the mid-level confidences of some images agree with their labels, over their non-empty
+// cells: the mean confidence of the image's own class, the mean of the highest other class, and
+// the fraction of cells where the own class is highest. Training images are scored with their
+// cross-fitted weights, so without a leak their summary matches the test images'.
+struct MidLevelAgreement {
+  double own = 0;
+  double best_other = 0;
+  double own_on_top = 0;  // fraction of cells
+  std::size_t cells = 0;
+  std::size_t images = 0;
+};
+// {"own", "best_other", "own_on_top", "cells", "images"}
+nlohmann::json to_json(const MidLevelAgreement& agreement);
 
 class MlcwPooler : public Pooler {
  public:
@@ -95,6 +107,9 @@ class MlcwPooler : public Pooler {
   const LinearModel& fold_model(int f) const { return fold_models_.at(f); }
   // Fold of a training image recognised by its codes, −1 for any other image.
   int training_fold_of(const EncodedImage& encoded) const;
+  // Needs at least two classes; `labels` index the classes of fit.
+  MidLevelAgreement agreement(const std::vector<EncodedImage>& encoded,
+                              const std::vector<int>& labels) const;
 
  private:
   const LinearModel& model_for(const EncodedImage& encoded) const;

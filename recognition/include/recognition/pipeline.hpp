@@ -4,8 +4,8 @@
 //
 // `fit` learns the dictionary on a sample of the training descriptors (at most
 // dictionary.max_samples, spread evenly over the images, zero descriptors excluded), fits a
-// trainable pooler if the pooling needs it, represents every training image and trains the
-// classifier. The classifier keeps the training representations, so `add_examples`,
+// trainable pooler if the pooling needs it (cross-fitted by group), represents every training image
+// and trains the classifier. The classifier keeps the training representations, so `add_examples`,
 // `add_class` and `forget_class` retrain without recomputing any old representation (the
 // dictionary and the pooler stay as fitted). Images are processed data-parallel on
 // `options.threads` threads; results do not depend on the thread count (each image's result has
@@ -86,9 +86,15 @@ class Pipeline {
  public:
   explicit Pipeline(PipelineOptions options);
 
+  // `groups`: related images share an id (a sequence, an instance; ImageFolder::groups), and a
+  // trainable pooler's cross-fitting keeps each group in one fold (grouped_folds.hpp); empty:
+  // every image its own group. A flipped copy (augment_flip) is in its image's group.
   void fit(const std::vector<cv::Mat>& images, const std::vector<int>& labels,
-           std::vector<std::string> class_names, const Progress& progress = {});
+           std::vector<std::string> class_names, const Progress& progress = {},
+           const std::vector<int>& groups = {});
   Representation represent(const cv::Mat& image, StageTimes* times = nullptr) const;
+  // The image's descriptors coded over the dictionary (what the pooler sees); needs fit or load.
+  EncodedImage encode(const cv::Mat& image) const;
   Prediction predict(const cv::Mat& image) const;
   std::vector<Prediction> predict_all(const std::vector<cv::Mat>& images,
                                       const Progress& progress = {}) const;

@@ -92,6 +92,9 @@ struct PoolerTrainingSet {
   const std::vector<int>& labels;            // class index of each image
   int n_classes = 0;
   const Eigen::MatrixXf& descriptor_sample;  // d × N sample of training descriptors
+  // Related images (one sequence, one instance, an image and its flip) share a group id, and
+  // MLCW's cross-fitting keeps a group in one fold (grouped_folds.hpp); empty: every image alone.
+  std::vector<int> groups{};
 };
 
 class Pooler {

@@ -40,6 +40,35 @@ std::vector<MethodSpec> paper_comparison_methods() {
   };
 }
 
+std::vector<MethodSpec> parse_methods(const std::string& text) {
+  using enum CoderType;
+  using enum PoolingType;
+  if (text == "paper") return paper_comparison_methods();
+  if (text == "lift")
+    return {{"coding", llc, max, {0, 1, 2}},
+            {"pooling", llc, mlcw, {0, 1, 2}},
+            {"coding", bce, max, {0, 1, 2}},
+            {"combined", bce, mlcw, {0, 1, 2}}};
+  std::vector<MethodSpec> methods;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    const std::size_t plus = item.find('+');
+    if (plus == std::string::npos)
+      throw usage_error("'" + item + "' is not coder+pooling (e.g. llc+mlcw), paper or lift",
+                        "methods");
+    MethodSpec m;
+    m.coder = kCoderTypeNames.parse(item.substr(0, plus));
+    m.pooling = kPoolingTypeNames.parse(item.substr(plus + 1));
+    m.group = m.pooling == max ? "coding" : (m.coder == bce ? "combined" : "pooling");
+    if (m.pooling == mlcw_fsr) m.levels.clear();
+    methods.push_back(m);
+    start = comma + 1;
+  }
+  return methods;
+}
+
 void ComparisonOptions::check() const {
   PipelineOptions pipeline;
   pipeline.sift = sift;

@@ -37,6 +37,7 @@ DescribedSet describe_folder(const ImageFolder& folder, const DenseSift& sift, i
   const std::vector<cv::Mat> images = load_images(folder, threads);
   DescribedSet set;
   set.labels = folder.labels();
+  set.groups = folder.groups();
   set.descriptors.resize(images.size());
   std::vector<double> times(images.size());
   std::atomic<std::size_t> done{0};
@@ -82,7 +83,7 @@ PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
   std::unique_ptr<Pooler> pooler = make_pooler(pooling);
   if (pooler->needs_fit()) {
     if (progress) progress("fitting the " + pooler->name() + " pooler", 0, 1);
-    pooler->fit({train_codes.encoded, train.labels, n_classes, sample});
+    pooler->fit({train_codes.encoded, train.labels, n_classes, sample, train.groups});
   }
   outcome.representation_dim = pooler->output_dimension(K);
   const auto represent = [&](const DescribedSet& set, const EncodedSet& codes,
@@ -132,6 +133,10 @@ PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
     nlohmann::json grid = nlohmann::json::array();
     for (const auto& [d, accuracy] : mlcw->mkl_validation()) grid.push_back({d, accuracy});
     if (!grid.empty()) outcome.details["mkl_validation"] = grid;
+    if (n_classes > 1)
+      outcome.details["mid_level_agreement"] = {
+          {"train", to_json(mlcw->agreement(train_codes.encoded, train.labels))},
+          {"test", to_json(mlcw->agreement(test_codes.encoded, test.labels))}};
   }
   if (const auto* mwl = dynamic_cast<const MwlPooler*>(pooler.get()))
     outcome.details["clusters"] = mwl->centres().cols();

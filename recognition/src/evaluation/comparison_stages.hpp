@@ -20,7 +20,8 @@ namespace icub::recognition::detail {
 struct DescribedSet {
   std::vector<Descriptors> descriptors;
   std::vector<int> labels;
-  double features_ms = 0;  // mean per image
+  std::vector<int> groups;  // ImageFolder::groups (MLCW's cross-fitting)
+  double features_ms = 0;   // mean per image
 };
 
 // Loads and describes every image of the folder (data-parallel); the images are not kept.

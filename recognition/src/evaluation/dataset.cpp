@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/parallel_for.hpp"
@@ -31,6 +34,64 @@ std::vector<int> ImageFolder::labels() const {
   return result;
 }
 
+std::vector<int> ImageFolder::groups() const {
+  std::map<std::pair<int, std::string>, int> id;
+  std::vector<int> result;
+  result.reserve(items.size());
+  for (const auto& item : items)
+    result.push_back(
+        id.try_emplace({item.label, item.group}, static_cast<int>(id.size())).first->second);
+  return result;
+}
+
+std::string group_from_file_name(const std::string& file_name) {
+  std::string stem = fs::path(file_name).stem().string();
+  while (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back()))) stem.pop_back();
+  while (!stem.empty() &&
+         (stem.back() == '_' || stem.back() == '-' || stem.back() == '.' || stem.back() == ' '))
+    stem.pop_back();
+  return stem;
+}
+
+void group_each_image(ImageFolder& folder) {
+  for (auto& item : folder.items) item.group = fs::path(item.path).filename().string();
+}
+
+void read_group_file(ImageFolder& folder, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read the group file").file(path);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < folder.items.size(); ++i)
+    index[fs::path(folder.items[i].path).lexically_relative(folder.root).generic_string()] = i;
+  std::vector<bool> seen(folder.items.size(), false);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const auto where = [&] { return path + ":" + std::to_string(number); };
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream fields(line);
+    std::string image, group, extra;
+    if (!(fields >> image)) continue;
+    if (!(fields >> group) || (fields >> extra))
+      throw Error("a line must be '<image path below the folder> <group>'")
+          .file(where())
+          .field("group");
+    const auto found = index.find(fs::path(image).lexically_normal().generic_string());
+    if (found == index.end())
+      throw Error("'" + image + "' is not an image of " + folder.root).file(where()).field("image");
+    if (seen[found->second]) throw Error("'" + image + "' is listed twice").file(where());
+    seen[found->second] = true;
+    folder.items[found->second].group = group;
+  }
+  if (in.bad()) throw Error("cannot read the group file").file(path);
+  std::size_t missing = 0;
+  std::string first;
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (!seen[i] && missing++ == 0) first = folder.items[i].path;
+  if (missing > 0)
+    throw Error(std::to_string(missing) + " images of the folder have no group, e.g. " + first)
+        .file(path);
+}
+
 ImageFolder scan_image_folder(const std::string& root) {
   std::error_code error;
   if (!fs::is_directory(root, error))
@@ -52,7 +113,9 @@ ImageFolder scan_image_folder(const std::string& root) {
     std::sort(files.begin(), files.end());
     const int label = static_cast<int>(folder.class_names.size());
     folder.class_names.push_back(dir.filename().string());
-    for (const auto& file : files) folder.items.push_back({file.string(), label});
+    for (const auto& file : files)
+      folder.items.push_back(
+          {file.string(), label, group_from_file_name(file.filename().string())});
   }
   return folder;
 }

@@ -9,6 +9,7 @@
 #include "common/json_errors.hpp"
 #include "common/parallel_for.hpp"
 #include "recognition/dense_sift.hpp"
+#include "recognition/grouped_folds.hpp"
 
 namespace icub::recognition {
 namespace {
@@ -56,7 +57,8 @@ std::vector<cv::Mat> Pipeline::with_flips(const std::vector<cv::Mat>& images) co
 }
 
 void Pipeline::fit(const std::vector<cv::Mat>& input_images, const std::vector<int>& input_labels,
-                   std::vector<std::string> class_names, const Progress& progress) {
+                   std::vector<std::string> class_names, const Progress& progress,
+                   const std::vector<int>& input_groups) {
   if (input_images.size() != input_labels.size())
     throw Error("one label per image is needed").field("labels");
   if (input_images.empty()) throw Error("no training images").field("images");
@@ -64,9 +66,17 @@ void Pipeline::fit(const std::vector<cv::Mat>& input_images, const std::vector<i
   for (int label : input_labels)
     if (label < 0 || label >= n_classes)
       throw Error("label " + std::to_string(label) + " has no class name").field("labels");
+  if (!input_groups.empty() && input_groups.size() != input_images.size())
+    throw Error("one group per image is needed").field("groups");
   const std::vector<cv::Mat> images = with_flips(input_images);
   std::vector<int> labels = input_labels;
-  if (options_.augment_flip) labels.insert(labels.end(), input_labels.begin(), input_labels.end());
+  // Units are cut before the flips are appended, so an image and its flip share one.
+  std::vector<int> units = fold_units(input_labels, input_groups, options_.pooling.mlcw_folds);
+  if (options_.augment_flip) {
+    labels.insert(labels.end(), input_labels.begin(), input_labels.end());
+    const std::vector<int> originals = units;
+    units.insert(units.end(), originals.begin(), originals.end());
+  }
   const std::size_t n = images.size();
 
   // 1. Dictionary on a sample of the training descriptors, spread evenly over the images.
@@ -98,7 +108,7 @@ void Pipeline::fit(const std::vector<cv::Mat>& input_images, const std::vector<i
       if (finished % 50 == 0 || finished == n)
         report(progress, "encoding train images for the pooler", finished, n);
     });
-    pooler_->fit({encoded, labels, n_classes, descriptor_sample});
+    pooler_->fit({encoded, labels, n_classes, descriptor_sample, units});
   }
   descriptor_sample.resize(0, 0);
 
@@ -129,6 +139,14 @@ Eigen::MatrixXf Pipeline::represent_all(const std::vector<cv::Mat>& images, cons
     *mean_times = sum / static_cast<double>(std::max<std::size_t>(n, 1));
   }
   return X;
+}
+
+EncodedImage Pipeline::encode(const cv::Mat& image) const {
+  if (!coder_)
+    throw Error("the pipeline has no dictionary yet: call fit or load").field("pipeline");
+  const Descriptors descriptors = sift_->compute(image);
+  return {coder_->encode(descriptors.values), descriptors.keypoints, descriptors.image_width,
+          descriptors.image_height};
 }
 
 Representation Pipeline::represent(const cv::Mat& image, StageTimes* times) const {

@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cstring>
 #include <limits>
-#include <random>
 
 #include "common/error.hpp"
 #include "common/json_errors.hpp"
@@ -119,23 +118,6 @@ LinearModel read_model(const ArchiveReader& archive, const std::string& name) {
 
 }  // namespace
 
-std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
-                                  std::uint64_t seed) {
-  if (folds < 1) throw usage_error("folds must be ≥ 1", "folds");
-  std::vector<int> fold(labels.size(), 0);
-  std::mt19937_64 random(seed);
-  int next = 0;  // continue the round-robin across classes so small classes spread too
-  for (int k = 0; k < n_classes; ++k) {
-    std::vector<std::size_t> members;
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      if (labels[i] == k) members.push_back(i);
-    for (std::size_t i = members.size(); i > 1; --i)
-      std::swap(members[i - 1], members[random() % i]);
-    for (std::size_t m : members) fold[m] = next++ % folds;
-  }
-  return fold;
-}
-
 std::uint64_t encoding_fingerprint(const EncodedImage& encoded) {
   std::uint64_t hash = 14695981039346656037ull;
   const auto mix = [&](const void* data, std::size_t bytes) {
@@ -227,6 +209,48 @@ Eigen::MatrixXf MlcwPooler::cell_weights(const EncodedImage& encoded) const {
   });
 }
 
+nlohmann::json to_json(const MidLevelAgreement& agreement) {
+  return {{"own", agreement.own},
+          {"best_other", agreement.best_other},
+          {"own_on_top", agreement.own_on_top},
+          {"cells", agreement.cells},
+          {"images", agreement.images}};
+}
+
+MidLevelAgreement MlcwPooler::agreement(const std::vector<EncodedImage>& encoded,
+                                        const std::vector<int>& labels) const {
+  if (labels.size() != encoded.size())
+    throw Error("one label per encoding is needed").field("labels");
+  if (n_classes_ < 2) throw Error("agreement needs two classes or more").field("n_classes");
+  MidLevelAgreement result;
+  for (std::size_t i = 0; i < encoded.size(); ++i) {
+    const int label = labels[i];
+    if (label < 0 || label >= n_classes_)
+      throw Error("label " + std::to_string(label) + " is not a class of the pooler")
+          .field("labels");
+    const Eigen::MatrixXf cells = cell_descriptors(encoded[i]);
+    const Eigen::MatrixXf weights = cell_weights(encoded[i]);
+    for (Eigen::Index s = 0; s < cells.cols(); ++s) {
+      if (!cells.col(s).any()) continue;
+      float other = -1;
+      for (int p = 0; p < n_classes_; ++p)
+        if (p != label) other = std::max(other, weights(p, s));
+      result.own += weights(label, s);
+      result.best_other += other;
+      result.own_on_top += weights(label, s) > other ? 1 : 0;
+      ++result.cells;
+    }
+    ++result.images;
+  }
+  if (result.cells > 0) {
+    const auto n = static_cast<double>(result.cells);
+    result.own /= n;
+    result.best_other /= n;
+    result.own_on_top /= n;
+  }
+  return result;
+}
+
 Representation MlcwPooler::spatial_block(const EncodedImage& encoded) const {
   return SpatialPyramidPooler(SpatialPyramidPooler::Operator::max, options_.layout()).pool(encoded);
 }
@@ -261,7 +285,8 @@ void MlcwPooler::fit(const PoolerTrainingSet& training) {
   for (std::size_t i = 0; i < n; ++i) cells[i] = cell_descriptors(training.encoded[i]);
 
   const int folds = options_.mlcw_folds;
-  training_folds_ = stratified_folds(training.labels, training.n_classes, folds, options_.seed);
+  training_folds_ =
+      grouped_folds(training.labels, training.groups, training.n_classes, folds, options_.seed);
   fold_models_.clear();
   for (int f = 0; f < folds; ++f) {
     std::vector<bool> use(n);
@@ -290,8 +315,8 @@ void MlcwPooler::learn_spatial_weight(const PoolerTrainingSet& training) {
     l2_normalize(phi[i]);
     l2_normalize(psi[i]);
   }
-  const std::vector<int> fold =
-      stratified_folds(training.labels, training.n_classes, options_.mlcw_folds, options_.seed + 1);
+  const std::vector<int> fold = grouped_folds(training.labels, training.groups, training.n_classes,
+                                              options_.mlcw_folds, options_.seed + 1);
   double best = -1;
   for (double d : kSpatialWeightGrid) {
     const float a = std::sqrt(static_cast<float>(d)), b = std::sqrt(static_cast<float>(1 - d));

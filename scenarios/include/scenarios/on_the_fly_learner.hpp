@@ -4,7 +4,8 @@
 // The pipeline needs a dictionary (and, for MLCW/MWL, a fitted pooler) before it can represent
 // anything, and a classifier needs two classes to mean anything. So the first crops are kept
 // until the first question (`classify`) with at least two classes taught: then the pipeline is fit
-// once on everything taught so far (dictionary, pooler, classifier). After that every `teach` is
+// once on everything taught so far (dictionary, pooler, classifier; the crops of one `teach` are
+// one group of the pooler's cross-fitting). After that every `teach` is
 // an incremental update — add_examples for a known label, add_class for a new one — that
 // represents only the new crops (old representations are kept by the classifier, never
 // recomputed); `forget` drops a class (`all`: everything, the next question fits again).
@@ -45,6 +46,7 @@ class OnTheFlyLearner : public Recognizer {
   const std::vector<LearnerUpdate>& updates() const override { return updates_; }
 
   bool fitted() const { return pipeline_ && pipeline_->trained(); }
+  const recognition::Pipeline* pipeline() const { return pipeline_.get(); }  // none before a fit
   const recognition::PipelineOptions& options() const { return options_; }
 
  private:
@@ -52,8 +54,16 @@ class OnTheFlyLearner : public Recognizer {
 
   recognition::PipelineOptions options_;
   std::unique_ptr<recognition::Pipeline> pipeline_;
-  // Before the first fit: the crops taught so far, per label in teaching order.
-  std::vector<std::pair<std::string, std::vector<cv::Mat>>> pending_;
+  // Before the first fit: the crops taught so far, per label in teaching order, each with the
+  // number of the `teach` that showed it (the crops of one showing are one group for MLCW's
+  // cross-fitting: recognition/grouped_folds.hpp).
+  struct PendingClass {
+    std::string label;
+    std::vector<cv::Mat> crops;
+    std::vector<int> showings;
+  };
+  std::vector<PendingClass> pending_;
+  int showings_ = 0;
   std::unique_ptr<recognition::DenseSift> sift_;
   std::unique_ptr<recognition::Coder> coder_;
   std::vector<LearnerUpdate> updates_;

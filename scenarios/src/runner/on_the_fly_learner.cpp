@@ -24,7 +24,7 @@ OnTheFlyLearner::OnTheFlyLearner(recognition::PipelineOptions options)
 std::vector<std::string> OnTheFlyLearner::labels() const {
   if (fitted()) return pipeline_->class_names();
   std::vector<std::string> labels;
-  for (const auto& [label, crops] : pending_) labels.push_back(label);
+  for (const auto& pending : pending_) labels.push_back(pending.label);
   return labels;
 }
 
@@ -43,11 +43,10 @@ LearnerUpdate OnTheFlyLearner::teach(const std::string& label, const std::vector
   const auto start = Clock::now();
   if (!fitted()) {
     auto found = std::find_if(pending_.begin(), pending_.end(),
-                              [&](const auto& entry) { return entry.first == label; });
-    if (found == pending_.end())
-      pending_.push_back({label, crops});
-    else
-      found->second.insert(found->second.end(), crops.begin(), crops.end());
+                              [&](const auto& entry) { return entry.label == label; });
+    if (found == pending_.end()) found = pending_.insert(pending_.end(), {label, {}, {}});
+    found->crops.insert(found->crops.end(), crops.begin(), crops.end());
+    found->showings.insert(found->showings.end(), crops.size(), showings_++);
     update.what = "deferred";  // kept until the first question
   } else {
     const auto& names = pipeline_->class_names();
@@ -89,7 +88,7 @@ LearnerUpdate OnTheFlyLearner::forget(const std::string& label) {
     }
   } else {
     const auto found = std::find_if(pending_.begin(), pending_.end(),
-                                    [&](const auto& entry) { return entry.first == label; });
+                                    [&](const auto& entry) { return entry.label == label; });
     if (found == pending_.end()) {
       throw usage_error("cannot forget '" + label + "': it was never taught", "forget");
     }
@@ -103,18 +102,17 @@ LearnerUpdate OnTheFlyLearner::forget(const std::string& label) {
 
 void OnTheFlyLearner::fit_now() {
   std::vector<cv::Mat> images;
-  std::vector<int> labels;
+  std::vector<int> labels, groups;
   std::vector<std::string> names;
-  for (const auto& [label, crops] : pending_) {
-    for (const auto& crop : crops) {
-      images.push_back(crop);
-      labels.push_back(static_cast<int>(names.size()));
-    }
-    names.push_back(label);
+  for (const auto& pending : pending_) {
+    images.insert(images.end(), pending.crops.begin(), pending.crops.end());
+    labels.insert(labels.end(), pending.crops.size(), static_cast<int>(names.size()));
+    groups.insert(groups.end(), pending.showings.begin(), pending.showings.end());
+    names.push_back(pending.label);
   }
   const auto start = Clock::now();
   pipeline_ = std::make_unique<recognition::Pipeline>(options_);
-  pipeline_->fit(images, labels, names);
+  pipeline_->fit(images, labels, names, {}, groups);
   pending_.clear();
   sift_ = std::make_unique<recognition::DenseSift>(options_.sift);
   coder_ = recognition::make_coder(

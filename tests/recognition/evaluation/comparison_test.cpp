@@ -82,6 +82,23 @@ TEST(ComparisonMethods, FollowThePaperTables) {
   EXPECT_EQ(flat, 3);
 }
 
+TEST(ComparisonMethods, MethodsAreParsedFromTheirNames) {
+  EXPECT_EQ(parse_methods("paper").size(), 10u);
+  const auto lift = parse_methods("lift");
+  ASSERT_EQ(lift.size(), 4u);
+  EXPECT_EQ(lift[1].coder, CoderType::llc);
+  EXPECT_EQ(lift[1].pooling, PoolingType::mlcw);
+  EXPECT_EQ(lift[3].coder, CoderType::bce);
+  EXPECT_EQ(lift[3].group, "combined");
+  const auto listed = parse_methods("vq+max,llc+mlcw-fsr");
+  ASSERT_EQ(listed.size(), 2u);
+  EXPECT_EQ(listed[0].group, "coding");
+  EXPECT_EQ(listed[0].levels, (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(listed[1].levels.empty());
+  for (const char* bad : {"llc", "llc+max,", "foo+max", "llc+sum", ""})
+    EXPECT_THROW(parse_methods(bad), icub::Error) << bad;
+}
+
 TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
   const ComparisonOptions options = small_options();
   const ComparisonReport report =
@@ -113,6 +130,13 @@ TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
   for (const char* key : {"features", "coding", "pooling", "classify", "fit"})
     EXPECT_TRUE(row.at("timing_ms").contains(key)) << key;
   EXPECT_DOUBLE_EQ(row.at("details").at("spatial_weight_dS").get<double>(), 0.5);
+  // Training (cross-fitted) and test images' mid-level confidences, side by side.
+  for (const char* set : {"train", "test"}) {
+    const auto& agreement = row.at("details").at("mid_level_agreement").at(set);
+    EXPECT_GT(agreement.at("cells").get<int>(), 0) << set;
+    EXPECT_GE(agreement.at("own").get<double>(), 0.0) << set;
+    EXPECT_LE(agreement.at("own").get<double>(), 1.0) << set;
+  }
   EXPECT_TRUE(row.contains("mean_ap"));
   EXPECT_FALSE(to_json(report, false).at("rows").at(0).contains("mean_ap"));
   const std::string table = to_markdown(report, true);
@@ -199,6 +223,25 @@ TEST_F(ComparisonTest, CliWritesJsonAndTable) {
   EXPECT_TRUE(fs::exists(json));
   EXPECT_TRUE(fs::exists(table));
   EXPECT_NE(result.out.find("| combined | bce | mlcw |"), std::string::npos);
+}
+
+TEST_F(ComparisonTest, TheLiftRowsGroupsAndTheirMistakes) {
+  const std::string base = std::string(ICUB_TWIN_CLI) + " -q compare --train " +
+                           (root_ / "train").string() + " --test " + (root_ / "test").string() +
+                           " --dict-size 16 --dict-samples 5000 --mlcw-level 2";
+  const auto lift = icub::testing::run_command(base + " --methods lift --groups image");
+  ASSERT_EQ(lift.exit_code, 0) << lift.err;
+  EXPECT_NE(lift.out.find("| combined | bce | mlcw |"), std::string::npos) << lift.out;
+  EXPECT_EQ(lift.out.find("| coding | vq |"), std::string::npos) << lift.out;
+  EXPECT_NE(lift.out.find("MLCW mid-level confidences, train (cross-fitted) / test"),
+            std::string::npos)
+      << lift.out;
+  const auto methods = icub::testing::run_command(base + " --methods llc");
+  EXPECT_EQ(methods.exit_code, 2);
+  EXPECT_NE(methods.err.find("--methods"), std::string::npos) << methods.err;
+  const auto groups = icub::testing::run_command(base + " --groups nowhere.txt");
+  EXPECT_EQ(groups.exit_code, 2);
+  EXPECT_NE(groups.err.find("--groups"), std::string::npos) << groups.err;
 }
 
 // Repeated comparisons: mean ± sample standard deviation per row, and the paired per-seed lift of

@@ -1,4 +1,4 @@
-// Image-folder datasets: deterministic order, errors naming the path.
+// Image-folder datasets: deterministic order, errors naming the path, groups of related images.
 #include "recognition/dataset.hpp"
 
 #include <gtest/gtest.h>
@@ -83,6 +83,56 @@ TEST_F(DatasetTest, MissingRootOrEmptyClassNamesThePath) {
   } catch (const icub::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no class folders"), std::string::npos);
   }
+}
+
+TEST(DatasetGroups, AFileNameWithoutItsFrameNumberIsTheGroup) {
+  EXPECT_EQ(group_from_file_name("Golden-Delicious_014.jpg"), "Golden-Delicious");
+  EXPECT_EQ(group_from_file_name("mug1_00042.png"), "mug1");
+  EXPECT_EQ(group_from_file_name("00042.png"), "");  // numbered frames: the folder is one sequence
+  EXPECT_EQ(group_from_file_name("frame-7.ppm"), "frame");
+  EXPECT_EQ(group_from_file_name("apple.jpg"), "apple");
+}
+
+TEST_F(DatasetTest, LayoutGroupsAreClassAndStemAndEachImageCanStandAlone) {
+  const cv::Mat image(20, 20, CV_8UC3, cv::Scalar(1, 2, 3));
+  for (const char* name : {"pink_001.png", "pink_002.png", "gala_001.png"})
+    cv::imwrite((root_ / "apple" / name).string(), image);
+  cv::imwrite((root_ / "zebra" / "pink_001.png").string(), image);
+  ImageFolder folder = scan_image_folder(root_.string());
+  // apple: gala_001, pink_001, pink_002, x; zebra: a, b, pink_001 (same stem, other class).
+  EXPECT_EQ(folder.groups(), (std::vector<int>{0, 1, 1, 2, 3, 4, 5}));
+  group_each_image(folder);
+  EXPECT_EQ(folder.groups(), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+}
+
+TEST_F(DatasetTest, AGroupFileSetsEveryGroupAndItsMistakesNameTheLine) {
+  const fs::path file = root_ / "groups.txt";
+  std::ofstream(file) << "# image group\n"
+                      << "apple/x.PNG  one\n\nzebra/a.jpg one   # same id, other class\n"
+                      << "zebra/b.png one\n";
+  ImageFolder folder = scan_image_folder(root_.string());
+  read_group_file(folder, file.string());
+  EXPECT_EQ(folder.groups(), (std::vector<int>{0, 1, 1}));
+
+  const auto error_of = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    ImageFolder again = scan_image_folder(root_.string());
+    try {
+      read_group_file(again, file.string());
+    } catch (const icub::Error& e) {
+      return e.file().value_or("") + ": " + e.message();
+    }
+    return std::string("no error");
+  };
+  const std::string at2 = file.string() + ":2";
+  EXPECT_EQ(error_of("apple/x.PNG a\nzebra/nope.png b\n").rfind(at2, 0), 0u);
+  EXPECT_NE(error_of("apple/x.PNG a\nzebra/nope.png b\n").find("not an image"), std::string::npos);
+  EXPECT_NE(error_of("apple/x.PNG a\napple/x.PNG b\n").find("listed twice"), std::string::npos);
+  EXPECT_NE(error_of("apple/x.PNG\n").find("<group>"), std::string::npos);
+  EXPECT_NE(error_of("apple/x.PNG a b\n").find("<group>"), std::string::npos);
+  EXPECT_NE(error_of("apple/x.PNG a\n").find("2 images of the folder have no group"),
+            std::string::npos);
+  EXPECT_THROW(read_group_file(folder, (root_ / "missing.txt").string()), icub::Error);
 }
 
 }  // namespace

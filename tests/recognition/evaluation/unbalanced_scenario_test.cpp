@@ -32,7 +32,8 @@ ImageFolder subset(const ImageFolder& folder, const std::vector<std::string>& cl
     std::sort(paths.begin(), paths.end());
     const std::size_t n = paths.size(), wanted = std::min<std::size_t>(n, take[c]);
     for (std::size_t i = 0; i < wanted; ++i)
-      out.items.push_back({paths[i * n / wanted], static_cast<int>(c)});
+      out.items.push_back({paths[i * n / wanted], static_cast<int>(c),
+                           group_from_file_name(paths[i * n / wanted])});
   }
   return out;
 }

@@ -99,6 +99,34 @@ TEST_F(EvaluateCli, WritesTheJsonReportTheModelAndTheConfusionPicture) {
   EXPECT_NE(predicted.out.find("horizontal"), std::string::npos) << predicted.out;  // top scores
 }
 
+TEST_F(EvaluateCli, MlcwPrintsTrainingAndTestConfidencesAndTakesGroups) {
+  const std::string json_path = (*root_ / "mlcw.json").string();
+  const fs::path groups = *root_ / "groups.txt";
+  std::ofstream(groups) << "horizontal/img0.png a\nhorizontal/img1.png a\nhorizontal/img2.png b\n"
+                        << "horizontal/img3.png c\nvertical/img0.png a\nvertical/img1.png b\n"
+                        << "vertical/img2.png b\nvertical/img3.png c\n";
+  const auto result = run_command(base() + " --pooling mlcw --mlcw-level 2 --groups " +
+                                  groups.string() + " --json " + json_path);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("MLCW mid-level confidences, train (cross-fitted) / test: own class"),
+            std::string::npos)
+      << result.out;
+  const auto report = nlohmann::json::parse(read_text_file(json_path));
+  const auto& agreement = report.at("mlcw").at("mid_level_agreement");
+  EXPECT_EQ(agreement.at("train").at("images"), 8);
+  EXPECT_EQ(agreement.at("test").at("images"), 8);
+  EXPECT_GT(agreement.at("test").at("cells").get<int>(), 0);
+
+  std::ofstream(groups) << "horizontal/img0.png a\n";
+  const auto incomplete = run_command(base() + " --pooling mlcw --groups " + groups.string());
+  EXPECT_NE(incomplete.exit_code, 0);
+  EXPECT_NE(incomplete.err.find("7 images of the folder have no group"), std::string::npos)
+      << incomplete.err;
+  const auto unknown = run_command(base() + " --groups sequence");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("--groups"), std::string::npos) << unknown.err;
+}
+
 TEST_F(EvaluateCli, BadFlagValuesAreUsageErrorsNamingTheFlag) {
   for (const auto& [flags, named] :
        std::vector<std::pair<std::string, std::string>>{{"--coder foo", "--coder"},

@@ -14,6 +14,7 @@
 
 #include "common/error.hpp"
 #include "recognition/archive.hpp"
+#include "recognition/mlcw_pooler.hpp"
 
 namespace {
 
@@ -290,6 +291,29 @@ TEST(Pipeline, RlsClassifierAndFlipAugmentationWork) {
   pipeline.fit(train.images, train.labels, {"horizontal", "vertical"});
   EXPECT_EQ(pipeline.classifier().examples().cols(), 24);  // 12 images + 12 flipped copies
   EXPECT_GE(accuracy(pipeline, test), 0.9);
+}
+
+TEST(Pipeline, MlcwCrossFittingKeepsGroupsAndFlippedCopiesInOneFold) {
+  PipelineOptions options = small_options();
+  options.pooling.type = PoolingType::mlcw;
+  options.pooling.mlcw_level = 2;
+  options.augment_flip = true;
+  const Set train = make_set({0, 1}, 9, 3);
+  // Three "sequences" of three images per class.
+  std::vector<int> groups;
+  for (std::size_t i = 0; i < train.images.size(); ++i) groups.push_back(static_cast<int>(i / 3));
+  Pipeline pipeline(options);
+  pipeline.fit(train.images, train.labels, {"horizontal", "vertical"}, {}, groups);
+  const auto& mlcw = dynamic_cast<const MlcwPooler&>(pipeline.pooler());
+  const std::vector<int>& fold = mlcw.training_folds();
+  const std::size_t n = train.images.size();
+  ASSERT_EQ(fold.size(), 2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(fold[i], fold[n + i]) << "image " << i << " and its flip";
+    EXPECT_EQ(fold[i], fold[3 * (i / 3)]) << "image " << i << " and its group";
+  }
+  EXPECT_THROW(pipeline.fit(train.images, train.labels, {"horizontal", "vertical"}, {}, {0, 1}),
+               icub::Error);
 }
 
 TEST(Pipeline, PredictBeforeFitIsAnError) {

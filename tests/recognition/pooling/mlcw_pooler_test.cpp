@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 
@@ -101,21 +102,73 @@ TEST(MlcwPooler, WeightedMaxPerClassBin) {
   EXPECT_THROW(weighted_feature_space_pool(e, {3, 1}, w), icub::Error);  // 3 cells, 2 columns
 }
 
-TEST(MlcwPooler, StratifiedFoldsAreDisjointAndBalanced) {
-  std::vector<int> labels;
-  for (int i = 0; i < 30; ++i) labels.push_back(i % 3);
-  const std::vector<int> fold = stratified_folds(labels, 3, 5, 42);
-  ASSERT_EQ(fold.size(), labels.size());
-  std::vector<std::vector<int>> count(5, std::vector<int>(3, 0));
-  for (std::size_t i = 0; i < fold.size(); ++i) {
-    ASSERT_GE(fold[i], 0);
-    ASSERT_LT(fold[i], 5);
-    ++count[fold[i]][labels[i]];
-  }
-  for (const auto& per_fold : count)
-    for (int c : per_fold) EXPECT_EQ(c, 2);  // 10 per class over 5 folds
-  EXPECT_EQ(fold, stratified_folds(labels, 3, 5, 42));
-  EXPECT_NE(fold, stratified_folds(labels, 3, 5, 43));
+// Near-duplicate images in groups (frames of one sequence): a group's prototype draws every
+// descriptor's texture atom from its own palette of 6 of 254 atoms (K = 256: palettes of two
+// groups rarely meet) and has a weak class atom on a quarter of them; its members are the
+// prototype with 5% noise on the values.
+struct GroupedSet {
+  std::vector<EncodedImage> encoded;
+  std::vector<int> labels, groups;
+};
+
+GroupedSet near_duplicate_groups(int groups_per_class, int members, std::uint32_t seed) {
+  constexpr int kAtomsInAll = 256, kPalette = 6;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> value(0.3f, 1.0f), noise(0.95f, 1.05f);
+  GroupedSet set;
+  for (int c = 0; c < 2; ++c)
+    for (int g = 0; g < groups_per_class; ++g) {
+      int palette[kPalette];
+      for (int& atom : palette) atom = 2 + static_cast<int>(random() % (kAtomsInAll - 2));
+      Eigen::MatrixXf prototype = Eigen::MatrixXf::Zero(kAtomsInAll, 64);
+      for (int i = 0; i < 64; ++i) {
+        prototype(palette[random() % kPalette], i) = value(random);
+        if (random() % 4 == 0) prototype(c, i) = 0.3f;
+      }
+      for (int m = 0; m < members; ++m) {
+        EncodedImage e;
+        e.image_width = e.image_height = 64;
+        for (int i = 0; i < 64; ++i) {
+          Keypoint k;
+          k.x = 4.0f + 8.0f * static_cast<float>(i % 8);
+          k.y = 4.0f + 8.0f * static_cast<float>(i / 8);
+          e.keypoints.push_back(k);
+        }
+        e.codes = prototype.unaryExpr([&](float v) { return v * noise(random); }).sparseView();
+        set.encoded.push_back(e);
+        set.labels.push_back(c);
+        set.groups.push_back(c * groups_per_class + g);
+      }
+    }
+  return set;
+}
+
+TEST(MlcwPooler, CrossFittingByGroupRemovesTheLeakOfNearDuplicates) {
+  const GroupedSet train = near_duplicate_groups(6, 8, 21);
+  const GroupedSet test = near_duplicate_groups(6, 8, 22);  // new sequences
+  const Eigen::MatrixXf sample = Eigen::MatrixXf::Zero(2, 1);
+  PoolingOptions o = mlcw_options();
+  MlcwPooler by_image(o, true), by_group(o, true);
+  by_image.fit({train.encoded, train.labels, 2, sample});
+  by_group.fit({train.encoded, train.labels, 2, sample, train.groups});
+  const MidLevelAgreement leaky = by_image.agreement(train.encoded, train.labels);
+  const MidLevelAgreement fair = by_group.agreement(train.encoded, train.labels);
+  const MidLevelAgreement tested = by_group.agreement(test.encoded, test.labels);
+  const MidLevelAgreement tested_leaky = by_image.agreement(test.encoded, test.labels);
+  EXPECT_EQ(fair.images, train.encoded.size());
+  EXPECT_EQ(fair.cells, 4 * train.encoded.size());  // 2 × 2 cells, none empty
+  // Image folds: a training frame's neighbours trained its weights, so they are far more sure of
+  // its class than of a new sequence's. Group folds: training and test look alike.
+  EXPECT_GT(leaky.own - tested_leaky.own, 0.1) << leaky.own << " vs " << tested_leaky.own;
+  EXPECT_LT(std::abs(fair.own - tested.own), 0.5 * (leaky.own - tested_leaky.own))
+      << fair.own << " vs " << tested.own;
+  EXPECT_LT(std::abs(fair.own_on_top - tested.own_on_top), 0.1);
+  // Every image of a group is in one fold.
+  std::map<int, std::set<int>> folds_of_group;
+  for (std::size_t i = 0; i < train.groups.size(); ++i)
+    folds_of_group[train.groups[i]].insert(by_group.training_folds()[i]);
+  for (const auto& [group, folds] : folds_of_group) EXPECT_EQ(folds.size(), 1u);
+  EXPECT_THROW(by_group.agreement(train.encoded, {0}), icub::Error);
 }
 
 TEST(MlcwPooler, SizesAreKTimesCellsPlusClassesAndKTimesClasses) {

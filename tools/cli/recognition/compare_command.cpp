@@ -5,11 +5,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognition/group_flag.hpp"
 #include "cli/recognizer_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -32,8 +35,10 @@ struct CompareArguments {
   bool map = false;
   std::string json;
   std::string table;
+  std::string methods = "paper";
   std::shared_ptr<OptionFlags<PipelineOptions>> flags;
   RecognizerFlags recognizer;
+  GroupFlag groups;
 };
 
 // The row of another recognizer on the same folders: taught the training images, asked the test
@@ -60,14 +65,36 @@ MethodResult external_row(const CompareArguments& a, const ImageFolder& train,
 }
 
 // The pipeline options the comparison takes (the methods fix the coder and pooling types).
-const std::vector<std::string> kFields{"dictionary.size",      "dictionary.max_samples",
-                                       "pooling.mwl_clusters", "pooling.mlcw_level",
-                                       "pooling.combine",      "threads"};
+const std::vector<std::string> kFields{
+    "dictionary.size",    "dictionary.max_samples", "pooling.mwl_clusters", "pooling.mlcw_level",
+    "pooling.mlcw_folds", "pooling.mlcw_c",         "pooling.combine",      "threads"};
 const std::vector<FlagAlias> kAliases{{"dictionary.size", "--dict-size"},
                                       {"dictionary.max_samples", "--dict-samples"},
                                       {"pooling.mwl_clusters", "--mwl-clusters"},
                                       {"pooling.mlcw_level", "--mlcw-level"},
                                       {"pooling.combine", "--combine"}};
+
+// MLCW rows' mid-level confidences, training images (cross-fitted) against test images: they
+// should agree when the cross-fitting does not leak (recognition/mlcw_pooler.hpp).
+std::string agreement_lines(const std::vector<ComparisonReport>& reports, std::uint64_t seed) {
+  std::ostringstream out;
+  out << std::fixed;
+  for (std::size_t s = 0; s < reports.size(); ++s)
+    for (const MethodResult& row : reports[s].rows) {
+      if (!row.details.contains("mid_level_agreement")) continue;
+      const auto& train = row.details["mid_level_agreement"]["train"];
+      const auto& test = row.details["mid_level_agreement"]["test"];
+      if (out.tellp() == 0) out << "\nMLCW mid-level confidences, train (cross-fitted) / test:\n";
+      out << "- seed " << seed + s << ", " << to_string(row.method.coder) << " + "
+          << to_string(row.method.pooling) << ": own class " << std::setprecision(3)
+          << train["own"].get<double>() << " / " << test["own"].get<double>()
+          << ", best other class " << train["best_other"].get<double>() << " / "
+          << test["best_other"].get<double>() << ", own class on top in " << std::setprecision(1)
+          << 100 * train["own_on_top"].get<double>() << "% / "
+          << 100 * test["own_on_top"].get<double>() << "% of cells\n";
+    }
+  return out.str();
+}
 
 void run_compare(const CompareArguments& a) {
   PipelineOptions given;
@@ -78,8 +105,14 @@ void run_compare(const CompareArguments& a) {
   options.dictionary = given.dictionary;
   options.pooling = given.pooling;
   options.threads = given.threads;
+  try {
+    options.methods = parse_methods(a.methods);
+  } catch (const Error& e) {
+    throw usage_error(e.message(), "--methods");
+  }
   a.flags->checked([&] { options.check(); });
-  const ImageFolder train = scan_image_folder(a.train);
+  ImageFolder train = scan_image_folder(a.train);
+  a.groups.apply(train);
   const ImageFolder test = scan_image_folder(a.test);
   spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
                test.items.size(), train.class_names.size(), options.dictionary.size);
@@ -119,6 +152,7 @@ void run_compare(const CompareArguments& a) {
       json["spread"].push_back(row);
     }
   }
+  table += agreement_lines(reports, a.seed);
   std::cout << table;
   if (!a.json.empty()) icub::write_file_atomically(a.json, json.dump(2) + "\n");
   if (!a.table.empty()) icub::write_file_atomically(a.table, table);
@@ -146,10 +180,16 @@ void register_compare_command(CLI::App& app) {
       ->check(CLI::Range(1, 100));
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases, kFields);
+  command
+      ->add_option("--methods", a->methods,
+                   "The rows: 'paper' (all ten), 'lift' (llc and bce, each with max and mlcw) or "
+                   "a comma list of coder+pooling such as llc+max,llc+mlcw (levels 0,1,2)")
+      ->capture_default_str();
   command->add_flag("--map", a->map, "Also report the mean average precision");
   command->add_option("--json", a->json, "Write the rows as JSON here")->check(output_file());
   command->add_option("--table", a->table, "Write the Markdown table here")->check(output_file());
   a->recognizer.add_to(*command);
+  a->groups.add_to(*command);
   command->callback([a] { run_compare(*a); });
 }
 

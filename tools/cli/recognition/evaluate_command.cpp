@@ -9,13 +9,16 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/recognition/group_flag.hpp"
 #include "cli/recognizer_flags.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/parallel_for.hpp"
 #include "recognition/dataset.hpp"
 #include "recognition/evaluation.hpp"
 #include "recognition/mlcw_pooler.hpp"
@@ -36,6 +39,7 @@ struct EvaluateArguments {
   CLI::Option* seed_flag = nullptr;
   std::shared_ptr<OptionFlags<PipelineOptions>> flags;
   RecognizerFlags recognizer;
+  GroupFlag groups;
 };
 
 // The short flags of the first versions of the command, kept working.
@@ -89,6 +93,31 @@ void print_per_class(const Evaluation& evaluation) {
               << std::setprecision(3) << evaluation.per_class_accuracy[c] << '\n';
 }
 
+// MLCW's mid-level confidences on at most kAgreementImages images spread over the set (training
+// images get their cross-fitted weights: mlcw_pooler.hpp).
+constexpr std::size_t kAgreementImages = 300;
+
+MidLevelAgreement mid_level_agreement(const Pipeline& pipeline, const MlcwPooler& mlcw,
+                                      const std::vector<cv::Mat>& images,
+                                      const std::vector<int>& labels) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (images.size() + kAgreementImages - 1) / kAgreementImages);
+  std::vector<int> sampled_labels;
+  for (std::size_t i = 0; i < images.size(); i += stride) sampled_labels.push_back(labels[i]);
+  std::vector<EncodedImage> encoded(sampled_labels.size());
+  parallel_for(encoded.size(), pipeline.options().threads,
+               [&](std::size_t k) { encoded[k] = pipeline.encode(images[k * stride]); });
+  return mlcw.agreement(encoded, sampled_labels);
+}
+
+void print_agreement(const MidLevelAgreement& train, const MidLevelAgreement& test) {
+  std::cout << std::setprecision(3) << "MLCW mid-level confidences, train (cross-fitted) / test: "
+            << "own class " << train.own << " / " << test.own << ", best other class "
+            << train.best_other << " / " << test.best_other << ", own class on top in "
+            << std::setprecision(1) << 100 * train.own_on_top << "% / " << 100 * test.own_on_top
+            << "% of cells (" << train.images << " / " << test.images << " images)\n";
+}
+
 // The same folders through another recognizer (--recognizer-command/--recognizer-plugin): every
 // training image taught, every test image asked, scored as the pipeline is.
 void run_evaluate_recognizer(const EvaluateArguments& a, const PipelineOptions& options) {
@@ -132,7 +161,8 @@ void run_evaluate_recognizer(const EvaluateArguments& a, const PipelineOptions& 
 void run_evaluate(const EvaluateArguments& a) {
   const PipelineOptions options = pipeline_options(a);
   if (a.recognizer.given()) return run_evaluate_recognizer(a, options);
-  const ImageFolder train_folder = scan_image_folder(a.train);
+  ImageFolder train_folder = scan_image_folder(a.train);
+  a.groups.apply(train_folder);
   const ImageFolder test_folder = scan_image_folder(a.test);
   if (test_folder.class_names != train_folder.class_names)
     throw usage_error("train and test folders must have the same class folders", "--test");
@@ -142,7 +172,8 @@ void run_evaluate(const EvaluateArguments& a) {
 
   const auto start = std::chrono::steady_clock::now();
   Pipeline pipeline(options);
-  pipeline.fit(train_images, train_folder.labels(), train_folder.class_names, log_progress());
+  pipeline.fit(train_images, train_folder.labels(), train_folder.class_names, log_progress(),
+               train_folder.groups());
   const double train_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.model.empty()) {
@@ -165,16 +196,26 @@ void run_evaluate(const EvaluateArguments& a) {
             << t.coding_ms << ", pooling " << t.pooling_ms << ", classify " << t.classify_ms
             << " (training took " << train_seconds << " s)\n";
   print_per_class(evaluation);
+  const auto* mlcw = dynamic_cast<const MlcwPooler*>(&pipeline.pooler());
+  std::optional<std::pair<MidLevelAgreement, MidLevelAgreement>> agreement;
+  if (mlcw != nullptr && train_folder.class_names.size() > 1) {
+    agreement = {mid_level_agreement(pipeline, *mlcw, train_images, train_folder.labels()),
+                 mid_level_agreement(pipeline, *mlcw, test_images, test_folder.labels())};
+    print_agreement(agreement->first, agreement->second);
+  }
 
   if (!a.json.empty()) {
     nlohmann::json report = to_json(evaluation);
     report["n_train"] = train_folder.items.size();
     report["options"] = to_json(options);
     report["representation_dim"] = pipeline.representation_dimension();
-    if (const auto* mlcw = dynamic_cast<const MlcwPooler*>(&pipeline.pooler())) {
+    if (mlcw != nullptr) {
       report["mlcw"] = {{"spatial_weight_dS", mlcw->spatial_weight()},
                         {"feature_space_weight_dP", 1.0 - mlcw->spatial_weight()},
                         {"mkl_validation", mlcw->mkl_validation()}};
+      if (agreement)
+        report["mlcw"]["mid_level_agreement"] = {{"train", to_json(agreement->first)},
+                                                 {"test", to_json(agreement->second)}};
     }
     report["train_seconds"] = train_seconds;
     icub::write_file_atomically(a.json, report.dump(2) + "\n");
@@ -210,6 +251,7 @@ void register_evaluate_command(CLI::App& app) {
   a->flags = std::make_shared<OptionFlags<PipelineOptions>>(*command, PipelineOptions::table(),
                                                             PipelineOptions{}, kAliases);
   a->recognizer.add_to(*command);
+  a->groups.add_to(*command);
   command->callback([a] { run_evaluate(*a); });
 }
 

@@ -35,6 +35,13 @@ struct MethodSpec {
   CoderType coder = CoderType::llc;
   PoolingType pooling = PoolingType::max;
   std::vector<int> levels{0, 1, 2};  // spatial pyramid levels (empty for mlcw-fsr)
+  // This row's own settings, for ablations: pooling fields without their "pooling." prefix
+  // ("mlcw_level" = "3") and "groups" = "image" (MLCW's folds deal single images) or "layout".
+  std::vector<std::pair<std::string, std::string>> settings{};
+  std::string pooling_name() const;  // "mlcw", or "mlcw @mlcw_level=3@groups=image"
+  // The comparison's pooling options with this row's type, levels and settings.
+  PoolingOptions pooling_options(const PoolingOptions& shared) const;
+  bool single_image_groups() const;  // "groups" = "image"
 };
 
 // The paper's comparison (Tables 1–4 + §4.2 ablation): vq/sc/llc/bce + max; llc + max/mwl/mlcw;
@@ -43,8 +50,9 @@ std::vector<MethodSpec> paper_comparison_methods();
 
 // The methods of a `--methods` text: "paper" (paper_comparison_methods), "lift" (llc and bce,
 // each with max and mlcw: the rows of the MLCW lift) or a comma list of coder+pooling
-// ("llc+max,llc+mlcw"), on levels 0,1,2 (mlcw-fsr: none). icub::Error (bad_usage) naming the
-// unknown coder or pooling.
+// ("llc+max,llc+mlcw"), on levels 0,1,2 (mlcw-fsr: none), each with optional row settings
+// "@key=value" ("llc+mlcw@mlcw_level=3@groups=image"). icub::Error (bad_usage) naming the
+// unknown coder, pooling or setting.
 std::vector<MethodSpec> parse_methods(const std::string& text);
 
 struct ComparisonOptions {

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <tuple>
 
 #include "common/error.hpp"
+#include "common/option_table.hpp"
 #include "evaluation/comparison_stages.hpp"
 #include "recognition/dictionary.hpp"
 
@@ -60,13 +62,58 @@ std::vector<MethodSpec> parse_methods(const std::string& text) {
                         "methods");
     MethodSpec m;
     m.coder = kCoderTypeNames.parse(item.substr(0, plus));
-    m.pooling = kPoolingTypeNames.parse(item.substr(plus + 1));
+    std::size_t at = item.find('@', plus);
+    m.pooling = kPoolingTypeNames.parse(item.substr(plus + 1, at - std::min(at, plus + 1)));
+    while (at != std::string::npos) {
+      const std::size_t next = item.find('@', at + 1);
+      const std::string setting =
+          item.substr(at + 1, next == std::string::npos ? next : next - at - 1);
+      const std::size_t equals = setting.find('=');
+      if (equals == std::string::npos || equals == 0)
+        throw usage_error("'" + setting + "' is not a row setting key=value (e.g. mlcw_level=3)",
+                          "methods");
+      m.settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+      at = next;
+    }
     m.group = m.pooling == max ? "coding" : (m.coder == bce ? "combined" : "pooling");
     if (m.pooling == mlcw_fsr) m.levels.clear();
     methods.push_back(m);
     start = comma + 1;
   }
   return methods;
+}
+
+std::string MethodSpec::pooling_name() const {
+  std::string name = to_string(pooling);
+  if (!settings.empty()) name += ' ';
+  for (const auto& [key, value] : settings) name += '@' + key + '=' + value;
+  return name;
+}
+
+bool MethodSpec::single_image_groups() const {
+  bool single = false;
+  for (const auto& [key, value] : settings)
+    if (key == "groups") single = value == "image";
+  return single;
+}
+
+PoolingOptions MethodSpec::pooling_options(const PoolingOptions& shared) const {
+  PoolingOptions p = shared;
+  p.type = pooling;
+  p.grids.clear();
+  p.levels = levels.empty() ? std::vector<int>{0} : levels;
+  for (const auto& [key, value] : settings) {
+    if (key == "groups") {
+      if (value != "image" && value != "layout")
+        throw usage_error("groups is image or layout in a row setting, not '" + value + "'",
+                          "methods");
+      continue;
+    }
+    if (key == "type" || key == "levels" || key == "grids")
+      throw usage_error("a row's " + key + " is set by its name, not by a setting", "methods");
+    PoolingOptions::table().set(p, "pooling." + key, value);
+  }
+  return p;
 }
 
 void ComparisonOptions::check() const {
@@ -79,13 +126,7 @@ void ComparisonOptions::check() const {
   pipeline.classifier = classifier;
   pipeline.check();
   if (methods.empty()) throw usage_error("no method to compare", "methods");
-  for (const auto& m : methods) {
-    PoolingOptions p = pooling;
-    p.type = m.pooling;
-    p.levels = m.levels.empty() ? std::vector<int>{0} : m.levels;
-    p.grids.clear();
-    p.check();
-  }
+  for (const auto& m : methods) m.pooling_options(pooling).check();
 }
 
 ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& test,
@@ -131,14 +172,14 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
                            "coding test images (" + name + ")");
     for (std::size_t r : rows) {
       const MethodSpec& method = options.methods[r];
-      PoolingOptions pooling = options.pooling;
-      pooling.type = method.pooling;
-      pooling.grids.clear();
-      pooling.levels = method.levels.empty() ? std::vector<int>{0} : method.levels;
-      if (progress)
-        progress("method " + name + " + " + to_string(method.pooling), r, options.methods.size());
+      const PoolingOptions pooling = method.pooling_options(options.pooling);
+      const std::string row_name = name + " + " + method.pooling_name();
+      if (progress) progress("method " + row_name, r, options.methods.size());
+      std::vector<int> single_images(method.single_image_groups() ? train_set.labels.size() : 0);
+      std::iota(single_images.begin(), single_images.end(), 0);
       const detail::PoolingOutcome outcome = detail::evaluate_pooling(
-          pooling, options.normalization, options.classifier, train_set, train_codes, test_set,
+          pooling, options.normalization, options.classifier, train_set,
+          method.single_image_groups() ? single_images : train_set.groups, train_codes, test_set,
           test_codes, sample, report.class_names, options.threads, progress);
       MethodResult& result = report.rows[r];
       result.method = method;
@@ -151,9 +192,8 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
       result.representation_dim = outcome.representation_dim;
       result.details = outcome.details;
       if (progress)
-        progress("method " + name + " + " + to_string(method.pooling) + ": accuracy " +
-                     std::to_string(result.accuracy),
-                 r + 1, options.methods.size());
+        progress("method " + row_name + ": accuracy " + std::to_string(result.accuracy), r + 1,
+                 options.methods.size());
     }
   }
   return report;
@@ -173,7 +213,7 @@ nlohmann::json to_json(const ComparisonReport& report, bool with_map) {
     nlohmann::json row = {
         {"group", r.method.group},
         {"coder", external ? r.external : to_string(r.method.coder)},
-        {"pooling", external ? "" : to_string(r.method.pooling)},
+        {"pooling", external ? "" : r.method.pooling_name()},
         {"levels", external ? std::vector<int>{} : r.method.levels},
         {"accuracy", r.accuracy},
         {"timing_ms",
@@ -210,7 +250,7 @@ std::string to_markdown(const ComparisonReport& report, bool with_map) {
   for (const auto& r : report.rows) {
     const bool external = !r.external.empty();
     out << "| " << r.method.group << " | " << (external ? r.external : to_string(r.method.coder))
-        << " | " << (external ? "—" : to_string(r.method.pooling)) << " | "
+        << " | " << (external ? "—" : r.method.pooling_name()) << " | "
         << (external ? "—" : levels_text(r.method.levels)) << " | " << std::setprecision(1)
         << 100 * r.accuracy << " |";
     if (with_map) out << " " << 100 * r.mean_average_precision << " |";
@@ -247,6 +287,7 @@ std::vector<RowSpread> accuracy_spread(const std::vector<ComparisonReport>& repo
       if (report.rows[r].method.coder != first[r].method.coder ||
           report.rows[r].method.pooling != first[r].method.pooling ||
           report.rows[r].method.levels != first[r].method.levels ||
+          report.rows[r].method.settings != first[r].method.settings ||
           report.rows[r].external != first[r].external)
         throw Error("the comparisons do not have the same rows").field("reports");
   }
@@ -261,7 +302,7 @@ std::vector<RowSpread> accuracy_spread(const std::vector<ComparisonReport>& repo
     for (std::size_t q = 0; q < first.size() && row.external.empty(); ++q) {
       const MethodSpec& m = first[q].method;
       if (q == r || !first[q].external.empty() || m.pooling != PoolingType::max ||
-          m.coder != row.method.coder || m.levels != row.method.levels ||
+          !m.settings.empty() || m.coder != row.method.coder || m.levels != row.method.levels ||
           row.method.pooling == PoolingType::max)
         continue;
       std::vector<double> lifts;
@@ -288,7 +329,7 @@ std::string to_markdown(const std::vector<RowSpread>& rows, int seeds) {
   for (const RowSpread& r : rows) {
     const bool external = !r.external.empty();
     out << "| " << r.method.group << " | " << (external ? r.external : to_string(r.method.coder))
-        << " | " << (external ? "—" : to_string(r.method.pooling)) << " | "
+        << " | " << (external ? "—" : r.method.pooling_name()) << " | "
         << (external ? "—" : levels_text(r.method.levels)) << " | " << 100 * r.mean << " ± "
         << 100 * r.std << " | ";
     if (r.lift_mean)

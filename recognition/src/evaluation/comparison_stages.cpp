@@ -71,9 +71,9 @@ EncodedSet encode_all(const Coder& coder, const std::vector<Descriptors>& descri
 PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
                                 const NormalizationOptions& normalization,
                                 const ClassifierOptions& classifier_options,
-                                const DescribedSet& train, const EncodedSet& train_codes,
-                                const DescribedSet& test, const EncodedSet& test_codes,
-                                const Eigen::MatrixXf& sample,
+                                const DescribedSet& train, const std::vector<int>& train_groups,
+                                const EncodedSet& train_codes, const DescribedSet& test,
+                                const EncodedSet& test_codes, const Eigen::MatrixXf& sample,
                                 const std::vector<std::string>& class_names, int threads,
                                 const Progress& progress) {
   PoolingOutcome outcome;
@@ -83,7 +83,7 @@ PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
   std::unique_ptr<Pooler> pooler = make_pooler(pooling);
   if (pooler->needs_fit()) {
     if (progress) progress("fitting the " + pooler->name() + " pooler", 0, 1);
-    pooler->fit({train_codes.encoded, train.labels, n_classes, sample, train.groups});
+    pooler->fit({train_codes.encoded, train.labels, n_classes, sample, train_groups});
   }
   outcome.representation_dim = pooler->output_dimension(K);
   const auto represent = [&](const DescribedSet& set, const EncodedSet& codes,

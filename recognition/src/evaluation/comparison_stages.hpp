@@ -44,12 +44,14 @@ struct PoolingOutcome {
   nlohmann::json details = nlohmann::json::object();
 };
 
-// Fits `pooling` on the training encodings, trains the classifier, classifies the test set.
+// Fits `pooling` on the training encodings (MLCW's folds by `train_groups`), trains the
+// classifier, classifies the test set.
 PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
                                 const NormalizationOptions& normalization,
                                 const ClassifierOptions& classifier, const DescribedSet& train,
-                                const EncodedSet& train_codes, const DescribedSet& test,
-                                const EncodedSet& test_codes, const Eigen::MatrixXf& sample,
+                                const std::vector<int>& train_groups, const EncodedSet& train_codes,
+                                const DescribedSet& test, const EncodedSet& test_codes,
+                                const Eigen::MatrixXf& sample,
                                 const std::vector<std::string>& class_names, int threads,
                                 const Progress& progress);
 

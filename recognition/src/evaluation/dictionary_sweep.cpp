@@ -54,8 +54,8 @@ SweepReport run_dictionary_sweep(const ImageFolder& train, const ImageFolder& te
       const auto test_codes = detail::encode_all(*coder, test_set.descriptors, options.threads,
                                                  progress, "coding test images (" + what + ")");
       const auto outcome = detail::evaluate_pooling(
-          pooling, options.normalization, options.classifier, train_set, train_codes, test_set,
-          test_codes, sample, train.class_names, options.threads, progress);
+          pooling, options.normalization, options.classifier, train_set, train_set.groups,
+          train_codes, test_set, test_codes, sample, train.class_names, options.threads, progress);
       report.points.push_back(
           SweepPoint{type, K, outcome.evaluation.accuracy, test_codes.coding_ms});
       if (progress)

@@ -95,8 +95,32 @@ TEST(ComparisonMethods, MethodsAreParsedFromTheirNames) {
   EXPECT_EQ(listed[0].group, "coding");
   EXPECT_EQ(listed[0].levels, (std::vector<int>{0, 1, 2}));
   EXPECT_TRUE(listed[1].levels.empty());
-  for (const char* bad : {"llc", "llc+max,", "foo+max", "llc+sum", ""})
+  for (const char* bad :
+       {"llc", "llc+max,", "foo+max", "llc+sum", "", "llc+mlcw@level", "llc+mlcw@=3"})
     EXPECT_THROW(parse_methods(bad), icub::Error) << bad;
+}
+
+TEST(ComparisonMethods, ARowsOwnSettingsChangeOnlyItsPooling) {
+  const auto rows = parse_methods("llc+max,llc+mlcw@mlcw_level=3@groups=image");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].pooling, PoolingType::mlcw);
+  EXPECT_EQ(rows[1].pooling_name(), "mlcw @mlcw_level=3@groups=image");
+  EXPECT_TRUE(rows[1].single_image_groups());
+  EXPECT_FALSE(rows[0].single_image_groups());
+  PoolingOptions shared;
+  shared.mlcw_level = 4;
+  shared.mlcw_c = 2;
+  const PoolingOptions own = rows[1].pooling_options(shared);
+  EXPECT_EQ(own.type, PoolingType::mlcw);
+  EXPECT_EQ(own.mlcw_level, 3);
+  EXPECT_EQ(own.mlcw_c, 2);
+  EXPECT_EQ(rows[0].pooling_options(shared).mlcw_level, 4);
+  for (const char* bad : {"llc+mlcw@nope=1", "llc+mlcw@groups=sequence", "llc+mlcw@type=max",
+                          "llc+mlcw@mlcw_level=x"}) {
+    ComparisonOptions options;
+    options.methods = parse_methods(bad);
+    EXPECT_THROW(options.check(), icub::Error) << bad;
+  }
 }
 
 TEST_F(ComparisonTest, EveryRowWithItsSizeAndAnAccuracy) {
@@ -230,6 +254,11 @@ TEST_F(ComparisonTest, TheLiftRowsGroupsAndTheirMistakes) {
                            (root_ / "train").string() + " --test " + (root_ / "test").string() +
                            " --dict-size 16 --dict-samples 5000 --mlcw-level 2";
   const auto lift = icub::testing::run_command(base + " --methods lift --groups image");
+  const auto rows = icub::testing::run_command(
+      base + " --methods llc+max,llc+mlcw,llc+mlcw@groups=image@mlcw_c=10");
+  ASSERT_EQ(rows.exit_code, 0) << rows.err;
+  EXPECT_NE(rows.out.find("| llc | mlcw @groups=image@mlcw_c=10 | 0,1,2 |"), std::string::npos)
+      << rows.out;
   ASSERT_EQ(lift.exit_code, 0) << lift.err;
   EXPECT_NE(lift.out.find("| combined | bce | mlcw |"), std::string::npos) << lift.out;
   EXPECT_EQ(lift.out.find("| coding | vq |"), std::string::npos) << lift.out;

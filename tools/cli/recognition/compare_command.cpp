@@ -86,7 +86,7 @@ std::string agreement_lines(const std::vector<ComparisonReport>& reports, std::u
       const auto& test = row.details["mid_level_agreement"]["test"];
       if (out.tellp() == 0) out << "\nMLCW mid-level confidences, train (cross-fitted) / test:\n";
       out << "- seed " << seed + s << ", " << to_string(row.method.coder) << " + "
-          << to_string(row.method.pooling) << ": own class " << std::setprecision(3)
+          << row.method.pooling_name() << ": own class " << std::setprecision(3)
           << train["own"].get<double>() << " / " << test["own"].get<double>()
           << ", best other class " << train["best_other"].get<double>() << " / "
           << test["best_other"].get<double>() << ", own class on top in " << std::setprecision(1)
@@ -144,7 +144,7 @@ void run_compare(const CompareArguments& a) {
     for (const RowSpread& r : spread) {
       nlohmann::json row = {{"group", r.method.group},
                             {"coder", r.external.empty() ? to_string(r.method.coder) : r.external},
-                            {"pooling", r.external.empty() ? to_string(r.method.pooling) : ""},
+                            {"pooling", r.external.empty() ? r.method.pooling_name() : ""},
                             {"accuracy_mean", r.mean},
                             {"accuracy_std", r.std}};
       if (r.lift_mean)
@@ -183,7 +183,10 @@ void register_compare_command(CLI::App& app) {
   command
       ->add_option("--methods", a->methods,
                    "The rows: 'paper' (all ten), 'lift' (llc and bce, each with max and mlcw) or "
-                   "a comma list of coder+pooling such as llc+max,llc+mlcw (levels 0,1,2)")
+                   "a comma list of coder+pooling such as llc+max,llc+mlcw (levels 0,1,2), each "
+                   "with optional settings of its own for an ablation: "
+                   "llc+mlcw@mlcw_level=3@mlcw_c=10@combine=mkl@groups=image (descriptors, "
+                   "dictionary and codes are shared by all rows)")
       ->capture_default_str();
   command->add_flag("--map", a->map, "Also report the mean average precision");
   command->add_option("--json", a->json, "Write the rows as JSON here")->check(output_file());

@@ -324,6 +324,29 @@ TEST_F(ComparisonTest, SeveralSeedsGiveTheSpreadTable) {
   EXPECT_EQ(report.at("spread").size(), report.at("reports")[0].at("rows").size());
 }
 
+// Several --train/--test pairs (twin sets of several generation seeds) are summarised as seeds.
+TEST_F(ComparisonTest, SeveralFolderPairsGiveTheSpreadTable) {
+  const std::string train = (root_ / "train").string(), test = (root_ / "test").string();
+  const fs::path json = root_ / "compare-pairs.json";
+  const std::string base = std::string(ICUB_TWIN_CLI) +
+                           " -q compare --dict-size 16 --dict-samples 5000 --mlcw-level 2 "
+                           "--methods llc+max,llc+mlcw";
+  const auto result =
+      icub::testing::run_command(base + " --train " + train + " --test " + test + " --train " +
+                                 test + " --test " + train + " --seed 5 --json " + json.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("Accuracy over 2 seeds"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("- seed 6, llc + mlcw"), std::string::npos) << result.out;
+  const auto report = nlohmann::json::parse(icub::testing::read_text_file(json.string()));
+  ASSERT_EQ(report.at("reports").size(), 2u);
+  EXPECT_EQ(report.at("reports")[0].at("n_train"), 16);  // the first pair: train → test
+  EXPECT_EQ(report.at("reports")[1].at("n_train"), 12);  // the second: test → train
+  const auto unpaired = icub::testing::run_command(base + " --train " + train + " --test " + test +
+                                                   " --train " + test);
+  EXPECT_EQ(unpaired.exit_code, 2);
+  EXPECT_NE(unpaired.err.find("one --test per --train"), std::string::npos) << unpaired.err;
+}
+
 // Another recognizer on the same folders is one more row of the same table.
 TEST_F(ComparisonTest, AnExternalRecognizerIsOneMoreRow) {
   const fs::path json = root_ / "compare-external.json";

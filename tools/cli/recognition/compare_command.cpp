@@ -28,8 +28,8 @@ namespace {
 using namespace icub::recognition;
 
 struct CompareArguments {
-  std::string train;
-  std::string test;
+  std::vector<std::string> train;  // one or more pairs with `test`
+  std::vector<std::string> test;
   std::uint64_t seed = 1;
   int seeds = 1;
   bool map = false;
@@ -111,34 +111,47 @@ void run_compare(const CompareArguments& a) {
     throw usage_error(e.message(), "--methods");
   }
   a.flags->checked([&] { options.check(); });
-  ImageFolder train = scan_image_folder(a.train);
-  a.groups.apply(train);
-  const ImageFolder test = scan_image_folder(a.test);
-  spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
-               test.items.size(), train.class_names.size(), options.dictionary.size);
-  // One comparison per seed (dictionary sample, k-means, folds): seed, seed + 1, ...
+  if (a.train.size() != a.test.size())
+    throw usage_error("give one --test per --train (" + std::to_string(a.train.size()) +
+                          " --train, " + std::to_string(a.test.size()) + " --test)",
+                      "--test");
+  if (a.recognizer.given() && a.train.size() > 1)
+    throw usage_error("an external recognizer is compared on one --train/--test pair",
+                      "--recognizer-command");
+  // One comparison per pair and seed (dictionary sample, k-means, folds): run i has seed + i, so
+  // pairs generated with seeds 1, 2, 3 and --seed 1 vary the generation and the dictionary alike.
+  const std::size_t runs = a.train.size() * static_cast<std::size_t>(a.seeds);
   std::vector<ComparisonReport> reports;
-  for (int s = 0; s < a.seeds; ++s) {
-    ComparisonOptions seeded = options;
-    seeded.dictionary.seed = seeded.pooling.seed = a.seed + static_cast<std::uint64_t>(s);
-    if (a.seeds > 1)
-      spdlog::info("compare: seed {} ({} of {})", seeded.dictionary.seed, s + 1, a.seeds);
-    reports.push_back(run_comparison(
-        train, test, seeded, [](const std::string& what, std::size_t done, std::size_t total) {
-          spdlog::info("compare: {} ({}/{})", what, done, total);
-        }));
-  }
-  if (a.recognizer.given()) {
-    spdlog::info("compare: the external recognizer on the same folders");
-    const MethodResult row = external_row(a, train, test, options.threads);
-    for (ComparisonReport& report : reports) report.rows.push_back(row);
+  for (std::size_t p = 0; p < a.train.size(); ++p) {
+    ImageFolder train = scan_image_folder(a.train[p]);
+    a.groups.apply(train);
+    const ImageFolder test = scan_image_folder(a.test[p]);
+    spdlog::info("compare: {} train / {} test images, {} classes, K = {}", train.items.size(),
+                 test.items.size(), train.class_names.size(), options.dictionary.size);
+    for (int s = 0; s < a.seeds; ++s) {
+      ComparisonOptions seeded = options;
+      seeded.dictionary.seed = seeded.pooling.seed = a.seed + reports.size();
+      if (runs > 1)
+        spdlog::info("compare: seed {} ({} of {})", seeded.dictionary.seed, reports.size() + 1,
+                     runs);
+      reports.push_back(run_comparison(
+          train, test, seeded, [](const std::string& what, std::size_t done, std::size_t total) {
+            spdlog::info("compare: {} ({}/{})", what, done, total);
+          }));
+    }
+    if (a.recognizer.given()) {
+      spdlog::info("compare: the external recognizer on the same folders");
+      const MethodResult row = external_row(a, train, test, options.threads);
+      for (ComparisonReport& report : reports) report.rows.push_back(row);
+    }
   }
   std::string table = to_markdown(reports.front(), a.map);
   nlohmann::json json = to_json(reports.front(), a.map);
-  if (a.seeds > 1) {
+  if (reports.size() > 1) {
     const std::vector<RowSpread> spread = accuracy_spread(reports);
-    table = to_markdown(spread, a.seeds);
-    json = {{"seeds", a.seeds}, {"first_seed", a.seed}, {"reports", nlohmann::json::array()}};
+    const int count = static_cast<int>(reports.size());
+    table = to_markdown(spread, count);
+    json = {{"seeds", count}, {"first_seed", a.seed}, {"reports", nlohmann::json::array()}};
     for (const ComparisonReport& report : reports)
       json["reports"].push_back(to_json(report, a.map));
     for (const RowSpread& r : spread) {
@@ -165,10 +178,14 @@ void register_compare_command(CLI::App& app) {
       "pooling; max/mwl/mlcw with llc; bce + mlcw; and without spatial pyramid (max and mwl on\n"
       "level 0, mlcw feature-space only). Descriptors, dictionary and codes are computed once.");
   auto a = std::make_shared<CompareArguments>();
-  command->add_option("--train", a->train, "Training image folder <root>/<class>/*")
+  command
+      ->add_option("--train", a->train,
+                   "Training image folder <root>/<class>/*; repeat --train/--test for more pairs "
+                   "(e.g. twin sets generated with seeds 1, 2, 3): one comparison each, summarised "
+                   "as with --seeds")
       ->required()
       ->check(input_directory());
-  command->add_option("--test", a->test, "Test image folder (same classes)")
+  command->add_option("--test", a->test, "Test image folder (same classes), one per --train")
       ->required()
       ->check(input_directory());
   command->add_option("--seed", a->seed, "Seed of sampling, k-means, folds")->capture_default_str();

@@ -14,8 +14,7 @@
 //  - mid-level cells at level 2 (4×4 cells of 20×20 px on the 80×80 crops, ~20 descriptors
 //    each): the paper's level 4 on an 80×80 crop leaves 1–2 descriptors per 5×5 px cell, nothing
 //    to pool.
-// Spatial pyramid 0,1,2, MLCW combine "concat", final linear SVM C = 1, as the paper (§4); the
-// cross-fitting deals whole sessions to folds, as the learner deals showings.
+// Spatial pyramid 0,1,2, MLCW combine "concat", final linear SVM C = 1, as the paper (§4).
 // The accuracies this setting gives are in docs/tuning.md#pooling-order-test.
 #include <gtest/gtest.h>
 
@@ -28,7 +27,6 @@ namespace {
 struct Crops {
   std::vector<cv::Mat> images;
   std::vector<int> labels;
-  std::vector<int> sessions;  // MLCW's cross-fitting keeps a session's crops in one fold
 };
 
 // Every `stride`-th crop of one human-mode session of `object`.
@@ -47,7 +45,6 @@ void collect(const std::string& object, int label, std::uint64_t seed, double se
     if (kept++ % stride != 0) continue;
     crops.images.push_back(frame.crop);
     crops.labels.push_back(label);
-    crops.sessions.push_back(static_cast<int>(seed));
   }
 }
 
@@ -62,7 +59,7 @@ double accuracy(recognition::PoolingType pooling, const Crops& train, const Crop
   options.pooling.mlcw_level = 2;  // 4×4 mid-level cells on 80×80 crops
   options.threads = 2;
   recognition::Pipeline pipeline(options);
-  pipeline.fit(train.images, train.labels, names, {}, train.sessions);
+  pipeline.fit(train.images, train.labels, names);
   const std::vector<recognition::Prediction> predictions = pipeline.predict_all(test.images);
   int right = 0;
   for (std::size_t i = 0; i < test.images.size(); ++i) {

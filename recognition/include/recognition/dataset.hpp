@@ -8,8 +8,8 @@
 // and — when images are loaded — every unreadable or empty image, all listed in one error rather
 // than silently skipped.
 //
-// Groups (related images, kept in one fold by MLCW's cross-fitting: grouped_folds.hpp): by
-// default an image's group is its file name without the trailing frame number and separator —
+// Groups (related images, kept in one fold by MLCW's cross-fitting: grouped_folds in pooling.hpp):
+// by default an image's group is its file name without the trailing frame number and separator —
 // `Golden-Delicious_014.jpg` → `Golden-Delicious` (an instance), `mug1_00042.png` → `mug1`, and a
 // folder of `00042.png` frames is one group (one sequence). `group_each_image` makes every image
 // its own group; `read_group_file` takes them from a file of `<path below root> <group>` lines.

@@ -28,13 +28,13 @@
 // grid approximation of two-kernel MKL, NOT SimpleMKL [73].
 //
 // No leak of training scores (cross-fitting): the training images are dealt into F =
-// mlcw_folds folds by group (grouped_folds.hpp: a sequence, an instance or an image with its
-// flip stays in one fold; seeded by pooling.seed); the weights of an image in fold f come
-// from mid-level SVMs trained on the other folds only, while every other image (test images,
-// images added later) uses the SVMs trained on all training images. The pipeline re-pools the
-// training images through the ordinary `pool`, so the pooler recognises them by a 64-bit
-// fingerprint of their codes (FNV-1a over indices and values) recorded at fit time. The fold
-// models and fingerprints are saved with the model, so a loaded pipeline pools exactly alike.
+// mlcw_folds folds by group (grouped_folds in pooling.hpp: a sequence, an instance or an image with
+// its flip stays in one fold; seeded by pooling.seed); the weights of an image in fold f come from
+// mid-level SVMs trained on the other folds only, while every other image (test images, images
+// added later) uses the SVMs trained on all training images. The pipeline re-pools the training
+// images through the ordinary `pool`, so the pooler recognises them by a 64-bit fingerprint of
+// their codes (FNV-1a over indices and values) recorded at fit time. The fold models and
+// fingerprints are saved with the model, so a loaded pipeline pools exactly alike.
 //
 // Cost per image: O(M·k·L) for Φ, O(M·k + p·K·N) for the weights, O(M·k·N) for Ψ (M
 // descriptors, k non-zeros per code, p = 4^l cells) — linear in M, no distance to P centres.
@@ -48,7 +48,6 @@
 #include <unordered_map>
 
 #include "recognition/classifier.hpp"
-#include "recognition/grouped_folds.hpp"
 #include "recognition/pooling.hpp"
 
 namespace icub::recognition {

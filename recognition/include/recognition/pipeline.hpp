@@ -87,8 +87,8 @@ class Pipeline {
   explicit Pipeline(PipelineOptions options);
 
   // `groups`: related images share an id (a sequence, an instance; ImageFolder::groups), and a
-  // trainable pooler's cross-fitting keeps each group in one fold (grouped_folds.hpp); empty:
-  // every image its own group. A flipped copy (augment_flip) is in its image's group.
+  // trainable pooler's cross-fitting keeps each group in one fold (grouped_folds in pooling.hpp);
+  // empty: every image its own group. A flipped copy (augment_flip) is in its image's group.
   void fit(const std::vector<cv::Mat>& images, const std::vector<int>& labels,
            std::vector<std::string> class_names, const Progress& progress = {},
            const std::vector<int>& groups = {});

@@ -9,7 +9,6 @@
 #include "common/json_errors.hpp"
 #include "common/parallel_for.hpp"
 #include "recognition/dense_sift.hpp"
-#include "recognition/grouped_folds.hpp"
 
 namespace icub::recognition {
 namespace {

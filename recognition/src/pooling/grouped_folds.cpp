@@ -1,12 +1,11 @@
-// Folds by group (see grouped_folds.hpp).
-#include "recognition/grouped_folds.hpp"
-
+// Folds by group (grouped_folds in pooling.hpp).
 #include <algorithm>
 #include <map>
 #include <random>
 #include <string>
 
 #include "common/error.hpp"
+#include "recognition/pooling.hpp"
 
 namespace icub::recognition {
 

@@ -56,7 +56,7 @@ class OnTheFlyLearner : public Recognizer {
   std::unique_ptr<recognition::Pipeline> pipeline_;
   // Before the first fit: the crops taught so far, per label in teaching order, each with the
   // number of the `teach` that showed it (the crops of one showing are one group for MLCW's
-  // cross-fitting: recognition/grouped_folds.hpp).
+  // cross-fitting: recognition/pooling.hpp).
   struct PendingClass {
     std::string label;
     std::vector<cv::Mat> crops;

@@ -1,13 +1,12 @@
 // Folds by group: every item in one fold, groups never split, classes balanced, a class with too
 // few groups cut into blocks of consecutive items, seeded.
-#include "recognition/grouped_folds.hpp"
-
 #include <gtest/gtest.h>
 
 #include <map>
 #include <set>
 
 #include "common/error.hpp"
+#include "recognition/pooling.hpp"
 
 namespace {
 

@@ -62,12 +62,34 @@ std::size_t invalid_utf8_offset(const std::string& text) {
   return at;
 }
 
+// The offset of the first control character YAML does not allow in a stream (C0 controls other
+// than tab, line feed and carriage return, and DEL), or text.size(). yaml-cpp reads a NUL inside
+// a scalar as an escape of the next byte (NUL then "_" gave a lone byte 0xA0, not UTF-8).
+std::size_t control_character_offset(const std::string& text) {
+  for (std::size_t at = 0; at < text.size(); ++at) {
+    const auto c = static_cast<unsigned char>(text[at]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return at;
+  }
+  return text.size();
+}
+
 }  // namespace
 
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
-  if (const std::size_t bad = invalid_utf8_offset(text); bad < text.size()) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(bad), '\n');
-    throw Error("not UTF-8 text (byte " + std::to_string(bad) + ")").file(source).line(int(line));
+  const auto line_of = [&](std::size_t at) {
+    return int(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
+  };
+  if (const std::size_t bad = invalid_utf8_offset(text); bad < text.size())
+    throw Error("not UTF-8 text (byte " + std::to_string(bad) + ")")
+        .file(source)
+        .line(line_of(bad));
+  if (const std::size_t bad = control_character_offset(text); bad < text.size()) {
+    const auto code = static_cast<unsigned char>(text[bad]);
+    throw Error("a control character (0x" + std::string(1, "0123456789ABCDEF"[code >> 4]) +
+                "0123456789ABCDEF"[code & 15] + ") at byte " + std::to_string(bad) +
+                " is not allowed in YAML")
+        .file(source)
+        .line(line_of(bad));
   }
   try {
     return YAML::Load(text);

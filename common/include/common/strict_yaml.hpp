@@ -205,8 +205,9 @@ inline constexpr std::uintmax_t kMaxYamlFileBytes = 1u << 20;
 std::string read_yaml_file(const std::string& path, const std::string& what,
                            std::uintmax_t max_bytes = kMaxYamlFileBytes);
 
-// Parses YAML text; a syntax error, or text that is not UTF-8 (YAML is Unicode, and the values
-// end up in JSON reports, which must be UTF-8), is an icub::Error naming `source` and the line.
+// Parses YAML text; a syntax error, text that is not UTF-8 (YAML is Unicode, and the values end
+// up in JSON reports, which must be UTF-8) or a control character YAML does not allow (NUL, ...)
+// is an icub::Error naming `source` and the line.
 YAML::Node load_yaml(const std::string& text, const std::string& source);
 
 // A mapping key as text; a key that is itself a list or a mapping is an error naming `field`.

@@ -214,6 +214,8 @@ TEST(ScenarioSpec, ErrorsNameFileLineAndField) {
        "expected a key", 4},
       {"name: a\nmode: human\nscript:\n  - {[train]: mug}\n", "script[0]", "expected a key", 4},
       {"name: a\nmode: human\nscript: [forget all]\ncriteria: []\n# caf\xe9\n", "", "not UTF-8", 5},
+      // A control character (here DEL; NUL too, which yaml-cpp read as an escape).
+      {"name: a\nmode: human\nscript: [\"name gree\x7f_x\"]\n", "", "control character (0x7F)", 3},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

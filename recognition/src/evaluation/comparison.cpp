@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <numeric>
 #include <sstream>
 #include <tuple>
 
@@ -175,12 +174,11 @@ ComparisonReport run_comparison(const ImageFolder& train, const ImageFolder& tes
       const PoolingOptions pooling = method.pooling_options(options.pooling);
       const std::string row_name = name + " + " + method.pooling_name();
       if (progress) progress("method " + row_name, r, options.methods.size());
-      std::vector<int> single_images(method.single_image_groups() ? train_set.labels.size() : 0);
-      std::iota(single_images.begin(), single_images.end(), 0);
+      const std::vector<int> every_image_alone;  // no groups: each image its own fold unit
       const detail::PoolingOutcome outcome = detail::evaluate_pooling(
           pooling, options.normalization, options.classifier, train_set,
-          method.single_image_groups() ? single_images : train_set.groups, train_codes, test_set,
-          test_codes, sample, report.class_names, options.threads, progress);
+          method.single_image_groups() ? every_image_alone : train_set.groups, train_codes,
+          test_set, test_codes, sample, report.class_names, options.threads, progress);
       MethodResult& result = report.rows[r];
       result.method = method;
       result.accuracy = outcome.evaluation.accuracy;

@@ -1,5 +1,6 @@
 // `--groups layout|image|FILE`, shared by evaluate and compare: how the training images are
-// grouped for MLCW's cross-fitting (grouped_folds in recognition/pooling.hpp, recognition/dataset.hpp).
+// grouped for MLCW's cross-fitting (grouped_folds in recognition/pooling.hpp,
+// recognition/dataset.hpp).
 //   layout  the file names' groups: an instance (`<name>_<n>.jpg`), a sequence (a folder of frames)
 //   image   every image alone (the cross-fitting of the first versions)
 //   FILE    lines `<path below the train folder> <group>`

@@ -6,5 +6,5 @@ add_library(perception STATIC ${perception_sources})
 add_library(icub_twin::perception ALIAS perception)
 target_include_directories(perception PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)
-target_link_libraries(perception PUBLIC icub_common Eigen3::Eigen opencv_core opencv_imgproc)
+target_link_libraries(perception PUBLIC icub_common Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
 icub_twin_target_defaults(perception)

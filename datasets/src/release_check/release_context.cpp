@@ -1,0 +1,355 @@
+#include "release_check/release_context.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <utility>
+
+namespace icub::datasets::release_check {
+namespace {
+
+struct CategoryPart {
+  std::string_view category;
+  int part;
+};
+
+// The loaders take an object's part from this table, not from the folder it is found in.
+constexpr std::array<CategoryPart, 20> kCategoryParts{{
+    {"book", 1},       {"cellphone", 1}, {"mouse", 1},      {"pencilcase", 1}, {"ringbinder", 1},
+    {"hairbrush", 2},  {"hairclip", 2},  {"perfume", 2},    {"sunglasses", 2}, {"wallet", 2},
+    {"flower", 3},     {"glass", 3},     {"mug", 3},        {"remote", 3},     {"soapdispenser", 3},
+    {"bodylotion", 4}, {"ovenglove", 4}, {"sodabottle", 4}, {"sprayer", 4},    {"squeezer", 4},
+}};
+
+constexpr std::array<std::string_view, 4> kPartCategories{
+    "book, cellphone, mouse, pencilcase, ringbinder",
+    "hairbrush, hairclip, perfume, sunglasses, wallet", "flower, glass, mug, remote, soapdispenser",
+    "bodylotion, ovenglove, sodabottle, sprayer, squeezer"};
+
+std::string day_list(const std::vector<int>& days) {
+  std::string text;
+  for (int day : days) text += (text.empty() ? "day" : ", day") + std::to_string(day);
+  return text;
+}
+
+std::string pair_name(int pair) {
+  return "{day" + std::to_string(2 * pair - 1) + ", day" + std::to_string(2 * pair) + "}";
+}
+
+}  // namespace
+
+int part_of_category(std::string_view category) {
+  for (const CategoryPart& entry : kCategoryParts)
+    if (entry.category == category) return entry.part;
+  return 0;
+}
+
+std::string_view categories_of_part(int part) {
+  return part >= 1 && part <= 4 ? kPartCategories[std::size_t(part - 1)] : std::string_view();
+}
+
+bool is_set_name(std::string_view name) {
+  return name == "ROT2D" || name == "ROT3D" || name == "SCALE" || name == "TRANSL" || name == "MIX";
+}
+
+std::optional<int> day_number(std::string_view name) {
+  if (name.size() != 4 || !name.starts_with("day") || name[3] < '1' || name[3] > '8')
+    return std::nullopt;
+  return name[3] - '0';
+}
+
+bool is_object_name(std::string_view object, std::string_view category) {
+  if (!object.starts_with(category)) return false;
+  const std::string_view number = object.substr(category.size());
+  return number == "10" || (number.size() == 1 && number[0] >= '1' && number[0] <= '9');
+}
+
+bool is_eye_name(std::string_view name) {
+  return name == "left" || name == "right";
+}
+
+fs::path DayFolder::full_counterpart() const {
+  // path = <root>/partK_cropped/<category>/<object>/<set>/<day>
+  return path.parent_path().parent_path().parent_path().parent_path().parent_path() /
+         ("part" + std::to_string(part)) / category / object / set / day;
+}
+
+Context::Context(const fs::path& root, const ReleaseCheckOptions& options,
+                 ReleaseCheckReport& report)
+    : root_(root), canonical_root_(fs::canonical(root)), options_(options), report_(report) {}
+
+void Context::deviation(const fs::path& path, int line, std::string_view rule,
+                        std::string message) {
+  ++report_.deviation_count;
+  ++report_.count_by_rule[std::string(rule)];
+  if (report_.deviations.size() < options_.max_reported)
+    report_.deviations.push_back({relative(path), line, std::string(rule), std::move(message)});
+}
+
+std::string Context::relative(const fs::path& path) const {
+  const std::string text = path.lexically_relative(root_).generic_string();
+  if (text.empty() || text == ".") return ".";
+  return text;
+}
+
+bool Context::inside(const fs::path& canonical) const {
+  const auto [root_end, path_end] = std::mismatch(canonical_root_.begin(), canonical_root_.end(),
+                                                  canonical.begin(), canonical.end());
+  (void)path_end;
+  return root_end == canonical_root_.end();
+}
+
+std::optional<std::vector<Entry>> Context::list(const fs::path& folder) {
+  std::error_code error;
+  fs::directory_iterator it(folder, error);
+  if (error) {
+    deviation(folder, 0, "tree.unreadable", "cannot list the folder: " + error.message());
+    return std::nullopt;
+  }
+  std::vector<Entry> entries;
+  while (it != fs::directory_iterator()) {
+    if (entries.size() == kMaxEntries) {
+      deviation(folder, 0, "tree.too_many_entries",
+                "more than " + std::to_string(kMaxEntries) +
+                    " entries (a released folder holds at most a few hundred): not checked");
+      return std::nullopt;
+    }
+    Entry entry{it->path().filename().string(), it->path()};
+    std::error_code entry_error;
+    if (it->is_symlink(entry_error) && !followable(entry)) {
+      it.increment(error);
+      if (error) break;
+      continue;
+    }
+    const fs::file_status status = fs::status(entry.path, entry_error);
+    entry.directory = fs::is_directory(status);
+    entry.regular = fs::is_regular_file(status);
+    entries.push_back(std::move(entry));
+    it.increment(error);
+    if (error) break;
+  }
+  if (error) {
+    deviation(folder, 0, "tree.unreadable", "cannot list the folder: " + error.message());
+    return std::nullopt;
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.name < b.name; });
+  return entries;
+}
+
+bool Context::followable(const Entry& link) {
+  std::error_code error;
+  const fs::path target = fs::canonical(link.path, error);
+  if (error) {
+    deviation(link.path, 0, "tree.unreadable",
+              "a symbolic link that leads nowhere: " + error.message());
+    return false;
+  }
+  if (!inside(target)) {
+    deviation(
+        link.path, 0, "tree.symlink_outside",
+        "a symbolic link to " + target.string() + ", outside the checked folder: not followed");
+    return false;
+  }
+  return true;
+}
+
+bool Context::is_file_inside(const fs::path& path) const {
+  std::error_code error;
+  const fs::path target = fs::canonical(path, error);
+  return !error && inside(target) && fs::is_regular_file(target, error);
+}
+
+bool Context::is_folder_inside(const fs::path& path) const {
+  std::error_code error;
+  const fs::path target = fs::canonical(path, error);
+  return !error && inside(target) && fs::is_directory(target, error);
+}
+
+// Opens an untrusted text file; a failure is reported naming it.
+std::optional<std::ifstream> open_text(Context& context, const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    context.deviation(path, 0, "file.unreadable",
+                      std::string("cannot read it: ") + std::strerror(errno));
+    return std::nullopt;
+  }
+  return in;
+}
+
+// The next line to check, or false at the end (too long lines and read errors reported).
+bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader, std::string& line,
+               int max_lines, std::string_view too_many_rule) {
+  for (;;) {
+    const BoundedLineReader::Status status = reader.next(line);
+    if (status == BoundedLineReader::Status::end) return false;
+    if (status == BoundedLineReader::Status::read_error) {
+      context.deviation(path, reader.number() + 1, "file.unreadable", "a read error");
+      return false;
+    }
+    if (reader.number() > max_lines) {
+      context.deviation(path, reader.number(), too_many_rule,
+                        "more than " + std::to_string(max_lines) + " lines: the rest is not read");
+      return false;
+    }
+    ++context.counts().lines;
+    if (status == BoundedLineReader::Status::line) return true;
+    context.deviation(path, reader.number(), "line.too_long",
+                      "longer than " + std::to_string(kReleaseMaxLineBytes) + " bytes");
+  }
+}
+
+namespace {
+
+void unexpected(Context& context, const Entry& entry, std::string_view expected) {
+  context.deviation(entry.path, 0, "tree.unexpected_entry",
+                    std::string(entry.directory ? "a folder" : "a file") + " where " +
+                        std::string(expected) + " are expected");
+}
+
+// The pair index k of {day(2k-1), day(2k)} when the set's days are one pair (exactly both of it
+// for partK and partK_cropped; one or both for the detection trees), else nullopt (reported).
+std::optional<int> check_days(Context& context, const fs::path& set, TreeKind kind,
+                              const std::vector<int>& days) {
+  const bool both = kind == TreeKind::part || kind == TreeKind::cropped;
+  if (both && days.size() != 2) {
+    context.deviation(set, 0, "day.count",
+                      std::to_string(days.size()) + " day folders" +
+                          (days.empty() ? "" : " (" + day_list(days) + ")") +
+                          ": each set of an object has exactly two, one pair of days");
+    return std::nullopt;
+  }
+  if (days.empty()) return std::nullopt;
+  const int pair = (days.front() + 1) / 2;
+  for (int day : days) {
+    if ((day + 1) / 2 == pair) continue;
+    context.deviation(set, 0, "day.pair",
+                      day_list(days) +
+                          " are not one of the pairs {day1, day2}, {day3, day4}, {day5, day6}, "
+                          "{day7, day8}");
+    return std::nullopt;
+  }
+  return pair;
+}
+
+std::optional<int> walk_set(Context& context, const fs::path& set_path, const DayFolder& set,
+                            const std::function<void(const DayFolder&)>& visit) {
+  const auto entries = context.list(set_path);
+  if (!entries) return std::nullopt;
+  std::vector<int> days;
+  std::vector<DayFolder> folders;
+  for (const Entry& entry : *entries) {
+    const std::optional<int> day = day_number(entry.name);
+    if (!entry.directory) {
+      unexpected(context, entry, "day folders");
+    } else if (!day) {
+      context.deviation(entry.path, 0, "day.name",
+                        "'" + entry.name + "' is not a day folder (day1 .. day8)");
+    } else {
+      days.push_back(*day);
+      DayFolder folder = set;
+      folder.path = entry.path;
+      folder.day = entry.name;
+      folders.push_back(std::move(folder));
+    }
+  }
+  const std::optional<int> pair = check_days(context, set_path, set.kind, days);
+  for (const DayFolder& folder : folders) visit(folder);
+  return pair;
+}
+
+void walk_object(Context& context, const fs::path& object_path, const DayFolder& object,
+                 const std::function<void(const DayFolder&)>& visit) {
+  const auto entries = context.list(object_path);
+  if (!entries) return;
+  std::optional<std::pair<int, std::string>> first;  // the first set's pair of days, its name
+  for (const Entry& entry : *entries) {
+    if (!entry.directory) {
+      unexpected(context, entry, "set folders (ROT2D, ROT3D, SCALE, TRANSL, MIX)");
+      continue;
+    }
+    if (!is_set_name(entry.name)) {
+      context.deviation(
+          entry.path, 0, "set.unknown",
+          "'" + entry.name + "' is none of the sets ROT2D, ROT3D, SCALE, TRANSL, MIX");
+      continue;
+    }
+    DayFolder set = object;
+    set.set = entry.name;
+    const std::optional<int> pair = walk_set(context, entry.path, set, visit);
+    if (!pair) continue;
+    if (!first) {
+      first.emplace(*pair, entry.name);
+    } else if (first->first != *pair) {
+      context.deviation(entry.path, 0, "day.pair_mismatch",
+                        "days " + pair_name(*pair) + " where " + first->second + " has " +
+                            pair_name(first->first) +
+                            ": an object was acquired on one pair of days for all its sets");
+    }
+  }
+}
+
+void walk_category(Context& context, const fs::path& category_path, const DayFolder& category,
+                   const std::function<void(const DayFolder&)>& visit) {
+  const auto entries = context.list(category_path);
+  if (!entries) return;
+  for (const Entry& entry : *entries) {
+    if (!entry.directory) {
+      unexpected(context, entry, "object folders");
+      continue;
+    }
+    if (!is_object_name(entry.name, category.category)) {
+      context.deviation(entry.path, 0, "object.name",
+                        "'" + entry.name + "' is not " + category.category +
+                            "<N> with N = 1..10 (e.g. " + category.category + "1)");
+      continue;
+    }
+    ++context.counts().objects;
+    DayFolder object = category;
+    object.object = entry.name;
+    walk_object(context, entry.path, object, visit);
+  }
+}
+
+}  // namespace
+
+void walk_tree(Context& context, const fs::path& top, TreeKind kind, int part,
+               const std::function<void(const DayFolder&)>& visit) {
+  const auto entries = context.list(top);
+  if (!entries) return;
+  const bool parted = kind == TreeKind::part || kind == TreeKind::cropped;
+  for (const Entry& entry : *entries) {
+    if (!entry.directory) {
+      unexpected(context, entry, "category folders");
+      continue;
+    }
+    const std::string& name = entry.name;
+    if (name.find('_') != std::string::npos) {
+      context.deviation(entry.path, 0, "category.underscore",
+                        "'" + name +
+                            "': category names never contain '_' (file names are "
+                            "split on it)");
+      continue;
+    }
+    const int home = part_of_category(name);
+    if (home == 0) {
+      context.deviation(entry.path, 0, "category.unknown",
+                        "'" + name + "' is none of the 20 categories of the release");
+      continue;
+    }
+    if (parted && home != part) {
+      context.deviation(entry.path, 0, "category.wrong_part",
+                        name + " belongs in part" + std::to_string(home) + " (part" +
+                            std::to_string(part) + " holds " +
+                            std::string(categories_of_part(part)) + ")");
+    }
+    DayFolder category{};
+    category.kind = kind;
+    category.part = part;
+    category.category = name;
+    walk_category(context, entry.path, category, visit);
+  }
+}
+
+}  // namespace icub::datasets::release_check

@@ -1,0 +1,102 @@
+// What the checks of a released iCubWorld Transformations tree share: the release's fixed names
+// (the part table, the sets, the day pairs), the report that deviations go to, a folder listing
+// that stays inside the checked folder, and the walk over <category>/<object>/<SET>/day<D>.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "datasets/icubworld_release_check.hpp"
+#include "release_check/bounded_lines.hpp"
+
+namespace icub::datasets::release_check {
+namespace fs = std::filesystem;
+
+inline constexpr int kImageWidth = 640;
+inline constexpr int kImageHeight = 480;
+inline constexpr int kCropSide = 256;
+// Far above any real folder (< 500 frames), low enough that one folder's names fit in memory.
+inline constexpr std::size_t kMaxEntries = 100000;
+inline constexpr int kMaxInfoLines = 100000;
+inline constexpr std::uintmax_t kMaxXmlBytes = 64 * 1024;
+
+int part_of_category(std::string_view category);  // 1..4 in the released table, 0 if absent
+std::string_view categories_of_part(int part);    // "book, cellphone, ..." for messages
+bool is_set_name(std::string_view name);
+std::optional<int> day_number(std::string_view name);  // "day3" → 3; days 1..8 only
+bool is_object_name(std::string_view object, std::string_view category);  // "mug1".."mug10"
+bool is_eye_name(std::string_view name);                                  // "left", "right"
+
+struct Entry {
+  std::string name;
+  fs::path path;
+  bool directory = false;
+  bool regular = false;
+};
+
+class Context {
+ public:
+  Context(const fs::path& root, const ReleaseCheckOptions& options, ReleaseCheckReport& report);
+
+  void deviation(const fs::path& path, int line, std::string_view rule, std::string message);
+  std::string relative(const fs::path& path) const;
+
+  // The folder's entries by name; links that lead outside the root (or nowhere) are reported and
+  // left out. nullopt, reported, when the folder cannot be listed or is implausibly large.
+  std::optional<std::vector<Entry>> list(const fs::path& folder);
+  // A regular file (after links) inside the root.
+  bool is_file_inside(const fs::path& path) const;
+  bool is_folder_inside(const fs::path& path) const;
+
+  const fs::path& root() const { return root_; }
+  const ReleaseCheckOptions& options() const { return options_; }
+  ReleaseCheckCounts& counts() { return report_.counts; }
+
+ private:
+  bool inside(const fs::path& canonical) const;
+  bool followable(const Entry& link);  // a link to something inside the root (else reported)
+
+  fs::path root_;
+  fs::path canonical_root_;
+  const ReleaseCheckOptions& options_;
+  ReleaseCheckReport& report_;
+};
+
+// Opens an untrusted text file; a failure is reported naming it.
+std::optional<std::ifstream> open_text(Context& context, const fs::path& path);
+// The next line to check, false at the end; too long lines, read errors and more than
+// `max_lines` lines are reported. Counts the lines read.
+bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader, std::string& line,
+               int max_lines, std::string_view too_many_rule);
+
+// The trees of the release, which differ in what their day folders hold.
+enum class TreeKind { part, cropped, images, annotations };
+
+struct DayFolder {
+  fs::path path;
+  TreeKind kind = TreeKind::part;
+  int part = 0;          // K of partK / partK_cropped, 0 for Images and Annotations
+  std::string category;  // "mug"
+  std::string object;    // "mug1"
+  std::string set;       // "ROT2D"
+  std::string day;       // "day3"
+  // The same folder in partK: the frames a crop folder's names must come from.
+  fs::path full_counterpart() const;
+};
+
+// Checks `top`/<category>/<object>/<SET>/day<D> and hands every day folder to `visit`.
+void walk_tree(Context& context, const fs::path& top, TreeKind kind, int part,
+               const std::function<void(const DayFolder&)>& visit);
+
+// The day folders' contents (release_frames.cpp, release_detection.cpp).
+void check_frame_day(Context& context, const DayFolder& day);
+void check_annotation_day(Context& context, const DayFolder& day, bool images_present);
+void check_image_sets(Context& context, const fs::path& top, bool images_present);
+
+}  // namespace icub::datasets::release_check

@@ -1,16 +1,24 @@
 // `icub-twin dataset verify DIR` and `icub-twin dataset merge OUT SHARD_DIR...`: check a
 // generated dataset without generating (datasets/dataset_verification.hpp), and combine shards
 // that wrote their own directories into one dataset (datasets/dataset_merge.hpp).
+// `icub-twin dataset check DIR`: whether DIR is in the released iCubWorld Transformations format
+// (datasets/icubworld_release_check.hpp). JSON (--json FILE): {"root", "ok", "top_folders",
+// "counts": {...}, "deviation_count", "count_by_rule": {rule: n}, "deviations": [{"path",
+// "line", "rule", "message"}]} with the deviations listed up to --max-report.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli/command_registry.hpp"
 #include "cli/path_checks.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_merge.hpp"
 #include "datasets/dataset_verification.hpp"
+#include "datasets/icubworld_release_check.hpp"
 
 namespace icub::cli {
 namespace {
@@ -93,9 +101,100 @@ void run_merge(const MergeArguments& args) {
               result.dataset->manifest.c_str(), result.dataset->summary_json.c_str());
 }
 
+struct CheckArguments {
+  std::string directory;
+  bool any_length = false;
+  std::size_t max_report = 1000;
+  std::string json;
+};
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+nlohmann::json to_json(const datasets::ReleaseCheckReport& report, const std::string& root) {
+  const datasets::ReleaseCheckCounts& c = report.counts;
+  nlohmann::json deviations = nlohmann::json::array();
+  for (const datasets::ReleaseDeviation& d : report.deviations)
+    deviations.push_back(
+        {{"path", d.path}, {"line", d.line}, {"rule", d.rule}, {"message", d.message}});
+  return {{"root", root},
+          {"ok", report.ok()},
+          {"top_folders", report.top_folders},
+          {"counts",
+           {{"parts", c.parts},
+            {"cropped_parts", c.cropped_parts},
+            {"objects", c.objects},
+            {"frame_folders", c.frame_folders},
+            {"frames", c.frames},
+            {"lines", c.lines},
+            {"annotations", c.annotations},
+            {"image_set_ids", c.image_set_ids}}},
+          {"deviation_count", report.deviation_count},
+          {"count_by_rule", report.count_by_rule},
+          {"deviations", deviations}};
+}
+
+// The check only reads DIR; a report written into it would change what it describes.
+void refuse_json_inside(const CheckArguments& args) {
+  if (args.json.empty()) return;
+  const fs::path tree = fs::canonical(args.directory);
+  const fs::path json = fs::weakly_canonical(args.json);
+  const auto [tree_end, json_end] =
+      std::mismatch(tree.begin(), tree.end(), json.begin(), json.end());
+  (void)json_end;
+  if (tree_end == tree.end())
+    throw usage_error("the report would be written inside DIR, which the check never writes to",
+                      "--json");
+}
+
+void run_check(const CheckArguments& args) {
+  refuse_json_inside(args);
+  datasets::ReleaseCheckOptions options;
+  options.check_frame_count = !args.any_length;
+  options.max_reported = args.max_report;
+  const datasets::ReleaseCheckReport report =
+      datasets::check_icubworld_release(args.directory, options);
+  for (const datasets::ReleaseDeviation& d : report.deviations) {
+    if (d.line > 0)
+      std::printf("%s:%d: [%s] %s\n", d.path.c_str(), d.line, d.rule.c_str(), d.message.c_str());
+    else
+      std::printf("%s: [%s] %s\n", d.path.c_str(), d.rule.c_str(), d.message.c_str());
+  }
+  if (report.deviations.size() < report.deviation_count)
+    std::printf("... %zu more deviations not listed (--max-report)\n",
+                report.deviation_count - report.deviations.size());
+  std::string found;
+  for (const std::string& folder : report.top_folders)
+    found += (found.empty() ? "" : ", ") + folder;
+  const datasets::ReleaseCheckCounts& c = report.counts;
+  std::printf("checked %s: %s (%s, %s); %s, %s, %s, %s read; %s, %s\n", args.directory.c_str(),
+              found.empty() ? "nothing of the release" : found.c_str(),
+              plural(c.parts, "part", "parts").c_str(),
+              plural(c.cropped_parts, "cropped part", "cropped parts").c_str(),
+              plural(c.objects, "object", "objects").c_str(),
+              plural(c.frame_folders, "frame folder", "frame folders").c_str(),
+              plural(c.frames, "frame", "frames").c_str(), plural(c.lines, "line", "lines").c_str(),
+              plural(c.annotations, "annotation", "annotations").c_str(),
+              plural(c.image_set_ids, "image-set id", "image-set ids").c_str());
+  if (!report.ok()) std::printf("deviations by rule:\n");
+  for (const auto& [rule, n] : report.count_by_rule) std::printf("  %-28s %zu\n", rule.c_str(), n);
+  if (!args.json.empty())
+    icub::write_file_atomically(args.json, to_json(report, args.directory).dump(2) + "\n");
+  if (report.ok()) {
+    std::printf("no deviations from the released iCubWorld Transformations format\n");
+    return;
+  }
+  throw Error(plural(report.deviation_count, "deviation", "deviations") +
+              " from the released iCubWorld Transformations format")
+      .file(args.directory);
+}
+
 void register_dataset_command(CLI::App& app) {
   auto* dataset = app.add_subcommand(
-      "dataset", "Check a dataset written by `icub-twin generate`, or merge shard directories");
+      "dataset",
+      "Check a dataset written by `icub-twin generate`, merge shard directories, or check a "
+      "tree in the released iCubWorld Transformations format");
   dataset->require_subcommand(1);
 
   auto verify_args = std::make_shared<VerifyArguments>();
@@ -139,6 +238,48 @@ Examples:
                   "Copy every file, also where a hard link could be made (OUT then shares no "
                   "inode with the shards)");
   merge->callback([merge_args] { run_merge(*merge_args); });
+
+  auto check_args = std::make_shared<CheckArguments>();
+  auto* check = dataset->add_subcommand(
+      "check",
+      "Check that DIR is an iCubWorld Transformations tree as the real set was released, so that "
+      "its loaders read it unchanged; only reads DIR. Prints each deviation as "
+      "`path:line: [rule] message` (paths relative to DIR), then what was found and the "
+      "deviations by rule. Exit 0 without deviations, 1 with any.");
+  check->footer(R"(
+What is checked (docs/datasets.md#the-released-icubworld-transformations-format):
+  partK/<category>/<category><N>/<SET>/day<D>/{left,right}/<8 digits>.jpg
+    the category in its part (part1 book cellphone mouse pencilcase ringbinder, part2 hairbrush
+    hairclip perfume sunglasses wallet, part3 flower glass mug remote soapdispenser, part4
+    bodylotion ovenglove sodabottle sprayer squeezer); N = 1..10; SET one of ROT2D ROT3D SCALE
+    TRANSL MIX; two days per set, one pair {day1,day2} .. {day7,day8}, the same for all sets;
+    JPEG 640x480x3 (header and end marker); 100..499 frames per folder (--any-length: any)
+  img_info.txt in each eye folder: a line per frame, `name img_t bb_t bb_cx bb_cy bbpxN bb_tlx
+    bb_tly bb_w bb_h`; names in order, epoch stamps increasing, |img_t - bb_t| <= 0.5 s, a box
+    inside 640x480 (no -1 "no box" lines), even coordinates, bbpxN a multiple of 4 (or -1)
+  img_info_LR.txt in each day folder: 15 fields pairing a right and a left frame of that day,
+    with their img_t as in the eyes' img_info.txt, at most 0.05 s apart
+  partK_cropped/...: crops of at most 256x256, each a frame of the matching partK folder
+  Annotations/<id>.xml (Pascal VOC: filename, size 640x480x3, imgtstamp, day, one object with
+    name = the object, difficult, bndbox inside the image), Images/<id>.jpg, ImageSets/**/*.txt
+    lists of ids such as mug/mug1/ROT2D/day5/left/00000147
+Lines over 4096 bytes, unreadable files and links leading out of DIR are deviations too.
+
+Examples:
+  icub-twin dataset check /data/iCWT
+  icub-twin dataset check small-set --any-length --max-report 20 --json check.json)");
+  check->add_option("DIR", check_args->directory, "The tree's folder (holding part1 .. part4)")
+      ->required()
+      ->check(input_directory());
+  check->add_flag("--any-length", check_args->any_length,
+                  "Accept frame folders of any number of frames (short test sets)");
+  check
+      ->add_option("--max-report", check_args->max_report,
+                   "List at most N deviations (all are counted)")
+      ->capture_default_str();
+  check->add_option("--json", check_args->json, "Write the report as JSON to this file")
+      ->check(output_file());
+  check->callback([check_args] { run_check(*check_args); });
 }
 
 const CommandRegistration registration{"dataset", register_dataset_command};

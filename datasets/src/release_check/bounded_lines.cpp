@@ -12,7 +12,6 @@ BoundedLineReader::Status BoundedLineReader::next(std::string& line) {
   for (;;) {
     const int c = buffer->sbumpc();
     if (c == std::char_traits<char>::eof()) {
-      if (in_.bad()) return Status::read_error;
       if (!any) return Status::end;
       break;
     }

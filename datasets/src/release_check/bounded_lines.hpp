@@ -13,7 +13,7 @@ namespace icub::datasets::release_check {
 
 class BoundedLineReader {
  public:
-  enum class Status { line, too_long, end, read_error };
+  enum class Status { line, too_long, end };
 
   BoundedLineReader(std::istream& in, std::size_t max_bytes) : in_(in), max_bytes_(max_bytes) {}
 

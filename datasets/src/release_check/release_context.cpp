@@ -178,16 +178,12 @@ std::optional<std::ifstream> open_text(Context& context, const fs::path& path) {
   return in;
 }
 
-// The next line to check, or false at the end (too long lines and read errors reported).
+// The next line to check, or false at the end (too long lines reported).
 bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader, std::string& line,
                int max_lines, std::string_view too_many_rule) {
   for (;;) {
     const BoundedLineReader::Status status = reader.next(line);
     if (status == BoundedLineReader::Status::end) return false;
-    if (status == BoundedLineReader::Status::read_error) {
-      context.deviation(path, reader.number() + 1, "file.unreadable", "a read error");
-      return false;
-    }
     if (reader.number() > max_lines) {
       context.deviation(path, reader.number(), too_many_rule,
                         "more than " + std::to_string(max_lines) + " lines: the rest is not read");

@@ -70,8 +70,8 @@ class Context {
 
 // Opens an untrusted text file; a failure is reported naming it.
 std::optional<std::ifstream> open_text(Context& context, const fs::path& path);
-// The next line to check, false at the end; too long lines, read errors and more than
-// `max_lines` lines are reported. Counts the lines read.
+// The next line to check, false at the end; too long lines and more than `max_lines` lines are
+// reported. Counts the lines read.
 bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader, std::string& line,
                int max_lines, std::string_view too_many_rule);
 

@@ -148,8 +148,9 @@ void ObjectSpec::check() const {
     throw Error("id must be at least " + std::to_string(segmentation_id::first_object) +
                 " (lower ids are reserved for background, robot, table, room, demonstrator)")
         .field("id");
-  if (set != "categorization" && set != "icubworld1")
-    throw Error("set must be 'categorization' or 'icubworld1', not '" + set + "'").field("set");
+  if (set != "categorization" && set != "icubworld1" && set != "icwt")
+    throw Error("set must be 'categorization', 'icubworld1' or 'icwt', not '" + set + "'")
+        .field("set");
   if (category.empty()) throw Error("category must not be empty").field("category");
   if (instance < 1) throw Error("instance must be at least 1").field("instance");
   const std::map<std::string, double>* defaults = nullptr;

@@ -1,7 +1,7 @@
 // ObjectCatalogue — the graspable objects of the twin: what each one is (name, category,
 // instance, stable segmentation id), how big and heavy, how slippery, what it looks like.
 //
-// Two sets live in `models/objects/catalogue.yaml` (parsed with yaml-cpp; errors name the file,
+// Three sets live in `models/objects/catalogue.yaml` (parsed with yaml-cpp; errors name the file,
 // line and field):
 //   - "categorization": 10 categories that differ in SHAPE (bottle, mug, box, can, ball, toy_car,
 //     banana, book, duck, hammer), 4 instances each that differ in size, colour and texture,
@@ -9,7 +9,12 @@
 //     (3 training instances + new instances for the categorization test, docs/datasets.md);
 //   - "icubworld1": the 7 objects of iCubWorld 1.0 ("Hello iCubWorld"): bananas, bottle, box,
 //     octopus, pig, sponge, turtle, approximated from primitives and generated meshes; each is its
-//     own category.
+//     own category;
+//   - "icwt": the 20 categories of iCubWorld Transformations (book, cellphone, mouse, ...,
+//     squeezer), 10 instances each named "<category><N>" (e.g. "mug3", no '_': category names
+//     have none), written by tools/catalogue/make_icwt_objects.py from the existing shapes as
+//     stand-ins for the real products (docs/objects.md). Its "mug" and "book" categories share
+//     their names with categorization's: pass the set to categories() and in_category().
 // The geometry comes from `shape` (one builder per shape, object_shapes.hpp) with the bounding
 // box `size`; the object frame is upright (+z up), x forward (mug handle, car front), origin at
 // the centre of the bottom face of the bounding box, so an object rests at z = table top.
@@ -45,7 +50,7 @@ inline constexpr int first_object = 10;
 struct ObjectSpec {
   std::string name;      // unique catalogue name, e.g. "mug_2" or "octopus"
   int id = 0;            // stable segmentation id, ≥ segmentation_id::first_object, unique
-  std::string set;       // "categorization" or "icubworld1"
+  std::string set;       // "categorization", "icubworld1" or "icwt"
   std::string category;  // e.g. "mug"; the iCubWorld 1.0 objects are their own category
   int instance = 1;      // 1-based index within the category
   std::string shape;     // geometry builder: see shape_names() in object_shapes.hpp
@@ -75,7 +80,8 @@ class ObjectCatalogue {
   const ObjectSpec& by_id(int id) const;
   bool contains(const std::string& name) const;
 
-  // Category names in catalogue order, of one set ("categorization", "icubworld1") or all ("").
+  // Category names in catalogue order, of one set ("categorization", "icubworld1", "icwt") or
+  // all ("").
   std::vector<std::string> categories(const std::string& set = "") const;
   // Objects of a category (in instance order), optionally restricted to a set.
   std::vector<const ObjectSpec*> in_category(const std::string& category,

@@ -15,6 +15,10 @@ namespace {
 
 constexpr double kSpacing = 2.0;  // metres between objects, so each view shows one object
 constexpr int kColumnsInWorld = 8;
+// Objects per MuJoCo model: with a hundred or more textured objects in one model, the views
+// rendered through OSMesa showed the first objects untextured (white), so long lists are
+// rendered in several models of this many objects.
+constexpr std::size_t kObjectsPerModel = 64;
 
 Eigen::Vector3d world_position(std::size_t i) {
   return {kSpacing * static_cast<double>(i % kColumnsInWorld),
@@ -65,11 +69,12 @@ void CatalogueSheetOptions::check() const {
           "min_distance", "needs 0.05 < min_distance <= max_distance < 1");
 }
 
-CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& objects,
-                                      const CatalogueSheetOptions& options) {
-  options.check();
-  if (objects.empty()) throw Error("no objects to render").field("objects");
-  GlContext gl;
+namespace {
+
+// Renders objects[0..] (sheet positions first_index + j) from one model into the sheet.
+void render_batch(const std::vector<const ObjectSpec*>& objects, std::size_t first_index,
+                  const CatalogueSheetOptions& options, int columns, int cell_h,
+                  CatalogueSheet& sheet) {
   VirtualFiles files;
   ModelPtr model = sheet_model(objects, options, files);
   DataPtr data = make_data(*model);
@@ -89,15 +94,10 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
   camera.type = mjCAMERA_FREE;
   const mjrRect viewport{0, 0, options.tile, options.tile};
 
-  const int columns = std::min(options.columns, static_cast<int>(objects.size()));
-  const int rows = (static_cast<int>(objects.size()) + columns - 1) / columns;
-  const int label_height = options.labels ? 14 : 0;
-  const int cell_h = options.tile + label_height;
-  CatalogueSheet sheet;
-  sheet.image = cv::Mat(rows * cell_h, columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const ObjectSpec& o = *objects[i];
-    const Eigen::Vector3d at = world_position(i);
+  for (std::size_t j = 0; j < objects.size(); ++j) {
+    const std::size_t i = first_index + j;
+    const ObjectSpec& o = *objects[j];
+    const Eigen::Vector3d at = world_position(j);
     camera.lookat[0] = at.x();
     camera.lookat[1] = at.y();
     camera.lookat[2] = o.size.z() / 2;
@@ -119,7 +119,7 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
     mjv_updateScene(model.get(), data.get(), &visual, nullptr, &camera, mjCAT_ALL, &scene);
     mjr_render(viewport, &scene, &context);
     const cv::Mat ids = read_view(viewport, context);
-    const int body = mj_name2id(model.get(), mjOBJ_BODY, ("sheet_" + std::to_string(i)).c_str());
+    const int body = mj_name2id(model.get(), mjOBJ_BODY, ("sheet_" + std::to_string(j)).c_str());
     view.mask = cv::Mat::zeros(options.tile, options.tile, CV_8U);
     for (int y = 0; y < options.tile; ++y) {
       for (int x = 0; x < options.tile; ++x) {
@@ -149,6 +149,28 @@ CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& obje
   }
   mjr_freeContext(&context);
   mjv_freeScene(&scene);
+}
+
+}  // namespace
+
+CatalogueSheet render_catalogue_sheet(const std::vector<const ObjectSpec*>& objects,
+                                      const CatalogueSheetOptions& options) {
+  options.check();
+  if (objects.empty()) throw Error("no objects to render").field("objects");
+  GlContext gl;
+  const int columns = std::min(options.columns, static_cast<int>(objects.size()));
+  const int rows = (static_cast<int>(objects.size()) + columns - 1) / columns;
+  const int label_height = options.labels ? 14 : 0;
+  const int cell_h = options.tile + label_height;
+  CatalogueSheet sheet;
+  sheet.image = cv::Mat(rows * cell_h, columns * options.tile, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (std::size_t start = 0; start < objects.size(); start += kObjectsPerModel) {
+    const std::vector<const ObjectSpec*> batch(
+        objects.begin() + static_cast<std::ptrdiff_t>(start),
+        objects.begin() +
+            static_cast<std::ptrdiff_t>(std::min(objects.size(), start + kObjectsPerModel)));
+    render_batch(batch, start, options, columns, cell_h, sheet);
+  }
   return sheet;
 }
 

@@ -1,5 +1,6 @@
 // Tests of `icub-twin objects`: the table and JSON lines list the catalogue, filters work, a bad
-// set or category is a usage error (exit 2) naming close categories, --sheet writes a PNG.
+// set or category is a usage error (exit 2) naming the sets or close categories, --sheet writes a
+// PNG.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,12 +26,24 @@ TEST(ObjectsCommand, ListsTheCatalogueAsTableAndJsonLines) {
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_GE(count_lines(all.out), 47);
   EXPECT_NE(all.out.find("\"name\":\"mug_2\""), std::string::npos);
-  const auto mugs = run_command(std::string(ICUB_TWIN_CLI) + " objects --category mug");
+  const auto mugs =
+      run_command(std::string(ICUB_TWIN_CLI) + " objects --set categorization --category mug");
   ASSERT_EQ(mugs.exit_code, 0) << mugs.err;
   EXPECT_EQ(count_lines(mugs.out), 4);
   const auto icw = run_command(std::string(ICUB_TWIN_CLI) + " objects --set icubworld1");
   EXPECT_EQ(count_lines(icw.out), 7);
   EXPECT_NE(icw.out.find("octopus"), std::string::npos);
+  // The iCubWorld Transformations set: 20 categories x 10; its mugs are a category of their own
+  // set (both sets have a "mug" category).
+  const auto icwt = run_command(std::string(ICUB_TWIN_CLI) + " objects --set icwt");
+  ASSERT_EQ(icwt.exit_code, 0) << icwt.err;
+  EXPECT_EQ(count_lines(icwt.out), 200);
+  EXPECT_NE(icwt.out.find("squeezer10"), std::string::npos);
+  const auto icwt_mugs =
+      run_command(std::string(ICUB_TWIN_CLI) + " objects --set icwt --category mug");
+  EXPECT_EQ(count_lines(icwt_mugs.out), 10);
+  const auto all_mugs = run_command(std::string(ICUB_TWIN_CLI) + " objects --category mug");
+  EXPECT_EQ(count_lines(all_mugs.out), 14);
 }
 
 TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
@@ -40,6 +53,7 @@ TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
   EXPECT_NE(category.err.find("mug"), std::string::npos) << category.err;
   const auto set = run_command(std::string(ICUB_TWIN_CLI) + " objects --set nothing");
   EXPECT_EQ(set.exit_code, 2);
+  EXPECT_NE(set.err.find("categorization, icubworld1, icwt"), std::string::npos) << set.err;
   const auto catalogue =
       run_command(std::string(ICUB_TWIN_CLI) + " objects --catalogue /nonexistent.yaml");
   EXPECT_EQ(catalogue.exit_code, 2);  // a missing input named on the command line

@@ -4,6 +4,7 @@
 // --sheet (every listed object alone, from 0.3–0.6 m, as the eyes see it).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -41,8 +42,15 @@ void write_png(const std::string& path, const cv::Mat& image) {
 
 void run_objects(const ObjectsArguments& args) {
   const sim::ObjectCatalogue catalogue = sim::ObjectCatalogue::load(args.catalogue);
-  if (!args.set.empty() && catalogue.in_set(args.set).empty())
-    throw usage_error("no objects in set '" + args.set + "' (categorization, icubworld1)", "--set");
+  if (!args.set.empty() && catalogue.in_set(args.set).empty()) {
+    std::vector<std::string> sets;
+    for (const sim::ObjectSpec& o : catalogue.objects()) {
+      if (std::find(sets.begin(), sets.end(), o.set) == sets.end()) sets.push_back(o.set);
+    }
+    std::string known;
+    for (const std::string& set : sets) known += (known.empty() ? "" : ", ") + set;
+    throw usage_error("no objects in set '" + args.set + "' (" + known + ")", "--set");
+  }
   std::vector<const sim::ObjectSpec*> chosen;
   for (const sim::ObjectSpec& o : catalogue.objects()) {
     if ((args.set.empty() || o.set == args.set) &&
@@ -96,7 +104,7 @@ void register_objects_command(CLI::App& app) {
   command->add_option("--catalogue", args->catalogue, "Catalogue file (YAML)")
       ->capture_default_str()
       ->check(input_file());
-  command->add_option("--set", args->set, "Only this set: categorization or icubworld1");
+  command->add_option("--set", args->set, "Only this set: categorization, icubworld1 or icwt");
   command->add_option("--category", args->category, "Only this category (e.g. mug)");
   command->add_flag("--json", args->json, "One JSON object per line instead of a table");
   command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG")

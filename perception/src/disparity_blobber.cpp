@@ -62,9 +62,31 @@ cv::Mat seen_region(const EyeRectification& eye, cv::Size size, int block_size) 
   cv::Mat seen;
   cv::remap(cv::Mat(size, CV_8U, cv::Scalar(255)), seen, eye.map1, eye.map2, cv::INTER_NEAREST,
             cv::BORDER_CONSTANT, cv::Scalar(0));
-  const int k = block_size + 2;
+  const int k = 2 * block_size + 1;
   cv::erode(seen, seen, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
   return seen;
+}
+
+// Where the mean horizontal gradient over a matching window reaches `min_texture` grey levels.
+cv::Mat textured_region(const cv::Mat& grey_image, int block_size, double min_texture) {
+  cv::Mat gx, mean;
+  cv::Sobel(grey_image, gx, CV_32F, 1, 0, 3, 0.25);  // 0.25: grey levels per pixel
+  gx = cv::abs(gx);
+  cv::boxFilter(gx, mean, CV_32F, cv::Size(block_size + 2, block_size + 2));
+  return mean >= min_texture;
+}
+
+// The median disparity over a mask's pixels (the mask is not empty).
+double median_disparity(const cv::Mat& disparity, const cv::Mat& mask) {
+  std::vector<float> values;
+  for (int r = 0; r < mask.rows; ++r) {
+    const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
+    const float* d = disparity.ptr<float>(r);
+    for (int c = 0; c < mask.cols; ++c)
+      if (in[c] != 0) values.push_back(d[c]);
+  }
+  std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
+  return values[values.size() / 2];
 }
 
 cv::Point2d apply(const cv::Matx33d& H, double x, double y) {
@@ -115,12 +137,11 @@ void DisparityBlobberOptions::check() const {
     throw bad("num_disparities", "must be a positive multiple of 16 below the working width");
   if (block_size < 1 || block_size % 2 == 0 || block_size > 21)
     throw bad("block_size", "must be odd, 1..21");
-  if (!(near_percentile > 0.5 && near_percentile <= 1.0))
-    throw bad("near_percentile", "must be in (0.5, 1]");
   if (!(depth_band_m > 0.0 && depth_band_m < 5.0)) throw bad("depth_band_m", "must be in (0, 5) m");
   if (!(min_blob_fraction > 0.0 && min_blob_fraction < 1.0))
     throw bad("min_blob_fraction", "must be in (0, 1)");
   if (open_radius < 0 || open_radius > 10) throw bad("open_radius", "must be 0..10");
+  if (!(min_texture >= 0.0 && min_texture < 255.0)) throw bad("min_texture", "must be in [0, 255)");
   if (!(max_depth_m > 0.0)) throw bad("max_depth_m", "must be positive");
 }
 
@@ -159,93 +180,136 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
   const cv::Matx33d K1 = opencv_intrinsics(pair.K_left, s), K2 = opencv_intrinsics(pair.K_right, s);
   cv::Mat R1, R2, P1, P2, Q;
   cv::stereoRectify(K1, cv::noArray(), K2, cv::noArray(), work, R, T, R1, R2, P1, P2, Q,
-                    cv::CALIB_ZERO_DISPARITY, /*alpha=*/1.0);
-  const double f = P1.at<double>(0, 0);
-  const double baseline = -P2.at<double>(0, 3) / P2.at<double>(0, 0);
-  if (!(baseline > 0.0))
+                    cv::CALIB_ZERO_DISPARITY);
+  // The rectified cameras keep the left eye's focal length with a centred principal point:
+  // OpenCV's own choice shrinks the view to keep every source pixel, and degenerates when the
+  // eyes verge hard.
+  const double f = K1(0, 0), baseline = cv::norm(T);
+  if (!(R1.at<double>(0, 0) > 0.5 && R2.at<double>(0, 0) > 0.5 && baseline > 0.0))
+    throw usage_error(
+        "the eyes' relative pose cannot be rectified (the left eye must be left "
+        "of the right one, their axes within 60°)",
+        "StereoPair");
+  if (!(-P2.at<double>(0, 3) > 0.0))
     throw usage_error("the left eye is not to the left of the right eye", "StereoPair");
+  const cv::Matx33d Kn(f, 0.0, (work.width - 1) / 2.0, 0.0, f, (work.height - 1) / 2.0, 0.0, 0.0,
+                       1.0);
+  P1 = cv::Mat(
+      cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), 0.0, 0.0, Kn(1, 1), Kn(1, 2), 0.0, 0.0, 0.0, 1.0, 0.0));
+  P2 = cv::Mat(cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), -f * baseline, 0.0, Kn(1, 1), Kn(1, 2), 0.0,
+                           0.0, 0.0, 1.0, 0.0));
   const EyeRectification left_eye = eye_rectification(K1, R1, P1, work);
   const EyeRectification right_eye = eye_rectification(K2, R2, P2, work);
 
   cv::Mat left_rect, right_rect;
   cv::remap(grey(pair.left, work), left_rect, left_eye.map1, left_eye.map2, cv::INTER_LINEAR);
   cv::remap(grey(pair.right, work), right_rect, right_eye.map1, right_eye.map2, cv::INTER_LINEAR);
-  cv::Mat fixed;
-  matcher_->compute(left_rect, right_rect, fixed);
+  // SGBM leaves the first num_disparities columns unmatched: the images are padded on the left
+  // so the whole view is measured (a match into the right eye's padding is dropped below).
+  const int pad = options_.num_disparities;
+  cv::copyMakeBorder(left_rect, left_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(right_rect, right_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  cv::Mat padded;
+  matcher_->compute(left_rect, right_rect, padded);
+  cv::Mat fixed = padded.colRange(pad, padded.cols).clone();
   // Rectification turns the verging eyes' images, leaving blank corners: matches there, or into
-  // the right eye's blank corners, are not measurements.
+  // the right eye's blank corners, are not measurements; nor is a left pixel whose far matches
+  // (small disparities) fall outside the right eye's view, since its true match may be one.
   const cv::Mat left_seen = seen_region(left_eye, work, options_.block_size);
   const cv::Mat right_seen = seen_region(right_eye, work, options_.block_size);
+  // Nor is a match of a window without horizontal texture (a blank wall, the void above the
+  // room): any shift fits it equally well.
+  const cv::Mat textured = textured_region(left_rect.colRange(pad, left_rect.cols),
+                                           options_.block_size, options_.min_texture);
   for (int r = 0; r < fixed.rows; ++r) {
     short* row = fixed.ptr<short>(r);
+    const std::uint8_t* has_texture = textured.ptr<std::uint8_t>(r);
     const std::uint8_t* in_left = left_seen.ptr<std::uint8_t>(r);
     const std::uint8_t* in_right = right_seen.ptr<std::uint8_t>(r);
     for (int c = 0; c < fixed.cols; ++c) {
       if (row[c] <= 0) continue;
       const int match = c - (row[c] + int(kDisparityScale) / 2) / int(kDisparityScale);
-      if (in_left[c] == 0 || match < 0 || in_right[match] == 0) row[c] = -1;
+      if (in_left[c] == 0 || has_texture[c] == 0 || in_right[c] == 0 || match < 0 ||
+          in_right[match] == 0)
+        row[c] = -1;
     }
   }
   fixed.convertTo(last_disparity_, CV_32F, 1.0 / kDisparityScale);
+  // A median removes the specks and streaks that mismatches on repetitive texture leave.
+  cv::medianBlur(last_disparity_, last_disparity_, 5);
 
-  // The nearest depth: a high percentile of the valid disparities, from a histogram.
+  // The nearest depth that holds a blob: from the near end of the disparity histogram, the
+  // depth with `near_count` pixels nearer; if no component of the foreground within the depth
+  // band is big enough (specks of mismatches), the count doubles and the depth moves back.
   const int bins = options_.num_disparities * int(kDisparityScale);
   std::vector<int> histogram(std::size_t(bins), 0);
   int valid = 0;
-  for (int r = 0; r < fixed.rows; ++r) {
-    const short* row = fixed.ptr<short>(r);
-    for (int c = 0; c < fixed.cols; ++c) {
-      if (row[c] <= 0) continue;
-      ++histogram[std::size_t(std::min(int(row[c]), bins - 1))];
+  for (int r = 0; r < last_disparity_.rows; ++r) {
+    const float* row = last_disparity_.ptr<float>(r);
+    for (int c = 0; c < last_disparity_.cols; ++c) {
+      if (row[c] <= 0.0f) continue;
+      ++histogram[std::size_t(std::min(int(row[c] * kDisparityScale), bins - 1))];
       ++valid;
     }
   }
   const int min_pixels =
       std::max(1, int(std::ceil(options_.min_blob_fraction * work.width * work.height)));
   if (valid < min_pixels) return std::nullopt;
-  const long above = std::lround((1.0 - options_.near_percentile) * valid);
-  long seen = 0;
-  int near_bin = bins - 1;
-  for (; near_bin > 0; --near_bin) {
-    seen += histogram[std::size_t(near_bin)];
-    if (seen > above) break;
-  }
-  const double near_disparity = near_bin / kDisparityScale;
-  if (near_disparity <= 0.0) return std::nullopt;
-  const double near_depth = f * baseline / near_disparity;
-  if (near_depth > options_.max_depth_m) return std::nullopt;
-  const double threshold = f * baseline / (near_depth + options_.depth_band_m);
-
-  cv::Mat mask = last_disparity_ >= threshold;
-  if (options_.open_radius > 0) {
-    const int k = 2 * options_.open_radius + 1;
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
-  }
+  const double far_disparity = f * baseline / options_.max_depth_m;
+  // The foreground nearer than `threshold` (a disparity), opened, in connected components.
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0, best_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (area > best_area) best = i, best_area = area;
+  const auto components = [&](double threshold) {
+    cv::Mat mask = last_disparity_ >= threshold;
+    if (options_.open_radius > 0) {
+      const int k = 2 * options_.open_radius + 1;
+      cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                       cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    }
+    return cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  };
+  const auto area = [&](int label) { return stats.at<int>(label, cv::CC_STAT_AREA); };
+  const auto band_threshold = [&](double disparity) {
+    return f * baseline / (f * baseline / disparity + options_.depth_band_m);
+  };
+  int best = 0;
+  for (long near_count = min_pixels / 4; near_count <= valid && best == 0; near_count *= 2) {
+    long seen = 0;
+    int near_bin = bins - 1;
+    for (; near_bin > 0; --near_bin) {
+      seen += histogram[std::size_t(near_bin)];
+      if (seen >= near_count) break;
+    }
+    const double near_disparity = near_bin / kDisparityScale;
+    if (near_disparity <= far_disparity) return std::nullopt;
+    const int n = components(band_threshold(near_disparity));
+    for (int i = 1; i < n; ++i)
+      if (area(i) >= min_pixels && (best == 0 || area(i) > area(best))) best = i;
   }
-  if (best == 0 || best_area < min_pixels) return std::nullopt;
+  if (best == 0) return std::nullopt;
+  // Mismatched specks nearer than the object can set the band too near, cutting the object: the
+  // band is set again behind the blob's own median depth, and the blob is the component of that
+  // foreground that holds most of the first one.
+  const cv::Mat first = labels == best;
+  const int n = components(band_threshold(median_disparity(last_disparity_, first)));
+  std::vector<int> overlap(std::size_t(n), 0);
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const std::uint8_t* in_first = first.ptr<std::uint8_t>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (in_first[c] != 0) ++overlap[std::size_t(row[c])];
+  }
+  best = 0;
+  for (int i = 1; i < n; ++i)
+    if (overlap[std::size_t(i)] > overlap[std::size_t(best)]) best = i;
+  if (best == 0) return std::nullopt;
+  const int best_area = area(best);
 
   const cv::Mat component = labels == best;
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(component, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   std::vector<cv::Point> outline;
   for (const auto& o : outlines) outline.insert(outline.end(), o.begin(), o.end());
-  std::vector<float> values;
-  values.reserve(std::size_t(best_area));
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const float* d = last_disparity_.ptr<float>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (row[c] == best) values.push_back(d[c]);
-  }
-  std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
-  const double disparity = values[values.size() / 2];
+  const double disparity = median_disparity(last_disparity_, component);
 
   DisparityBlob blob;
   blob.disparity_px = disparity;

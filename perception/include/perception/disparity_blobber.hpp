@@ -7,10 +7,12 @@
 //     and rectified with the eyes' actual relative pose (they verge, so their rows do not match
 //     until rectified): cv::stereoRectify on the pinhole intrinsics, zero disparity at infinity.
 //  2. Semi-global block matching (OpenCV's StereoSGBM, 3-way) gives the disparity d; depth is
-//     Z = f·B / d with the rectified focal length f and the baseline B.
-//  3. The nearest depth Z_near is a high percentile of the valid disparities (a few speckles do
-//     not count); the foreground is every pixel within `depth_band_m` behind Z_near, opened to
-//     drop specks; its largest connected component is the blob.
+//     Z = f·B / d with the rectified focal length f and the baseline B. Matches are dropped in
+//     the rectified images' blank corners and where a window has no horizontal texture.
+//  3. The nearest depth Z_near has a few pixels nearer than it (a quarter of the smallest blob);
+//     the foreground is every pixel within `depth_band_m` behind Z_near, opened to drop specks;
+//     its largest connected component is the blob. Mismatches make small near specks: when no
+//     component is big enough, Z_near moves back until one is (twice the pixels nearer).
 //  4. The blob's outline is mapped back through the rectification into the left eye's own
 //     pixels, then scaled up to the input size: box, centroid and pixel count are reported at the
 //     input resolution (at 640×480: the working size's values doubled, so coordinates are even
@@ -48,14 +50,15 @@ struct StereoPair {
 
 struct DisparityBlobberOptions {
   cv::Size working_size{320, 240};  // the tracker's resolution; the input must be a multiple
-  int num_disparities = 96;         // search range (multiple of 16): depths ≥ ~0.16 m at 320×240
+  int num_disparities = 64;         // search range (multiple of 16): depths ≥ ~0.23 m at 320×240
   int block_size = 5;               // SGBM matching window (odd)
-  double near_percentile = 0.995;   // of the valid disparities: the nearest depth
   double depth_band_m = 0.12;       // foreground: within this much behind the nearest depth
   double min_blob_fraction = 0.002;  // smallest blob, as a fraction of the working image
   int open_radius = 1;               // opening of the foreground mask (working pixels)
-  double max_depth_m = 2.5;          // nothing farther counts as a target
-  void check() const;                // throws icub::Error (bad_usage) naming the field
+  // Windows whose mean horizontal gradient is below this (grey levels per pixel) are not matched.
+  double min_texture = 1.0;
+  double max_depth_m = 2.5;  // nothing farther counts as a target
+  void check() const;        // throws icub::Error (bad_usage) naming the field
 };
 
 struct DisparityBlob {

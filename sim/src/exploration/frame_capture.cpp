@@ -129,7 +129,10 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
     RenderRequest right_request;
     right_request.width = out.width;
     right_request.height = out.height;
-    frame.right_rgb = renderer.render(request.right_camera, right_request).rgb;
+    CameraImage right = renderer.render(request.right_camera, right_request);
+    frame.right_rgb = right.rgb;
+    frame.right_K = right.K;
+    frame.right_world_from_camera = right.world_from_camera;
   }
   frame.joints = joint_positions(world);
 

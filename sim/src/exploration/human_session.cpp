@@ -3,10 +3,13 @@
 // iCubWorld Transformations sequence) in front of the robot; the robot's gaze follows the motion
 // detector's box, back-projected at the depth the robot assumes for a demonstration (the
 // distance from its eyes to the middle of the demonstration volume), never at the true position.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/error.hpp"
+#include "perception/disparity_blobber.hpp"
 #include "perception/motion_detector.hpp"
 #include "sim/control/gaze_controller.hpp"
 #include "sim/exploration/exploration_session.hpp"
@@ -23,6 +26,8 @@ constexpr double kGazePeriodS = 0.01;
 // A new fixation is started at most this often: each look_at restarts the minimum-jerk
 // profiles, so re-targeting every frame would keep the eyes at the slow start of the curve.
 constexpr double kRetargetPeriodS = 0.2;
+// The depth cue fixates blobs between these distances from the eyes (m).
+constexpr double kMinFixationM = 0.2, kMaxFixationM = 1.5;
 
 // How a person shows an object to the robot: livelier than the trajectory defaults (whose
 // acceleration bound keeps a 0.3 m volume's spline at a few cm/s), so that the motion detector,
@@ -56,6 +61,18 @@ perception::MotionDetectorOptions detector_options() {
   // A paused object fades into the background in those 4 frames, its blob shrinking: the held
   // box is the one from before (docs/tuning.md#human-mode-detector).
   options.hold_lookback_frames = 4;
+  return options;
+}
+
+// The depth cue works at the real tracker's 320×240 when the eye images are a multiple of it,
+// otherwise at the images' own size.
+perception::DisparityBlobberOptions blobber_options(const SessionOutputs& outputs) {
+  perception::DisparityBlobberOptions options;
+  const bool multiple = outputs.width % 320 == 0 && outputs.height % 240 == 0 &&
+                        outputs.width / 320 == outputs.height / 240;
+  if (!multiple) options.working_size = {outputs.width, outputs.height};
+  options.num_disparities =
+      std::min(options.num_disparities, (options.working_size.width / 2) / 16 * 16);
   return options;
 }
 
@@ -107,14 +124,26 @@ SceneSpec session_scene(const HumanSessionOptions& options) {
   front.intensity = 0.5;
   front.cast_shadow = false;
   spec.lights.push_back(front);
+  if (options.cue == TrackingCue::depth) {
+    // The closest thing in view must be the object, as when the iCubWorld Transformations
+    // demonstrator stood before the robot: no table (nor its objects and clutter) nearer.
+    spec.table.enabled = false;
+    spec.objects.clear();
+  }
   return apply_day(spec, options.common.day);
 }
 
 class HumanSession final : public ExplorationSession {
  public:
   explicit HumanSession(const HumanSessionOptions& options)
-      : options_(options), detector_(detector_options()) {
+      : options_(options),
+        detector_(detector_options()),
+        keep_right_eye_(options.common.outputs.right_eye) {
     options_.check();
+    if (options_.cue == TrackingCue::depth) {
+      options_.common.outputs.right_eye = true;
+      blobber_.emplace(blobber_options(options_.common.outputs));
+    }
     const ObjectSpec& object = ObjectCatalogue::builtin().get(options_.common.object);
     SceneBuildOptions build;
     build.offscreen_width = std::max(640, options_.common.outputs.width);
@@ -190,6 +219,11 @@ class HumanSession final : public ExplorationSession {
     Frame frame = capture_frame(*world_, *renderer_, request);
     frame.index = index_++;
     frame.mode = ExplorationMode::human;
+    if (options_.cue == TrackingCue::depth) {
+      detect_by_depth(frame);
+      if (!keep_right_eye_) frame.right_rgb.release();
+      return frame;
+    }
     const std::optional<perception::MotionDetection> detection =
         detector_.update(frame.rgb, frame.K, frame.world_from_camera.linear());
     set_detected_box(frame,
@@ -197,7 +231,7 @@ class HumanSession final : public ExplorationSession {
                      crop_side_);
     // Only a box seen moving in this frame steers the gaze: a held box (the object paused, or
     // the blob was lost) may be stale.
-    if (detection && detection->blob_pixels > 0) track(detection->box, frame);
+    if (detection && detection->blob_pixels > 0) track(detection->box, frame, depth_estimate_);
     return frame;
   }
 
@@ -216,13 +250,32 @@ class HumanSession final : public ExplorationSession {
     }
   }
 
-  // The gaze follows the detected box's centre, back-projected at the assumed depth.
-  void track(const perception::ImageBox& box, const Frame& frame) {
+  // The closest blob of the two eyes: the box, the tracker's report and the gaze, which
+  // fixates the blob at its measured depth.
+  void detect_by_depth(Frame& frame) {
+    const std::optional<perception::DisparityBlob> blob =
+        blobber_->detect({frame.rgb, frame.right_rgb, frame.K, frame.right_K,
+                          frame.world_from_camera, frame.right_world_from_camera});
+    set_detected_box(frame, blob ? std::optional<perception::ImageBox>(blob->box) : std::nullopt,
+                     crop_side_);
+    if (!blob) return;
+    frame.blob_centroid = blob->centroid;
+    frame.blob_pixels = blob->pixels;
+    frame.right_box_detected = blob->right_box;
+    frame.right_blob_centroid = blob->right_centroid;
+    // A person shows an object at arm's length: a blob depth outside it does not move the eyes
+    // to a fixation the real controller would refuse.
+    if (blob->depth_m >= kMinFixationM && blob->depth_m <= kMaxFixationM)
+      track(blob->box, frame, blob->depth_m);
+  }
+
+  // The gaze follows the detected box's centre, back-projected at `depth` (m, along the axis).
+  void track(const perception::ImageBox& box, const Frame& frame, double depth) {
     const double t = world_->time();
     if (t - last_look_ < kRetargetPeriodS - 1e-9) return;
     const cv::Point2d c = box.centre();
     const Eigen::Vector3d ray = frame.K.inverse() * Eigen::Vector3d(c.x, c.y, 1.0);
-    const Eigen::Vector3d point = frame.world_from_camera * (depth_estimate_ * ray);
+    const Eigen::Vector3d point = frame.world_from_camera * (depth * ray);
     gaze_->look_at(world_->data(), point, t);
     last_look_ = t;
   }
@@ -249,6 +302,8 @@ class HumanSession final : public ExplorationSession {
   std::unique_ptr<GazeController> gaze_;
   std::unique_ptr<SmoothTrajectory> trajectory_;
   perception::MotionDetector detector_;
+  std::optional<perception::DisparityBlobber> blobber_;  // with the depth cue
+  bool keep_right_eye_ = false;  // the caller asked for the right eye (depth renders it anyway)
   double depth_estimate_ = 0.45;
   double last_look_ = -std::numeric_limits<double>::infinity();
   int steps_per_frame_ = 1, gaze_steps_ = 1, frames_total_ = 0, crop_side_ = 80, index_ = 0;

@@ -1,5 +1,6 @@
 // The two on-the-fly acquisition modes of an exploration session, and their one spelling
-// ("human", "robot") in manifests, reports, folder names and command lines.
+// ("human", "robot") in manifests, reports, folder names and command lines; and the two cues a
+// human-mode session can track the object by ("motion", "depth").
 #pragma once
 
 #include <string>
@@ -21,5 +22,12 @@ inline std::string to_string(ExplorationMode mode) {  // "human" | "robot"
 }
 // The inverse of to_string; anything else is an icub::Error (bad_usage) naming `field`.
 ExplorationMode parse_exploration_mode(std::string_view text, const std::string& field = "mode");
+
+// What finds the object in human mode: the independent-motion detector (the paper's acquisitions)
+// or the closest blob in the eyes' disparity map (as the iCubWorld Transformations acquisition
+// did, so that an object turning in place or held still is still found).
+enum class TrackingCue { motion, depth };
+inline constexpr auto kTrackingCueNames = enum_names<TrackingCue>(
+    "tracking cue", {{TrackingCue::motion, "motion"}, {TrackingCue::depth, "depth"}});
 
 }  // namespace icub::sim

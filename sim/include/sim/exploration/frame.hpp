@@ -33,9 +33,18 @@ struct Frame {
   std::optional<cv::Point2d> object_centre_px;  // projection of the object's centre (robot-mode
                                                 // check); capture_frame always sets it
   cv::Mat crop;                                 // square crop around box_detected; empty if none
-  std::map<std::string, double> joints;         // robot joint positions by official name (rad)
+  // The depth cue's own report (none with the motion cue or without a blob): the blob's centroid
+  // and pixel count in the left eye, its box and centroid in the right eye (input pixels).
+  std::optional<cv::Point2d> blob_centroid;
+  int blob_pixels = 0;
+  std::optional<perception::ImageBox> right_box_detected;
+  std::optional<cv::Point2d> right_blob_centroid;
+  std::map<std::string, double> joints;  // robot joint positions by official name (rad)
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();  // OpenCV axes
   Eigen::Matrix3d K = Eigen::Matrix3d::Identity();
+  // The right eye's pose and intrinsics, with SessionOutputs::right_eye.
+  Eigen::Isometry3d right_world_from_camera = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d right_K = Eigen::Matrix3d::Identity();
 };
 
 struct SessionOutputs {

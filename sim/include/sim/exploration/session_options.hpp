@@ -36,6 +36,9 @@ struct HumanSessionOptions {
   // Transformations preset: the object follows this iCubWorld Transformations sequence in front
   // of the eyes (make_transformation_trajectory) instead of a random human trajectory.
   std::optional<Transformation> transformation{};
+  // depth: the gaze and the box follow the closest blob of the two eyes' disparity map
+  // (perception/disparity_blobber.hpp); the right eye is rendered every frame.
+  TrackingCue cue = TrackingCue::motion;
   void check() const;  // throws icub::Error (bad_usage) naming the bad field
 };
 

@@ -74,6 +74,9 @@ std::vector<SceneObjectSpec> place_clutter(const SceneSpec& spec,
   if (!spec.table.enabled) throw Error("clutter needs a table").field("clutter.count");
   std::vector<const ObjectSpec*> pool;
   for (const ObjectSpec& object : catalogue.objects()) {
+    // Without named categories clutter is drawn from the sets that predate the 200 icwt objects:
+    // a seed keeps its scene, and clutter does not turn into the transformations' own objects.
+    if (clutter.categories.empty() && object.set == "icwt") continue;
     if (clutter.categories.empty() ||
         std::find(clutter.categories.begin(), clutter.categories.end(), object.category) !=
             clutter.categories.end()) {

@@ -74,7 +74,8 @@ struct SceneObjectSpec {
 struct ClutterSpec {
   int count = 0;                        // number of clutter objects (0: none)
   unsigned seed = 1;                    // seed of the choice of objects and their placement
-  std::vector<std::string> categories;  // catalogue categories to draw from (empty: any)
+  std::vector<std::string> categories;  // catalogue categories to draw from (empty: any
+                                        // object outside the icwt set)
   double margin = 0.05;                 // keep-out distance from the table edges, m
 };
 

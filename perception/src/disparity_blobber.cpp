@@ -89,6 +89,26 @@ double median_disparity(const cv::Mat& disparity, const cv::Mat& mask) {
   return values[values.size() / 2];
 }
 
+// A plain-coloured surface gives matches only along its edges. A run of unmatched pixels
+// between two matched ones, on a row, takes the farther of the two disparities: inside a plain
+// object both ends are the object; beside an object (a region one eye cannot see) the far end
+// is the background, so no object grows into it. Runs longer than `max_run`, or open at an end,
+// stay unmatched.
+void fill_untextured_runs(cv::Mat& disparity, int max_run) {
+  for (int r = 0; r < disparity.rows; ++r) {
+    float* row = disparity.ptr<float>(r);
+    int last_valid = -1;
+    for (int c = 0; c < disparity.cols; ++c) {
+      if (row[c] <= 0.0f) continue;
+      if (last_valid >= 0 && c - last_valid > 1 && c - last_valid - 1 <= max_run) {
+        const float fill = std::min(row[last_valid], row[c]);
+        for (int k = last_valid + 1; k < c; ++k) row[k] = fill;
+      }
+      last_valid = c;
+    }
+  }
+}
+
 cv::Point2d apply(const cv::Matx33d& H, double x, double y) {
   const cv::Vec3d p = H * cv::Vec3d(x, y, 1.0);
   return {p[0] / p[2], p[1] / p[2]};
@@ -135,6 +155,8 @@ void DisparityBlobberOptions::check() const {
     throw bad("working_size", "must be at least 32×32");
   if (num_disparities < 16 || num_disparities % 16 != 0 || num_disparities >= working_size.width)
     throw bad("num_disparities", "must be a positive multiple of 16 below the working width");
+  if (uniqueness_ratio < 0 || uniqueness_ratio > 100)
+    throw bad("uniqueness_ratio", "must be 0..100 (percent)");
   if (block_size < 1 || block_size % 2 == 0 || block_size > 21)
     throw bad("block_size", "must be odd, 1..21");
   if (!(depth_band_m > 0.0 && depth_band_m < 5.0)) throw bad("depth_band_m", "must be in (0, 5) m");
@@ -150,7 +172,7 @@ DisparityBlobber::DisparityBlobber(DisparityBlobberOptions options) : options_(o
   const int b = options_.block_size;
   matcher_ = cv::StereoSGBM::create(0, options_.num_disparities, b, 8 * b * b, 32 * b * b,
                                     /*disp12MaxDiff=*/1, /*preFilterCap=*/31,
-                                    /*uniquenessRatio=*/15, /*speckleWindowSize=*/100,
+                                    options_.uniqueness_ratio, /*speckleWindowSize=*/100,
                                     /*speckleRange=*/2, cv::StereoSGBM::MODE_SGBM_3WAY);
 }
 
@@ -237,6 +259,7 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
   fixed.convertTo(last_disparity_, CV_32F, 1.0 / kDisparityScale);
   // A median removes the specks and streaks that mismatches on repetitive texture leave.
   cv::medianBlur(last_disparity_, last_disparity_, 5);
+  fill_untextured_runs(last_disparity_, work.width / 4);
 
   // The nearest depth that holds a blob: from the near end of the disparity histogram, the
   // depth with `near_count` pixels nearer; if no component of the foreground within the depth
@@ -271,25 +294,62 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
   const auto band_threshold = [&](double disparity) {
     return f * baseline / (f * baseline / disparity + options_.depth_band_m);
   };
-  int best = 0;
-  for (long near_count = min_pixels / 4; near_count <= valid && best == 0; near_count *= 2) {
-    long seen = 0;
-    int near_bin = bins - 1;
-    for (; near_bin > 0; --near_bin) {
-      seen += histogram[std::size_t(near_bin)];
-      if (seen >= near_count) break;
+  // Mismatches gather along the edge of the measured view (the matcher's paths start there with
+  // no context): a blob touching that edge is taken only when no other one is found.
+  const cv::Mat measured = left_seen & right_seen;
+  cv::Mat inner;
+  const int edge = 2 * options_.block_size + 1;
+  cv::erode(measured, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(edge, edge)));
+  const cv::Mat edge_band = measured & ~inner;
+  const auto touching_edge = [&](int n) {
+    std::vector<char> touching(std::size_t(n), 0);
+    for (int r = 0; r < labels.rows; ++r) {
+      const int* row = labels.ptr<int>(r);
+      const std::uint8_t* band = edge_band.ptr<std::uint8_t>(r);
+      for (int c = 0; c < labels.cols; ++c)
+        if (band[c] != 0) touching[std::size_t(row[c])] = 1;
     }
-    const double near_disparity = near_bin / kDisparityScale;
-    if (near_disparity <= far_disparity) return std::nullopt;
-    const int n = components(band_threshold(near_disparity));
-    for (int i = 1; i < n; ++i)
-      if (area(i) >= min_pixels && (best == 0 || area(i) > area(best))) best = i;
+    return touching;
+  };
+  // Candidates: the components found as Z_near moves back, up to two depth bands behind the
+  // first one found; the largest wins (a speck of mismatches in front of the object is smaller).
+  int best = 0;
+  cv::Mat best_mask;
+  for (int pass = 0; pass < 2 && best == 0; ++pass) {
+    double first_depth = 0.0;
+    int best_area = 0;
+    for (long near_count = min_pixels / 4; near_count <= valid; near_count *= 2) {
+      long seen = 0;
+      int near_bin = bins - 1;
+      for (; near_bin > 0; --near_bin) {
+        seen += histogram[std::size_t(near_bin)];
+        if (seen >= near_count) break;
+      }
+      const double near_disparity = near_bin / kDisparityScale;
+      if (near_disparity <= far_disparity) break;
+      const double near_depth = f * baseline / near_disparity;
+      if (best != 0 && near_depth > first_depth + 2.0 * options_.depth_band_m) break;
+      const int n = components(band_threshold(near_disparity));
+      const std::vector<char> touching = touching_edge(n);
+      int found = 0;
+      for (int i = 1; i < n; ++i)
+        if (area(i) >= min_pixels && (pass == 1 || !touching[std::size_t(i)]) &&
+            (found == 0 || area(i) > area(found)))
+          found = i;
+      if (found == 0) continue;
+      if (best == 0) first_depth = near_depth;
+      if (area(found) > best_area) {
+        best = found;
+        best_area = area(found);
+        best_mask = labels == found;
+      }
+    }
   }
   if (best == 0) return std::nullopt;
   // Mismatched specks nearer than the object can set the band too near, cutting the object: the
   // band is set again behind the blob's own median depth, and the blob is the component of that
   // foreground that holds most of the first one.
-  const cv::Mat first = labels == best;
+  const cv::Mat& first = best_mask;
   const int n = components(band_threshold(median_disparity(last_disparity_, first)));
   std::vector<int> overlap(std::size_t(n), 0);
   for (int r = 0; r < labels.rows; ++r) {

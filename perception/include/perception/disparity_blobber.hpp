@@ -8,11 +8,15 @@
 //     until rectified): cv::stereoRectify on the pinhole intrinsics, zero disparity at infinity.
 //  2. Semi-global block matching (OpenCV's StereoSGBM, 3-way) gives the disparity d; depth is
 //     Z = f·B / d with the rectified focal length f and the baseline B. Matches are dropped in
-//     the rectified images' blank corners and where a window has no horizontal texture.
+//     the rectified images' blank corners and where a window has no horizontal texture; a
+//     median drops specks, and a gap on a row between two matches takes the farther of the two
+//     (the inside of a plain-coloured object, whose edges alone match).
 //  3. The nearest depth Z_near has a few pixels nearer than it (a quarter of the smallest blob);
 //     the foreground is every pixel within `depth_band_m` behind Z_near, opened to drop specks;
 //     its largest connected component is the blob. Mismatches make small near specks: when no
-//     component is big enough, Z_near moves back until one is (twice the pixels nearer).
+//     component is big enough, Z_near moves back until one is (twice the pixels nearer). A
+//     component touching the edge of the measured view (where mismatches gather) is taken only
+//     if there is no other; the band is then set again behind the blob's median depth.
 //  4. The blob's outline is mapped back through the rectification into the left eye's own
 //     pixels, then scaled up to the input size: box, centroid and pixel count are reported at the
 //     input resolution (at 640×480: the working size's values doubled, so coordinates are even
@@ -52,7 +56,10 @@ struct DisparityBlobberOptions {
   cv::Size working_size{320, 240};  // the tracker's resolution; the input must be a multiple
   int num_disparities = 64;         // search range (multiple of 16): depths ≥ ~0.23 m at 320×240
   int block_size = 5;               // SGBM matching window (odd)
-  double depth_band_m = 0.12;       // foreground: within this much behind the nearest depth
+  // SGBM: the best match's cost must beat the second best by this many percent (repetitive
+  // texture has near-equal matches at several disparities).
+  int uniqueness_ratio = 15;
+  double depth_band_m = 0.12;        // foreground: within this much behind the nearest depth
   double min_blob_fraction = 0.002;  // smallest blob, as a fraction of the working image
   int open_radius = 1;               // opening of the foreground mask (working pixels)
   // Windows whose mean horizontal gradient is below this (grey levels per pixel) are not matched.

@@ -55,6 +55,34 @@ int count_pixels_equal(const cv::Mat& segmentation, int id) {
   return cv::countNonZero(segmentation == id);
 }
 
+// The released tree's clock and eyes (transformations): each eye's image stamp is the frame's
+// time after the sequence's start with a few milliseconds of jitter, the blob message's stamp a
+// tracker latency before the left image's, and each eye drops a frame now and then, on its own
+// (docs/datasets.md#the-released-tree-from-the-twin).
+class ReleaseClock {
+ public:
+  static constexpr double kJitterS = 0.004, kMinLatencyS = 0.004, kMaxLatencyS = 0.030;
+  static constexpr double kDropProbability = 0.02;
+  explicit ReleaseClock(std::uint64_t seed) : state_(seed) {}
+  void stamp(FrameOutput& out, const PlannedSequence& sequence) {
+    const double t = sequence.start_time + out.record.t;
+    out.image_time = t + kJitterS * (2.0 * unit() - 1.0);
+    out.right_image_time = t + kJitterS * (2.0 * unit() - 1.0);
+    out.box_time = out.image_time - (kMinLatencyS + (kMaxLatencyS - kMinLatencyS) * unit());
+    out.write_left = unit() >= kDropProbability;
+    out.write_right = unit() >= kDropProbability;
+  }
+
+ private:
+  std::uint64_t state_;
+  double unit() {  // [0, 1) from splitmix64: the same numbers on every machine
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return double((z ^ (z >> 31)) >> 11) * 0x1p-53;
+  }
+};
+
 FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& sequence,
                          int object_id) {
   if (frame.rgb.empty())
@@ -68,7 +96,13 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
   out.frame = std::move(frame.rgb);
   out.right_frame = std::move(frame.right_rgb);
   out.crop = std::move(frame.crop);
-  out.blob_pixels = frame.box_detected ? count_pixels_equal(frame.segmentation, object_id) : 0;
+  // The depth cue reports its blob; otherwise the object's visible pixels stand in for it.
+  out.blob_pixels = !frame.box_detected   ? 0
+                    : frame.blob_centroid ? frame.blob_pixels
+                                          : count_pixels_equal(frame.segmentation, object_id);
+  out.centroid = frame.blob_centroid;
+  out.right_centroid = frame.right_blob_centroid;
+  out.right_box = frame.right_box_detected;
   ManifestRecord& r = out.record;
   r.t = frame.t;
   r.box_detected = frame.box_detected;
@@ -139,6 +173,7 @@ bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& s
   std::unique_ptr<sim::ExplorationSession> session = factory(sequence);
   if (!session) throw Error("the session factory returned no session for " + sequence.key.id());
   SequenceWriter writer(options.out, sequence.key, options.images);
+  ReleaseClock clock(sequence.seed ^ 0xc10c4ull);
   setup_stage.reset();
   for (int i = 0; i < sequence.frames; ++i) {
     if (queue.stopped()) return false;
@@ -149,6 +184,7 @@ bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& s
     sim::Frame frame = session->next_frame();  // simulate, render, capture, detect, crop
     simulate_stage.reset();
     FrameOutput output = frame_output(std::move(frame), i, sequence, object_id);
+    if (writer.paths().released_tree()) clock.stamp(output, sequence);
     {
       const FrameStageScope write_stage(FrameStage::encode_write);
       writer.write_frame(std::move(output));
@@ -274,6 +310,7 @@ GeneratorResult finish_dataset(const fs::path& root, const DatasetPlan& plan,
   summary.sequences_missing = assembled.missing;
   const sim::SessionOutputs& outputs = plan.sequences.front().outputs;
   summary.quality = dataset_quality(result.manifest, outputs.width, outputs.height);
+  if (plan.preset == DatasetPreset::transformations) write_image_sets(root, result.manifest);
   write_file_atomically(result.summary_json, summary_json(summary));
   result.summary = std::move(summary);
   return result;

@@ -30,9 +30,17 @@ PresetDefaults defaults_of(DatasetPreset preset) {
     case DatasetPreset::categorization:
       return {200, 640, 480, 20.0};  // 200 frames (~10 s of observation) at 640×480
     case DatasetPreset::transformations:
-      return {150, 640, 480, 10.0};  // ~10 frames/s, 640×480, left and right
+      return {200, 640, 480, 10.0};  // 20 s at ~10 frames/s, 640×480, left and right
   }
   throw Error("unknown preset").field("GeneratorOptions.preset");
+}
+
+sim::TrackingCue parse_cue(const std::string& text) {
+  try {
+    return sim::kTrackingCueNames.parse(text);
+  } catch (Error& e) {
+    throw e.field("cue");
+  }
 }
 
 // The acquisition days of a preset: same dataset seed and day number → same look everywhere.
@@ -58,13 +66,14 @@ class PlanBuilder {
     height_ = options.height > 0 ? options.height : defaults_.height;
   }
 
-  void add(SequenceKey key, const sim::ObjectSpec& object,
-           std::optional<sim::Transformation> t = {}) {
+  // `frame_factor`: MIX is twice as long as the other transformations.
+  PlannedSequence& add(SequenceKey key, const sim::ObjectSpec& object,
+                       std::optional<sim::Transformation> t = {}, int frame_factor = 1) {
     key.preset = options_.preset;
     PlannedSequence s;
     s.position = sequences_.size();
     s.object = object.name;
-    s.frames = frames_;
+    s.frames = frames_ * frame_factor;
     s.seed =
         derived_seed(options_.seed, std::string(preset_name(options_.preset)) + ":" + key.id());
     s.day = make_day(options_, key.day);
@@ -79,9 +88,15 @@ class PlanBuilder {
       s.outputs.crop_side = std::max(8, 160 * width_ / 640);
     s.outputs.right_eye = options_.preset == DatasetPreset::transformations;
     s.outputs.segmentation_image = true;  // img_info.txt's blobPixels: visible object pixels
+    s.cue = options_.cue.empty()
+                ? (options_.preset == DatasetPreset::transformations ? sim::TrackingCue::depth
+                                                                     : sim::TrackingCue::motion)
+                : parse_cue(options_.cue);
     s.key = std::move(key);
     sequences_.push_back(std::move(s));
+    return sequences_.back();
   }
+  double frame_rate() const { return defaults_.frame_rate; }
 
   std::vector<PlannedSequence> take() { return std::move(sequences_); }
 
@@ -151,16 +166,69 @@ void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& pla
   }
 }
 
-void plan_transformations(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
-  const auto objects = catalogue.in_set("categorization");
-  // No split in iCubWorld Transformations; the manifest says "train" for day 1 and "test" for
-  // day 2, the usual protocol (learn on one day, recognise on the other).
-  for (sim::Transformation t : sim::all_transformations)
-    for (int day : {1, 2})
-      for (const sim::ObjectSpec* o : objects)
-        plan.add(make_key(sim::ExplorationMode::human, day == 1 ? "train" : "test",
-                          std::string(transformation_name(t)), *o, instance_name(*o), day),
-                 *o, t);
+// The iCWT categories a run asks for, in release order; usage errors name the valid ones.
+std::vector<std::string> selected_categories(const std::string& list) {
+  if (list.empty()) return {kIcwtCategories.begin(), kIcwtCategories.end()};
+  std::vector<std::string> wanted;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (icwt_part_of(name) == 0) {
+      std::string valid;
+      for (const std::string_view c : kIcwtCategories)
+        valid += (valid.empty() ? "" : ", ") + std::string(c);
+      throw usage_error(
+          "'" + name + "' is not an iCubWorld Transformations category (" + valid + ")",
+          "categories");
+    }
+    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
+      throw usage_error("'" + name + "' is listed twice", "categories");
+    wanted.push_back(name);
+    start = comma + 1;
+  }
+  std::vector<std::string> ordered;
+  for (const std::string_view c : kIcwtCategories)
+    if (std::find(wanted.begin(), wanted.end(), c) != wanted.end()) ordered.emplace_back(c);
+  return ordered;
+}
+
+// The first image stamp of the plan's day 1 (a Monday in 2016, when the real set was recorded);
+// each later day starts a day later, each object's acquisition on a day kObjectSlotS after the
+// previous object's, with kSetPauseS between its sets.
+constexpr double kFirstDayEpoch = 1465201800.0;  // 2016-06-06 08:30 UTC
+constexpr double kObjectSlotS = 900.0, kSetPauseS = 20.0;
+
+void plan_transformations(const sim::ObjectCatalogue& catalogue, const GeneratorOptions& options,
+                          PlanBuilder& plan) {
+  const int instances = options.instances > 0 ? options.instances : 10;
+  int slot = 0;
+  for (const std::string& category : selected_categories(options.categories)) {
+    for (int n = 1; n <= instances; ++n, ++slot) {
+      const sim::ObjectSpec& o = catalogue.get(category + std::to_string(n));
+      // Each object has its own pair of days, as in the release.
+      const int pair = int(derived_seed(options.seed, "transformations:days:" + o.name) % 4);
+      for (const int day : {2 * pair + 1, 2 * pair + 2}) {
+        // The day's running frame counter and clock, through the object's sets in order.
+        int counter = 1 + int(derived_seed(options.seed, "transformations:counter:" + o.name + ":" +
+                                                             std::to_string(day)) %
+                              9000);
+        double time = kFirstDayEpoch + 86400.0 * (day - 1) + kObjectSlotS * slot;
+        for (sim::Transformation t : sim::all_transformations) {
+          // No split in the release; the manifest says "train" for an object's first day and
+          // "test" for its second, the usual protocol.
+          SequenceKey key =
+              make_key(sim::ExplorationMode::human, day == 2 * pair + 1 ? "train" : "test",
+                       std::string(transformation_name(t)), o, instance_name(o), day);
+          key.first_frame_number = counter;
+          PlannedSequence& s =
+              plan.add(std::move(key), o, t, t == sim::Transformation::mix ? 2 : 1);
+          s.start_time = time;
+          counter += s.frames;
+          time += s.frames / plan.frame_rate() + kSetPauseS;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -228,6 +296,15 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "Generate only shard I of N (I/N, 0-based; auto or auto/N: from the Slurm array "
                "task or Kubernetes Indexed Job)",
                {}, shard_codec())
+          .add("categories", &O::categories,
+               "Transformations: comma-separated iCWT categories (default: all 20), e.g. "
+               "mug,book")
+          .add("instances", &O::instances,
+               "Transformations: instances per category (0: the release's 10)",
+               checks::in_range(0, 10))
+          .add("cue", &O::cue,
+               "Human mode's tracking cue: motion | depth (default: depth for transformations, "
+               "motion otherwise)")
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
           .add("resume", &O::resume,
                "Keep the complete sequences of the directory, redo partial and damaged ones")
@@ -243,6 +320,14 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
               throw usage_error("must lie within 48 .. 1440 (with width 64 .. 1920)", "height");
             if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
               throw usage_error("I/N needs 0 <= I < N", "shard");
+            if (o.preset != DatasetPreset::transformations && !o.categories.empty())
+              throw usage_error("only the transformations preset takes iCWT categories",
+                                "categories");
+            if (o.preset != DatasetPreset::transformations && o.instances != 0)
+              throw usage_error("only the transformations preset takes a number of instances",
+                                "instances");
+            if (!o.cue.empty()) parse_cue(o.cue);
+            selected_categories(o.categories);  // names the valid ones
           });
   return table;
 }
@@ -292,7 +377,7 @@ DatasetPlan plan_dataset(const GeneratorOptions& options) {
       plan_categorization(catalogue, builder);
       break;
     case DatasetPreset::transformations:
-      plan_transformations(catalogue, builder);
+      plan_transformations(catalogue, options, builder);
       break;
   }
   DatasetPlan plan;

@@ -19,7 +19,8 @@ SessionFactory exploration_session_factory(const std::string& scene_path) {
     };
     switch (s.key.mode) {
       case sim::ExplorationMode::human:
-        return sim::make_human_session({.common = common, .transformation = s.transformation});
+        return sim::make_human_session(
+            {.common = common, .transformation = s.transformation, .cue = s.cue});
       case sim::ExplorationMode::robot:
         return sim::make_robot_session({.common = common});
     }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
 
@@ -20,8 +21,20 @@ std::optional<double> DatasetQuality::robot_box_contains_centre_fraction() const
   return double(robot_box_contains_centre) / double(robot_frames_centre_in_image);
 }
 
+std::optional<double> DatasetQuality::released_iou_ge_0_5_fraction() const {
+  if (released_left_frames == 0) return std::nullopt;
+  return double(released_left_iou_ge_0_5) / double(released_left_frames);
+}
+
 void DatasetQuality::add(const ManifestRecord& r, int image_width, int image_height) {
   ++frames;
+  if (!r.not_written.empty()) ++not_written[r.not_written];
+  if (!r.right_image.empty() || !r.not_written.empty()) {  // a released-tree frame
+    if (!r.image.empty()) {
+      ++released_left_frames;
+      if (r.iou >= 0.5) ++released_left_iou_ge_0_5;
+    }
+  }
   if (r.mode == sim::ExplorationMode::human && r.box_true) {
     // "Frames where the object is visible": it has a true box. No detection counts as IoU 0.
     ++human_frames_visible;
@@ -55,6 +68,36 @@ DatasetQuality dataset_quality(const std::filesystem::path& manifest, int image_
     }
   }
   return quality;
+}
+
+void write_image_sets(const std::filesystem::path& root, const std::filesystem::path& manifest) {
+  std::ifstream in(manifest);
+  if (!in) throw Error("cannot open the manifest").file(manifest.string());
+  std::error_code error;
+  std::filesystem::create_directories(root / "ImageSets", error);
+  if (error) throw Error("cannot create: " + error.message()).file((root / "ImageSets").string());
+  AtomicFileWriter train(root / "ImageSets" / "train.txt"), test(root / "ImageSets" / "test.txt");
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    ManifestRecord r;
+    try {
+      r = parse_manifest_line(line);
+    } catch (Error& e) {
+      e.file(manifest.string()).line(number);
+      throw;
+    }
+    // "part3/mug/mug1/ROT2D/day5/left/00005481.jpg" → "mug/mug1/ROT2D/day5/left/00005481"
+    const std::size_t slash = r.image.find('/'), dot = r.image.rfind('.');
+    if (r.image.empty() || !r.image.starts_with("part") || slash == std::string::npos ||
+        dot == std::string::npos || dot < slash)
+      continue;
+    (r.split == "train" ? train : test).write(r.image.substr(slash + 1, dot - slash - 1) + "\n");
+  }
+  train.commit();
+  test.commit();
 }
 
 std::string format_iou_histogram(const DatasetQuality& q) {
@@ -102,6 +145,12 @@ std::string summary_json(const GeneratorSummary& s) {
                               {"counts", s.quality.human_iou_histogram},
                               {"frames_visible", s.quality.human_frames_visible}};
   j["robot_frames_centre_in_image"] = s.quality.robot_frames_centre_in_image;
+  if (s.quality.released_left_frames > 0 || !s.quality.not_written.empty()) {
+    j["released"] = {
+        {"left_frames", s.quality.released_left_frames},
+        {"iou_ge_0_5_fraction", optional_number(s.quality.released_iou_ge_0_5_fraction())},
+        {"not_written", s.quality.not_written}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -12,13 +12,15 @@ namespace icub::datasets {
 namespace fs = std::filesystem;
 namespace {
 
-// The version of the on-disk format: 2 adds the records' file lists and this file's inputs.
-constexpr int kFormatVersion = 2;
+// The version of the on-disk format: 2 adds the records' file lists and this file's inputs; 3
+// writes transformations as the released tree and records its categories, instances and cue.
+constexpr int kFormatVersion = 3;
 
 // The inputs are compared in this order; the first that differs is the one reported.
 constexpr const char* kIdentityKeys[] = {
-    "preset",          "seed",         "frames", "resolution", "scene",
-    "png_compression", "jpeg_quality", "format", "sequences",  "generator_version"};
+    "preset",           "seed",   "frames",     "resolution", "scene", "png_compression",
+    "jpeg_quality",     "format", "categories", "instances",  "cue",   "sequences",
+    "generator_version"};
 
 nlohmann::json scene_identity(const fs::path& scene) {
   if (scene.empty()) return "none";
@@ -57,6 +59,9 @@ nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPl
           {"scene", scene_identity(options.scene)},
           {"png_compression", options.images.png_compression},
           {"jpeg_quality", options.images.jpeg_quality},
+          {"categories", options.categories},
+          {"instances", options.instances},
+          {"cue", options.cue},
           {"sequences", plan.sequences.size()}};
 }
 
@@ -103,6 +108,10 @@ GeneratorOptions options_from_identity(const nlohmann::json& identity, const std
       options.images.png_compression = identity.at("png_compression").get<int>();
     if (identity.contains("jpeg_quality"))
       options.images.jpeg_quality = identity.at("jpeg_quality").get<int>();
+    if (identity.contains("categories"))
+      options.categories = identity.at("categories").get<std::string>();
+    if (identity.contains("instances")) options.instances = identity.at("instances").get<int>();
+    if (identity.contains("cue")) options.cue = identity.at("cue").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw Error("generator.json: " + describe_json_error(e)).file(source);
   } catch (Error& e) {

@@ -9,6 +9,7 @@
 #include "datasets/scheduler_shard.hpp"
 
 namespace icub::datasets {
+namespace fs = std::filesystem;
 namespace {
 
 void check_component(const std::string& value, const char* field) {
@@ -19,13 +20,19 @@ void check_component(const std::string& value, const char* field) {
                       std::string("SequenceKey.") + field);
 }
 
-std::string numbered(int index, const std::string& extension) {
+std::string numbered(int index, const std::string& extension, int digits = 5) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%05d", index);
+  std::snprintf(buffer, sizeof buffer, "%0*d", digits, index);
   return buffer + extension;
 }
 
 }  // namespace
+
+int icwt_part_of(std::string_view category) {
+  for (std::size_t i = 0; i < kIcwtCategories.size(); ++i)
+    if (kIcwtCategories[i] == category) return int(i / 5) + 1;
+  return 0;
+}
 
 std::string_view preset_name(DatasetPreset preset) {
   return kDatasetPresetNames.name_of(preset);
@@ -58,7 +65,7 @@ std::string SequenceKey::id() const {
 }
 
 std::string SequencePaths::frame_name(int index) const {
-  return numbered(index, frame_extension);
+  return numbered(first_frame_number + index, frame_extension, frame_digits);
 }
 std::string SequencePaths::crop_name(int index) const {
   return crop_prefix + numbered(index, ".png");
@@ -79,13 +86,25 @@ SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKe
       paths.crop_prefix = key.instance + "_";
       break;
     case DatasetPreset::transformations: {
+      const int part = icwt_part_of(key.category);
+      if (part == 0)
+        throw usage_error("'" + key.category + "' is not an iCubWorld Transformations category",
+                          "SequenceKey.category");
       const std::string day = "day" + std::to_string(key.day);
-      const auto sequence = root / "Images" / key.category / key.instance / key.set / day;
-      paths.frames_dir = sequence / "left";
-      paths.right_frames_dir = sequence / "right";
+      const fs::path object = fs::path(key.category) / key.instance / key.set / day;
+      const std::string part_name = "part" + std::to_string(part);
+      paths.day_dir = root / part_name / object;
+      paths.frames_dir = paths.day_dir / "left";
+      paths.right_frames_dir = paths.day_dir / "right";
+      paths.cropped_dir = root / (part_name + "_cropped") / object / "left";
+      paths.right_cropped_dir = root / (part_name + "_cropped") / object / "right";
+      paths.annotations_dir = root / "Annotations" / object / "left";
+      paths.detection_images_dir = root / "Images" / object / "left";
       paths.crops_dir = root / "crops" / key.set / day / key.category;
       paths.crop_prefix = key.instance + "_";
       paths.frame_extension = ".jpg";
+      paths.first_frame_number = key.first_frame_number;
+      paths.frame_digits = 8;
       break;
     }
   }
@@ -143,7 +162,8 @@ std::string format_img_info_line(const ImgInfoLine& line) {
     const perception::ImageBox& b = *line.box;
     const long tlx = std::lround(b.x), tly = std::lround(b.y);
     const long w = std::lround(b.width), h = std::lround(b.height);
-    const long cx = std::lround(b.x + 0.5 * b.width), cy = std::lround(b.y + 0.5 * b.height);
+    const cv::Point2d c = line.centre.value_or(b.centre());
+    const long cx = std::lround(c.x), cy = std::lround(c.y);
     std::snprintf(buffer, sizeof buffer, " %.6f %.6f %ld %ld %d %ld %ld %ld %ld", line.image_time,
                   line.box_time, cx, cy, line.blob_pixels, tlx, tly, w, h);
   } else {
@@ -151,6 +171,16 @@ std::string format_img_info_line(const ImgInfoLine& line) {
                   line.box_time);
   }
   return line.name + buffer;
+}
+
+std::string format_img_info_lr_line(const ImgInfoLine& right, const ImgInfoLine& left) {
+  if (!right.box || !left.box)
+    throw Error("img_info_LR.txt pairs frames with a box only").field("ImgInfoLine.box");
+  const std::string right_line = format_img_info_line(right);
+  // The right eye's part stops after its centroid: name img_t bb_t cx cy.
+  std::size_t end = 0;
+  for (int field = 0; field < 5; ++field) end = right_line.find(' ', end + 1);
+  return right_line.substr(0, end) + " " + format_img_info_line(left);
 }
 
 ImgInfoLine parse_img_info_line(std::string_view text) {

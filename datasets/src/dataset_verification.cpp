@@ -45,6 +45,12 @@ struct PendingFolders {
     if (!paths.right_frames_dir.empty())
       prefixes.push_back(relative_name(paths.right_frames_dir, root) + "/");
     prefixes.push_back(relative_name(paths.crops_dir, root) + "/" + paths.crop_prefix);
+    if (paths.released_tree()) {
+      prefixes.push_back(relative_name(paths.day_dir, root) + "/img_info_LR.txt");
+      for (const fs::path* dir : {&paths.cropped_dir, &paths.right_cropped_dir,
+                                  &paths.annotations_dir, &paths.detection_images_dir})
+        prefixes.push_back(relative_name(*dir, root) + "/");
+    }
   }
   bool contain(const std::string& path) const {
     for (const std::string& prefix : prefixes)
@@ -128,7 +134,8 @@ VerificationReport verify_dataset(const fs::path& root, FileCheck check,
   VerificationReport report;
   report.plan_known = plan.has_value();
   const RecordsOnDisk records = records_on_disk(sequences);
-  std::set<std::string> accounted = {"generator.json", "manifest.jsonl", "summary.json"};
+  std::set<std::string> accounted = {"generator.json", "manifest.jsonl", "summary.json",
+                                     "ImageSets/train.txt", "ImageSets/test.txt"};
   for (const std::string& id : records.complete) accounted.insert("sequences/" + id + ".jsonl");
   for (const std::string& id : records.partial)
     accounted.insert("sequences/" + id + ".jsonl.partial");

@@ -14,6 +14,8 @@
 #include "common/json_errors.hpp"
 #include "common/json_integer.hpp"
 #include "datasets/sequence_record.hpp"
+#include "perception/image_crop.hpp"
+#include "voc_annotation.hpp"
 
 namespace icub::datasets {
 namespace fs = std::filesystem;
@@ -90,8 +92,13 @@ void remove_tree(const fs::path& path) {
 
 std::string manifest_line(const ManifestRecord& r) {
   json j = json::object();
-  j["image"] = r.image;
+  j["image"] = r.image.empty() ? json(nullptr) : json(r.image);
   j["crop"] = r.crop.empty() ? json(nullptr) : json(r.crop);
+  // The released tree's two eyes, and why a frame is not in it (transformations only).
+  if (!r.right_image.empty() || !r.not_written.empty()) {
+    j["right_image"] = r.right_image.empty() ? json(nullptr) : json(r.right_image);
+    j["not_written"] = r.not_written.empty() ? json(nullptr) : json(r.not_written);
+  }
   j["t"] = r.t;
   j["mode"] = to_string(r.mode);
   j["split"] = r.split;
@@ -121,9 +128,13 @@ ManifestRecord parse_manifest_line(std::string_view line) {
   }
   if (!j.is_object()) throw Error("a manifest line must be a JSON object").field("manifest");
   ManifestRecord r;
-  r.image = value<std::string>(j, "image");
+  r.image = member(j, "image").is_null() ? std::string() : value<std::string>(j, "image");
   const json& crop = member(j, "crop");
   r.crop = crop.is_null() ? std::string() : value<std::string>(j, "crop");
+  for (const auto& [key, field] :
+       {std::pair{"right_image", &r.right_image}, std::pair{"not_written", &r.not_written}})
+    if (const auto it = j.find(key); it != j.end() && !it->is_null())
+      *field = value<std::string>(j, key);
   r.t = value<double>(j, "t");
   try {
     r.mode = sim::parse_exploration_mode(value<std::string>(j, "mode"), "manifest.mode");
@@ -213,6 +224,12 @@ void clear_sequence(const fs::path& root, const SequenceKey& key) {
   const SequencePaths paths = sequence_paths(root, key);
   remove_tree(paths.frames_dir);
   if (!paths.right_frames_dir.empty()) remove_tree(paths.right_frames_dir);
+  if (paths.released_tree()) {
+    remove_tree(paths.day_dir / "img_info_LR.txt");
+    for (const fs::path* dir : {&paths.cropped_dir, &paths.right_cropped_dir,
+                                &paths.annotations_dir, &paths.detection_images_dir})
+      remove_tree(*dir);
+  }
   if (paths.crop_prefix.empty()) {
     remove_tree(paths.crops_dir);
   } else if (fs::is_directory(paths.crops_dir)) {
@@ -235,6 +252,10 @@ SequencePaths prepared_paths(const fs::path& root, const SequenceKey& key) {
   SequencePaths paths = sequence_paths(root, key);
   make_directories(paths.frames_dir);
   if (!paths.right_frames_dir.empty()) make_directories(paths.right_frames_dir);
+  if (paths.released_tree())
+    for (const fs::path* dir : {&paths.cropped_dir, &paths.right_cropped_dir,
+                                &paths.annotations_dir, &paths.detection_images_dir})
+      make_directories(*dir);
   make_directories(paths.crops_dir);
   make_directories(paths.manifest.parent_path());
   return paths;
@@ -254,15 +275,21 @@ SequenceWriter::SequenceWriter(fs::path root, SequenceKey key, ImageWriteOptions
 void SequenceWriter::write_frame(FrameOutput frame) {
   if (committed_) throw Error("write after commit").file(paths_.manifest.string());
   const std::string name = paths_.frame_name(frame.index);
-  const fs::path image = paths_.frames_dir / name;
-  write_image(image, frame.frame);
-  if (!frame.right_frame.empty()) {
-    if (paths_.right_frames_dir.empty())
-      throw Error("this preset has no right-eye frames").field("FrameOutput.right_frame");
-    write_image(paths_.right_frames_dir / name, frame.right_frame);
-  }
   ManifestRecord& record = frame.record;
-  record.image = relative_to_root(image, root_);
+  if (paths_.released_tree()) {
+    write_released_frame(frame, name);
+  } else {
+    const fs::path image = paths_.frames_dir / name;
+    write_image(image, frame.frame);
+    if (!frame.right_frame.empty()) {
+      if (paths_.right_frames_dir.empty())
+        throw Error("this preset has no right-eye frames").field("FrameOutput.right_frame");
+      write_image(paths_.right_frames_dir / name, frame.right_frame);
+    }
+    record.image = relative_to_root(image, root_);
+    img_info_.push_back(format_img_info_line({name, record.t, frame.box_time.value_or(record.t),
+                                              record.box_detected, frame.blob_pixels}));
+  }
   record.crop.clear();
   if (!frame.crop.empty()) {
     const fs::path crop = paths_.crops_dir / paths_.crop_name(frame.index);
@@ -278,8 +305,79 @@ void SequenceWriter::write_frame(FrameOutput frame) {
   record.iou =
       record.box_detected && record.box_true ? iou(*record.box_detected, *record.box_true) : 0.0;
   manifest_.append(record);
-  img_info_.push_back(format_img_info_line(
-      {name, record.t, frame.box_time.value_or(record.t), record.box_detected, frame.blob_pixels}));
+}
+
+void SequenceWriter::write_released_frame(FrameOutput& frame, const std::string& name) {
+  ManifestRecord& record = frame.record;
+  const std::optional<perception::ImageBox>& box = record.box_detected;
+  // The real acquisition wrote a frame only when the tracker had a blob.
+  if (!box) {
+    frame.write_left = frame.write_right = false;
+    record.not_written = "no blob";
+  }
+  if (frame.write_right && frame.right_frame.empty())
+    throw Error("the released tree needs the right eye").field("FrameOutput.right_frame");
+  const ImgInfoLine left{name, frame.image_time,  frame.box_time.value_or(frame.image_time),
+                         box,  frame.blob_pixels, frame.centroid};
+  const ImgInfoLine right{name,
+                          frame.right_image_time,
+                          left.box_time,
+                          frame.right_box ? frame.right_box : box,
+                          frame.blob_pixels,
+                          frame.right_centroid ? frame.right_centroid : frame.centroid};
+  const int cropped_side = std::min({256, frame.frame.cols, frame.frame.rows});
+  if (frame.write_left) {
+    const fs::path image = paths_.frames_dir / name;
+    write_image(image, frame.frame);
+    record.image = relative_to_root(image, root_);
+    // The detection release's Images/ tree shares the left frames' bytes.
+    const fs::path link = paths_.detection_images_dir / name;
+    const fs::path temporary = paths_.detection_images_dir / ("." + name + ".tmp-link");
+    std::error_code error;
+    fs::remove(temporary, error);
+    fs::create_hard_link(image, temporary, error);
+    if (!error) fs::rename(temporary, link, error);
+    if (error) throw Error("cannot link the frame: " + error.message()).file(link.string());
+    const RecordedFile written = files_.back();
+    files_.push_back({relative_to_root(link, root_), written.bytes, written.fnv1a64});
+    const std::string stem = name.substr(0, name.size() - paths_.frame_extension.size());
+    VocAnnotation annotation;
+    annotation.folder = relative_to_root(paths_.annotations_dir, root_ / "Annotations");
+    annotation.filename = stem;
+    annotation.size = frame.frame.size();
+    annotation.image_time = left.image_time;
+    annotation.box_time = left.box_time;
+    annotation.day = "day" + std::to_string(key_.day);
+    annotation.object = key_.instance;
+    annotation.category = key_.category;
+    annotation.set = key_.set;
+    annotation.box = *box;
+    annotation.centroid = frame.centroid.value_or(box->centre());
+    annotation.blob_pixels = frame.blob_pixels;
+    write_text(paths_.annotations_dir / (stem + ".xml"), voc_annotation_xml(annotation));
+    write_image(paths_.cropped_dir / name,
+                perception::crop_square(frame.frame, *box, cropped_side).image);
+    img_info_.push_back(format_img_info_line(left));
+  } else if (record.not_written.empty()) {
+    record.not_written = "dropped by the left eye";
+  }
+  if (frame.write_right) {
+    const fs::path image = paths_.right_frames_dir / name;
+    write_image(image, frame.right_frame);
+    record.right_image = relative_to_root(image, root_);
+    write_image(paths_.right_cropped_dir / name,
+                perception::crop_square(frame.right_frame, *right.box, cropped_side).image);
+    right_img_info_.push_back(format_img_info_line(right));
+  } else if (record.not_written.empty()) {
+    record.not_written = "dropped by the right eye";
+  }
+  if (frame.write_left && frame.write_right)
+    img_info_lr_.push_back(format_img_info_lr_line(right, left));
+}
+
+void SequenceWriter::write_text(const fs::path& path, const std::string& text) {
+  write_file_atomically(path, text);
+  files_.push_back({relative_to_root(path, root_), text.size(), fnv1a64(text)});
 }
 
 void SequenceWriter::write_image(const fs::path& path, const cv::Mat& image) {
@@ -296,11 +394,16 @@ void SequenceWriter::write_image(const fs::path& path, const cv::Mat& image) {
 
 void SequenceWriter::commit() {
   if (committed_) return;
-  std::string text;
-  for (const std::string& line : img_info_) text += line + "\n";
-  const fs::path img_info = paths_.frames_dir / "img_info.txt";
-  write_file_atomically(img_info, text);
-  files_.push_back({relative_to_root(img_info, root_), text.size(), fnv1a64(text)});
+  const auto lines = [](const std::vector<std::string>& list) {
+    std::string text;
+    for (const std::string& line : list) text += line + "\n";
+    return text;
+  };
+  write_text(paths_.frames_dir / "img_info.txt", lines(img_info_));
+  if (paths_.released_tree()) {
+    write_text(paths_.right_frames_dir / "img_info.txt", lines(right_img_info_));
+    write_text(paths_.day_dir / "img_info_LR.txt", lines(img_info_lr_));
+  }
   // Every image of the sequence reaches the disk before the completion marker does.
   const int directory = ::open(paths_.frames_dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (directory < 0 || ::syncfs(directory) != 0) {

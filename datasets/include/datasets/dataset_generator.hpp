@@ -13,9 +13,12 @@
 //    new instance 4, day 2), robot (instances 1–3, robot mode, day 2), background (instances
 //    1–3, day 3 with stronger background and clutter changes); 200 frames each, 640×480, crops
 //    160×160 (scaled with the width);
-//  - transformations: every "categorization" object × {ROT2D, ROT3D, SCALE, TRANSL, MIX} ×
-//    days {1, 2}, human mode following make_transformation_trajectory, left and right eye,
-//    150 frames at 10 frames/s, 640×480.
+//  - transformations (iCubWorld Transformations): the "icwt" catalogue objects (`categories`,
+//    default all 20, × `instances`, default 10) × each object's own pair of days (one of
+//    {1,2}, {3,4}, {5,6}, {7,8}, from the seed) × {ROT2D, ROT3D, SCALE, TRANSL, MIX}, human mode
+//    following make_transformation_trajectory and tracked by depth, left and right eye, 200
+//    frames at 10 frames/s (MIX twice as many), 640×480, written as the released tree
+//    (dataset_layout.hpp) with a running frame counter and absolute time stamps per object-day.
 // The days of a preset share one AcquisitionDay per index (seed from the dataset seed and the
 // day), so all sequences of a day have the same look, as in iCubWorld.
 //
@@ -40,6 +43,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,15 +67,20 @@ struct PlannedSequence;
 
 struct GeneratorOptions {
   DatasetPreset preset = DatasetPreset::hello_icubworld;
-  std::filesystem::path out;    // dataset root (created unless dry_run)
-  std::uint64_t seed = 1;       // dataset seed: every sequence and day seed derives from it
-  int frames = 0;               // frames per sequence; 0 → the preset's (500 / 200 / 150)
+  std::filesystem::path out;  // dataset root (created unless dry_run)
+  std::uint64_t seed = 1;     // dataset seed: every sequence and day seed derives from it
+  int frames = 0;  // frames per sequence; 0 → the preset's (500 / 200 / 200; MIX twice that)
   int width = 0, height = 0;    // eye image size; 0 → the preset's (320×240 / 640×480)
   ShardSpec shard;              // this run's part of the plan
   int jobs = 1;                 // worker threads, each with its own sessions and GL context
   bool resume = false;          // skip complete sequences (partial and damaged ones are redone)
   bool verify = false;          // with resume: check the checksum of every file, not only its size
   std::filesystem::path scene;  // the scene file the factory loads ("" → the built-in scene)
+  // Transformations only: comma-separated iCWT categories ("" → all 20, in release order) and
+  // instances per category (0 → the release's 10).
+  std::string categories;
+  int instances = 0;
+  std::string cue;  // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
   // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
   // docs/tuning.md#png-setting).
   ImageWriteOptions images{.png_compression = kPngFastest};
@@ -98,6 +107,8 @@ struct PlannedSequence {
   sim::AcquisitionDay day;  // day.index == key.day
   std::optional<sim::Transformation> transformation;  // transformations preset only
   sim::SessionOutputs outputs;                        // size, crop side, frame rate, right eye
+  sim::TrackingCue cue = sim::TrackingCue::motion;    // human mode
+  double start_time = 0.0;  // transformations: epoch seconds of the first frame's image
 };
 
 struct DatasetPlan {
@@ -135,13 +146,22 @@ struct DatasetQuality {
   std::uint64_t robot_frames_centre_in_image = 0;  // robot-mode frames whose object centre
   std::uint64_t robot_box_contains_centre = 0;     // projects inside the image
   std::vector<std::uint64_t> human_iou_histogram = std::vector<std::uint64_t>(10, 0);  // [0,.1)…
+  // The released tree (transformations): frames its left eye wrote, those of them whose box has
+  // IoU ≥ 0.5 with the true box, and the frames left out by reason ("no blob", ...).
+  std::uint64_t released_left_frames = 0, released_left_iou_ge_0_5 = 0;
+  std::map<std::string, std::uint64_t> not_written{};
   std::optional<double> human_iou_ge_0_5_fraction() const;           // none without such frames
   std::optional<double> robot_box_contains_centre_fraction() const;  // idem
+  std::optional<double> released_iou_ge_0_5_fraction() const;        // idem
   void add(const ManifestRecord& record, int image_width, int image_height);
 };
 // Streams a manifest file (memory does not grow with it).
 DatasetQuality dataset_quality(const std::filesystem::path& manifest, int image_width,
                                int image_height);
+// The detection release's lists (transformations): ImageSets/train.txt and test.txt, the ids
+// ("mug/mug1/ROT2D/day5/left/00005481") of the left frames written on each object's first and
+// second day, streamed from the manifest.
+void write_image_sets(const std::filesystem::path& root, const std::filesystem::path& manifest);
 // The IoU distribution as a few lines of text ("[0.0, 0.1)  12  ####").
 std::string format_iou_histogram(const DatasetQuality& quality);
 

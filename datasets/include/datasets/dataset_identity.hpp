@@ -1,8 +1,9 @@
 // DIR/generator.json: every input that shapes a dataset's bytes (docs/reliability.md), written
 // by the first run into DIR and compared by every later one, by `dataset merge` across shard
 // directories and by `dataset verify` to know the plan:
-//   {"format": 2, "generator_version": "0.1.0", "preset", "seed", "frames", "resolution": [w, h],
-//    "scene": {"path", "fnv1a64"} or "none", "png_compression", "jpeg_quality", "sequences"}
+//   {"format": 3, "generator_version": "0.1.0", "preset", "seed", "frames", "resolution": [w, h],
+//    "scene": {"path", "fnv1a64"} or "none", "png_compression", "jpeg_quality", "categories",
+//    "instances", "cue", "sequences"}
 #pragma once
 
 #include <filesystem>

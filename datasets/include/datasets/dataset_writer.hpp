@@ -5,7 +5,9 @@
 //   {"image": path, "crop": path|null, "t": s, "mode": "human|robot", "split": ..., "set": ...,
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
-//    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null}
+//    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null,
+//    transformations only: "right_image": path|null, "not_written": reason|null}
+// ("image" is null for a transformations frame the left eye did not write.)
 // ("object_centre_px", the projection of the object's centre, serves the robot-mode quality
 // check; lines without it parse as null.) Paths are relative to the dataset
 // root; "iou" is 0 when either box is missing; camera_pose is the world-from-camera pose (position
@@ -62,6 +64,9 @@ struct ManifestRecord {
   std::array<double, 7> camera_pose{0, 0, 0, 1, 0, 0, 0};  // x y z qw qx qy qz
   std::uint64_t seed = 0;
   std::optional<cv::Point2d> object_centre_px;  // projection of the object's centre, if known
+  // Transformations: the right eye's frame ("" if not written), and why a frame is missing from
+  // the released tree ("" if both eyes wrote it): "no blob", "dropped by the left eye", ...
+  std::string right_image{}, not_written{};
 
   bool operator==(const ManifestRecord&) const = default;
 };
@@ -106,6 +111,13 @@ struct FrameOutput {
   ManifestRecord record;           // the writer fills in image, crop, iou and the key's fields
   int blob_pixels = 0;             // for img_info.txt
   std::optional<double> box_time;  // for img_info.txt; none → record.t
+  // The released tree (transformations): each eye's image time stamp (epoch seconds), whether
+  // the eye writes the frame (none → record.not_written says why), the tracker's centroid and
+  // the right eye's box.
+  double image_time = 0.0, right_image_time = 0.0;
+  bool write_left = true, write_right = true;
+  std::optional<cv::Point2d> centroid{}, right_centroid{};
+  std::optional<perception::ImageBox> right_box{};
 };
 
 class SequenceWriter {
@@ -129,12 +141,15 @@ class SequenceWriter {
   ImageWriteOptions images_;
   SequencePaths paths_;
   ManifestWriter manifest_;
-  std::vector<std::string> img_info_;
+  std::vector<std::string> img_info_, right_img_info_, img_info_lr_;
   std::vector<RecordedFile> files_;  // every file written so far, with size and checksum
   bool committed_ = false;
 
   // Encodes, checksums the encoded bytes and writes them atomically.
   void write_image(const std::filesystem::path& path, const cv::Mat& image);
+  void write_text(const std::filesystem::path& path, const std::string& text);
+  // The transformations frame into the released tree: eyes, cropped, detection release.
+  void write_released_frame(FrameOutput& frame, const std::string& name);
 };
 
 // Removes the files a sequence owns (its frame directories, its crops, its manifests).

@@ -4,28 +4,13 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <string>
 #include <utility>
+
+#include "datasets/dataset_layout.hpp"
 
 namespace icub::datasets::release_check {
 namespace {
-
-struct CategoryPart {
-  std::string_view category;
-  int part;
-};
-
-// The loaders take an object's part from this table, not from the folder it is found in.
-constexpr std::array<CategoryPart, 20> kCategoryParts{{
-    {"book", 1},       {"cellphone", 1}, {"mouse", 1},      {"pencilcase", 1}, {"ringbinder", 1},
-    {"hairbrush", 2},  {"hairclip", 2},  {"perfume", 2},    {"sunglasses", 2}, {"wallet", 2},
-    {"flower", 3},     {"glass", 3},     {"mug", 3},        {"remote", 3},     {"soapdispenser", 3},
-    {"bodylotion", 4}, {"ovenglove", 4}, {"sodabottle", 4}, {"sprayer", 4},    {"squeezer", 4},
-}};
-
-constexpr std::array<std::string_view, 4> kPartCategories{
-    "book, cellphone, mouse, pencilcase, ringbinder",
-    "hairbrush, hairclip, perfume, sunglasses, wallet", "flower, glass, mug, remote, soapdispenser",
-    "bodylotion, ovenglove, sodabottle, sprayer, squeezer"};
 
 std::string day_list(const std::vector<int>& days) {
   std::string text;
@@ -40,13 +25,20 @@ std::string pair_name(int pair) {
 }  // namespace
 
 int part_of_category(std::string_view category) {
-  for (const CategoryPart& entry : kCategoryParts)
-    if (entry.category == category) return entry.part;
-  return 0;
+  return icwt_part_of(category);
 }
 
 std::string_view categories_of_part(int part) {
-  return part >= 1 && part <= 4 ? kPartCategories[std::size_t(part - 1)] : std::string_view();
+  static const std::array<std::string, 4> lists = [] {
+    std::array<std::string, 4> text;
+    for (const std::string_view category : kIcwtCategories) {
+      std::string& list = text[std::size_t(icwt_part_of(category) - 1)];
+      list += (list.empty() ? "" : ", ") + std::string(category);
+    }
+    return text;
+  }();
+  return part >= 1 && part <= 4 ? std::string_view(lists[std::size_t(part - 1)])
+                                : std::string_view();
 }
 
 bool is_set_name(std::string_view name) {

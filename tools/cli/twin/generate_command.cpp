@@ -27,8 +27,9 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset", "out",  "seed",   "frames",
-                                       "shard",  "jobs", "resume", "verify"};
+const std::vector<std::string> kFields{"preset",     "out",       "seed",  "frames",
+                                       "categories", "instances", "cue",   "shard",
+                                       "jobs",       "resume",    "verify"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -129,6 +130,13 @@ void print_summary(const datasets::GeneratorResult& result) {
   std::printf("robot mode: FK box contains the object's centre on %s of the frames\n",
               fraction(s.quality.robot_box_contains_centre_fraction()).c_str());
   std::printf("%s", datasets::format_iou_histogram(s.quality).c_str());
+  if (s.quality.released_left_frames > 0 || !s.quality.not_written.empty()) {
+    std::printf("released tree: %llu left frames written, box IoU >= 0.5 on %s of them\n",
+                (unsigned long long)s.quality.released_left_frames,
+                fraction(s.quality.released_iou_ge_0_5_fraction()).c_str());
+    for (const auto& [reason, count] : s.quality.not_written)
+      std::printf("  not written (%s): %llu frames\n", reason.c_str(), (unsigned long long)count);
+  }
   std::printf("manifest: %s\nsummary:  %s\n", result.manifest.c_str(), result.summary_json.c_str());
   if (!s.sequences_missing.empty())
     spdlog::warn(
@@ -174,15 +182,26 @@ Presets (the layouts of the released iCubWorld sets):
                    background; 640x480, crops 160x160
                      DIR/frames/<set>/<category>/<instance>/NNNNN.png
                      DIR/crops/<set>/<category>/<instance>_NNNNN.png
-  transformations  40 objects x {ROT2D, ROT3D, SCALE, TRANSL, MIX} x days {1, 2}, 150 frames at
-                   10 frames/s, left and right eye, 640x480
-                     DIR/Images/<category>/<instance>/<set>/day<N>/{left,right}/NNNNN.jpg
-                     DIR/crops/<set>/day<N>/<category>/<instance>_NNNNN.png
+  transformations  iCubWorld Transformations, as released: the 20 iCWT categories (--categories
+                   mug,book selects) x 10 instances (--instances N) x {ROT2D, ROT3D, SCALE,
+                   TRANSL, MIX} x each object's own pair of days; 200 frames at ~10 frames/s
+                   (MIX 400), left and right eye, 640x480, tracked by depth (--cue depth):
+                     DIR/part<K>/<category>/<category><N>/<set>/day<D>/{left,right}/<8 digits>.jpg
+                       with img_info.txt in each eye folder and img_info_LR.txt per day folder
+                     DIR/part<K>_cropped/... (256x256 crops), DIR/Annotations/... (VOC XML),
+                     DIR/Images/... (the left frames), DIR/ImageSets/{train,test}.txt
+                     DIR/crops/<set>/day<D>/<category>/<category><N>_NNNNN.png (the twin's)
+                   A frame is written only when the tracker has a blob, and each eye drops a
+                   few frames on its own, as the real acquisition; the manifest keeps every
+                   frame with the reason ("not_written"). `icub-twin dataset check DIR` checks
+                   the tree against the released format.
 Every frame folder has an img_info.txt (name img_t bb_t cx cy blobPixels tlx tly w h); every
 crop root (DIR/crops/<mode>/<split>, DIR/crops/<set>, DIR/crops/<set>/day<N>) is an image folder
 for `icub-twin evaluate --train ... --test ...`. DIR/manifest.jsonl has one JSON line per frame
 (boxes, IoU, visible fraction, joints, camera pose, seed); DIR/summary.json the frame count,
 frames/s and the quality figures; DIR/generator.json what the dataset was made with.
+Human mode tracks the object by motion (the paper's acquisitions) or by depth (--cue depth: the
+closest blob of the two eyes' disparity map; no table in front of the demonstrator).
 
 Robustness: files appear atomically; a sequence is complete once DIR/sequences/<id>.jsonl
 exists (its record: the manifest lines, then every file it wrote with its size and checksum).
@@ -204,6 +223,8 @@ Examples:
   icub-twin generate --preset hello-icubworld --out hello --dry-run
   icub-twin generate --preset hello-icubworld --out hello --frames 50 --jobs 2
   icub-twin generate --preset categorization --out cat --shard 0/4 --resume
+  icub-twin generate --preset transformations --out icwt --categories mug,book --instances 2
+  icub-twin dataset check icwt
   icub-twin evaluate --train hello/crops/human/train --test hello/crops/human/test
 )";
 

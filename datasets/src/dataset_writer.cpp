@@ -324,7 +324,9 @@ void SequenceWriter::write_released_frame(FrameOutput& frame, const std::string&
                           left.box_time,
                           frame.right_box ? frame.right_box : box,
                           frame.blob_pixels,
-                          frame.right_centroid ? frame.right_centroid : frame.centroid};
+                          frame.right_centroid ? frame.right_centroid
+                          : frame.right_box    ? std::nullopt  // its box's centre
+                                               : frame.centroid};
   const int cropped_side = std::min({256, frame.frame.cols, frame.frame.rows});
   if (frame.write_left) {
     const fs::path image = paths_.frames_dir / name;

@@ -98,19 +98,49 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
   EXPECT_EQ(instances_per_set["categorization"], (std::set<int>{4}));  // new instances only
 
   o.preset = DatasetPreset::transformations;
-  o.frames = 12;  // --frames overrides every sequence
+  o.frames = 12;  // --frames overrides every sequence (MIX has twice as many)
   DatasetPlan tr = plan_dataset(o);
-  ASSERT_EQ(tr.sequences.size(), 40u * 5 * 2);
+  ASSERT_EQ(tr.sequences.size(), 20u * 10 * 2 * 5);  // the release: 20 categories × 10 objects
   std::map<std::string, int> per_transformation;
+  std::map<std::string, std::set<int>> days_of;
   for (const PlannedSequence& s : tr.sequences) {
     ASSERT_TRUE(s.transformation.has_value());
     EXPECT_EQ(sim::transformation_name(*s.transformation), s.key.set);
     EXPECT_TRUE(s.outputs.right_eye);
-    EXPECT_EQ(s.frames, 12);
-    ++per_transformation[s.key.set + "/day" + std::to_string(s.key.day)];
+    EXPECT_EQ(s.cue, sim::TrackingCue::depth);
+    EXPECT_EQ(s.frames, s.key.set == "MIX" ? 24 : 12);
+    EXPECT_EQ(sim::ObjectCatalogue::builtin().get(s.object).set, "icwt");
+    EXPECT_EQ(s.key.instance, s.object);  // "mug1": no separator, as released
+    EXPECT_GT(s.start_time, 1.4e9);       // absolute time stamps
+    ++per_transformation[s.key.set];
+    days_of[s.object].insert(s.key.day);
   }
-  EXPECT_EQ(per_transformation.size(), 10u);
-  for (const auto& [name, n] : per_transformation) EXPECT_EQ(n, 40) << name;
+  for (const auto& [name, n] : per_transformation) EXPECT_EQ(n, 400) << name;
+  // Each object has its own pair of days, one of {1,2}, {3,4}, {5,6}, {7,8}.
+  std::set<int> first_days;
+  for (const auto& [object, days] : days_of) {
+    ASSERT_EQ(days.size(), 2u) << object;
+    EXPECT_EQ(*days.begin() % 2, 1) << object;
+    EXPECT_EQ(*days.rbegin(), *days.begin() + 1) << object;
+    first_days.insert(*days.begin());
+  }
+  EXPECT_EQ(first_days.size(), 4u);  // 200 objects spread over all four pairs
+  // On an object's day the frame counter and the clock run on from set to set.
+  for (std::size_t i = 1; i < 5; ++i) {
+    const PlannedSequence& a = tr.sequences[i - 1];
+    const PlannedSequence& b = tr.sequences[i];
+    EXPECT_EQ(b.key.first_frame_number, a.key.first_frame_number + a.frames);
+    EXPECT_GT(b.start_time, a.start_time + a.frames / 10.0);
+  }
+  // A selection: two categories in release order, three instances.
+  o.categories = "sprayer,mug";
+  o.instances = 3;
+  DatasetPlan some = plan_dataset(o);
+  ASSERT_EQ(some.sequences.size(), 2u * 3 * 2 * 5);
+  EXPECT_EQ(some.sequences.front().object, "mug1");
+  EXPECT_EQ(some.sequences.back().object, "sprayer3");
+  o.categories.clear();
+  o.instances = 0;
 
   // Every sequence has its own id and seed; the day look is shared within a day.
   for (const DatasetPlan* plan : {&hello, &cat, &tr}) {
@@ -178,7 +208,7 @@ TEST_F(GeneratorTest, ShardsAreDisjointAndTheirUnionIsTheFullRun) {
 TEST_F(GeneratorTest, SameSeedGivesTheSameBytesWhateverTheJobCount) {
   GeneratorOptions one = small("one", DatasetPreset::transformations);
   one.frames = 2;
-  one.shard = ShardSpec{0, 20};  // 20 of the 400 sequences
+  one.shard = ShardSpec{0, 100};  // 20 of the 2000 sequences
   GeneratorOptions two = one;
   two.out = dir_ / "two";
   two.jobs = 2;
@@ -188,18 +218,28 @@ TEST_F(GeneratorTest, SameSeedGivesTheSameBytesWhateverTheJobCount) {
   const auto a = tree(one.out);
   EXPECT_TRUE(a == tree(two.out));
   EXPECT_TRUE(a.count("manifest.jsonl"));
-  // Transformations: left and right JPEG frames and an img_info.txt in the left directory.
-  EXPECT_TRUE(a.count("Images/bottle/bottle1/ROT2D/day1/left/00001.jpg"));
-  EXPECT_TRUE(a.count("Images/bottle/bottle1/ROT2D/day1/right/00001.jpg"));
-  const std::string info = a.at("Images/bottle/bottle1/ROT2D/day1/left/img_info.txt");
+  // Transformations: the released tree, left and right JPEG frames with an img_info.txt each.
+  const PlannedSequence& first_sequence = plan_dataset(one).sequences.front();
+  const SequencePaths paths = sequence_paths(one.out, first_sequence.key);
+  const std::string left = fs::relative(paths.frames_dir, one.out).string();
+  const std::string right = fs::relative(paths.right_frames_dir, one.out).string();
+  EXPECT_TRUE(left.starts_with("part1/book/book1/ROT2D/day")) << left;
+  const std::string name = paths.frame_name(1);
+  EXPECT_EQ(name.size(), 12u);  // 8 digits
+  EXPECT_TRUE(a.count(left + "/" + name) || a.count(right + "/" + name));
+  ASSERT_TRUE(a.count(left + "/img_info.txt"));
+  ASSERT_TRUE(a.count(right + "/img_info.txt"));
+  const std::string info = a.at(left + "/img_info.txt");
   std::istringstream lines(info);
   std::string line;
-  std::getline(lines, line);
+  ASSERT_TRUE(std::getline(lines, line));
   const ImgInfoLine first = parse_img_info_line(line);
-  EXPECT_EQ(first.name, "00000.jpg");
+  EXPECT_TRUE(first.name == paths.frame_name(0) || first.name == name) << first.name;
   ASSERT_TRUE(first.box.has_value());
   EXPECT_EQ(first.box->x, 4.0);
   EXPECT_EQ(first.blob_pixels, 256);  // the fake's 16×16 object in the segmentation
+  EXPECT_GT(first.image_time, 1.4e9);
+  EXPECT_NE(first.image_time, first.box_time);
 
   GeneratorOptions other = one;
   other.out = dir_ / "other";
@@ -391,7 +431,8 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   std::vector<std::string> names;
   for (const auto& field : table.fields()) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
-                                             "shard", "jobs", "resume", "verify"}));
+                                             "shard", "categories", "instances", "cue", "jobs",
+                                             "resume", "verify"}));
   GeneratorOptions o;
   table.set(o, "preset", "categorization");
   table.set(o, "out", "data");
@@ -421,6 +462,29 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   bad = o;
   bad.out.clear();
   EXPECT_EQ(error_of(bad), "out: an output directory is required");
+  // The transformations' own options: iCWT categories (another preset's are named as wrong),
+  // instances, the cue.
+  bad = o;
+  bad.categories = "mug";
+  EXPECT_EQ(error_of(bad), "categories: only the transformations preset takes iCWT categories");
+  bad.preset = DatasetPreset::transformations;
+  bad.categories = "mug,toy_car";
+  EXPECT_EQ(error_of(bad).substr(0, 74),
+            "categories: 'toy_car' is not an iCubWorld Transformations category (book, ");
+  bad.categories = "mug,mug";
+  EXPECT_EQ(error_of(bad), "categories: 'mug' is listed twice");
+  bad.categories = "mug";
+  bad.instances = 11;
+  EXPECT_EQ(error_of(bad), "instances: must lie in [0, 10], got 11");
+  bad.instances = 2;
+  bad.cue = "smell";
+  EXPECT_EQ(error_of(bad), "cue: unknown tracking cue 'smell' (expected motion or depth)");
+  bad.cue = "motion";
+  EXPECT_EQ(error_of(bad), "no error");
+  bad = o;
+  bad.instances = 3;
+  EXPECT_EQ(error_of(bad),
+            "instances: only the transformations preset takes a number of instances");
   try {
     table.set(o, "preset", "hello");
     FAIL() << "expected an error";

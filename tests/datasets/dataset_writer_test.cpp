@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <set>
@@ -13,6 +14,7 @@
 
 #include "common/error.hpp"
 #include "common/progress_reporter.hpp"
+#include "datasets/sequence_record.hpp"
 
 namespace icub::datasets {
 namespace {
@@ -116,12 +118,26 @@ TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
   t.day = 2;
   t.category = "mug";
   t.instance = "mug3";
+  t.first_frame_number = 5481;
   const SequencePaths p = sequence_paths("out", t);
   EXPECT_EQ(t.id(), "ROT2D/day2/mug/mug3");
-  EXPECT_EQ(p.frames_dir, fs::path("out/Images/mug/mug3/ROT2D/day2/left"));
-  EXPECT_EQ(p.right_frames_dir, fs::path("out/Images/mug/mug3/ROT2D/day2/right"));
-  EXPECT_EQ(p.frame_name(3), "00003.jpg");
+  // The released tree: the part from the iCWT table, 8-digit running frame numbers.
+  EXPECT_EQ(p.frames_dir, fs::path("out/part3/mug/mug3/ROT2D/day2/left"));
+  EXPECT_EQ(p.right_frames_dir, fs::path("out/part3/mug/mug3/ROT2D/day2/right"));
+  EXPECT_EQ(p.day_dir, fs::path("out/part3/mug/mug3/ROT2D/day2"));
+  EXPECT_EQ(p.cropped_dir, fs::path("out/part3_cropped/mug/mug3/ROT2D/day2/left"));
+  EXPECT_EQ(p.right_cropped_dir, fs::path("out/part3_cropped/mug/mug3/ROT2D/day2/right"));
+  EXPECT_EQ(p.annotations_dir, fs::path("out/Annotations/mug/mug3/ROT2D/day2/left"));
+  EXPECT_EQ(p.detection_images_dir, fs::path("out/Images/mug/mug3/ROT2D/day2/left"));
+  EXPECT_EQ(p.frame_name(3), "00005484.jpg");
   EXPECT_EQ(p.crops_dir, fs::path("out/crops/ROT2D/day2/mug"));
+  EXPECT_TRUE(p.released_tree());
+  EXPECT_FALSE(c.released_tree());
+  SequenceKey not_icwt = t;
+  not_icwt.category = "toy_car";  // the twin's own category, not one of the release's 20
+  EXPECT_THROW(sequence_paths("out", not_icwt), Error);
+  EXPECT_EQ(icwt_part_of("sprayer"), 4);
+  EXPECT_EQ(icwt_part_of("bottle"), 0);
 
   SequenceKey bad = categorization_key("../evil");
   EXPECT_THROW(bad.id(), Error);
@@ -267,6 +283,78 @@ TEST_F(TempDir, SequenceWriterWritesImagesManifestAndImgInfo) {
     ++lines;
   }
   EXPECT_EQ(lines, 4);
+}
+
+// The released tree, frame by frame: a frame with a blob in both eyes, one the left eye dropped,
+// one without a blob. What each eye's img_info.txt, img_info_LR.txt, the annotation and the
+// manifest say of them.
+TEST_F(TempDir, ReleasedTreeWritesWhatEachEyeKeptAndSaysWhyTheRestIsMissing) {
+  SequenceKey key;
+  key.preset = DatasetPreset::transformations;
+  key.set = "SCALE";
+  key.split = "test";
+  key.day = 6;
+  key.category = "book";
+  key.instance = "book1";
+  key.first_frame_number = 5481;
+  SequenceWriter writer(dir_, key);
+  for (int i = 0; i < 3; ++i) {
+    FrameOutput frame;
+    frame.index = i;
+    frame.frame = frame_image(10 * i, {320, 240});
+    frame.right_frame = frame_image(10 * i + 1, {320, 240});
+    frame.record.t = 0.1 * i;
+    if (i < 2) {
+      frame.record.box_detected = perception::ImageBox{100.0 + 2 * i, 60, 40, 30};
+      frame.right_box = perception::ImageBox{90.0 + 2 * i, 60, 40, 30};
+      frame.centroid = cv::Point2d(120, 74);
+    }
+    frame.record.box_true = perception::ImageBox{100, 60, 40, 30};
+    frame.blob_pixels = 1000;
+    frame.image_time = 1465201800.25 + 0.1 * i;
+    frame.right_image_time = frame.image_time + 0.003;
+    frame.box_time = frame.image_time - 0.02;
+    frame.write_left = i != 1;
+    writer.write_frame(frame);
+  }
+  writer.commit();
+  const SequencePaths paths = sequence_paths(dir_, key);
+  EXPECT_EQ(read(paths.frames_dir / "img_info.txt"),
+            "00005481.jpg 1465201800.250000 1465201800.230000 120 74 1000 100 60 40 30\n");
+  const std::string right = read(paths.right_frames_dir / "img_info.txt");
+  EXPECT_NE(right.find("00005482.jpg 1465201800.353000"), std::string::npos) << right;
+  EXPECT_EQ(std::count(right.begin(), right.end(), '\n'), 2);
+  EXPECT_EQ(read(paths.day_dir / "img_info_LR.txt"),
+            "00005481.jpg 1465201800.253000 1465201800.230000 110 75 "
+            "00005481.jpg 1465201800.250000 1465201800.230000 120 74 1000 100 60 40 30\n");
+  EXPECT_TRUE(fs::exists(paths.cropped_dir / "00005481.jpg"));
+  EXPECT_FALSE(fs::exists(paths.cropped_dir / "00005482.jpg"));
+  EXPECT_TRUE(fs::exists(paths.right_cropped_dir / "00005482.jpg"));
+  EXPECT_EQ(fs::hard_link_count(paths.detection_images_dir / "00005481.jpg"), 2u);
+  const std::string xml = read(paths.annotations_dir / "00005481.xml");
+  for (const std::string part :
+       {"<filename>00005481</filename>", "<name>book1</name>", "<category>book</category>",
+        "<pose>SCALE</pose>", "<day>day6</day>", "<xmin>100</xmin>", "<xmax>140</xmax>",
+        "<ymax>90</ymax>", "<width>320</width>", "<imgtstamp>1465201800.250000</imgtstamp>"})
+    EXPECT_NE(xml.find(part), std::string::npos) << part << " in\n" << xml;
+  const auto records = read_manifest(paths.manifest);
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0].image, "part1/book/book1/SCALE/day6/left/00005481.jpg");
+  EXPECT_EQ(records[0].right_image, "part1/book/book1/SCALE/day6/right/00005481.jpg");
+  EXPECT_EQ(records[0].not_written, "");
+  EXPECT_EQ(records[1].image, "");
+  EXPECT_EQ(records[1].not_written, "dropped by the left eye");
+  EXPECT_EQ(records[2].right_image, "");
+  EXPECT_EQ(records[2].not_written, "no blob");
+  // Every file the sequence wrote is in its record: a verify finds nothing extra.
+  const SequenceRecord record = read_sequence_record(paths.manifest);
+  ASSERT_TRUE(record.files.has_value());
+  std::set<std::string> listed;
+  for (const RecordedFile& f : *record.files) listed.insert(f.path);
+  for (const auto& entry : fs::recursive_directory_iterator(dir_))
+    if (entry.is_regular_file() && !entry.path().string().ends_with(".jsonl")) {
+      EXPECT_TRUE(listed.count(fs::relative(entry.path(), dir_).string())) << entry.path();
+    }
 }
 
 // A killed run: sequence A complete, B half-written (with a stray temporary of an atomic

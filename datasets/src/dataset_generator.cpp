@@ -100,6 +100,12 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
   out.blob_pixels = !frame.box_detected   ? 0
                     : frame.blob_centroid ? frame.blob_pixels
                                           : count_pixels_equal(frame.segmentation, object_id);
+  // Robot mode: the real module tracks the hand, not a blob (-1 pixels), and writes the square
+  // around it that it crops.
+  if (sequence.key.mode == sim::ExplorationMode::robot && frame.box_detected) {
+    out.blob_pixels = -1;
+    out.img_info_box = frame.crop_window;
+  }
   out.centroid = frame.blob_centroid;
   out.right_centroid = frame.right_blob_centroid;
   out.right_box = frame.right_box_detected;

@@ -81,11 +81,13 @@ class PlanBuilder {
     s.outputs.width = width_;
     s.outputs.height = height_;
     s.outputs.frame_rate = defaults_.frame_rate;
-    // Categorization crops are 160×160 at 640×480 in both modes, as in the released set
-    // (docs/datasets.md#the-released-icubworld-sets); the other presets
-    // use the real app's side per mode (80 / 160 at 320 wide), scaled with the width.
+    // Categorization crops are 160×160 at 640×480 in human mode and 320×320 in robot mode, as
+    // in the released set (docs/datasets.md#the-released-icubworld-sets); the other presets use
+    // the real app's side per mode (80 / 160 at 320 wide), scaled with the width.
     if (options_.preset == DatasetPreset::categorization)
-      s.outputs.crop_side = std::max(8, 160 * width_ / 640);
+      s.outputs.crop_side = std::min(
+          height_,
+          std::max(8, (key.mode == sim::ExplorationMode::robot ? 320 : 160) * width_ / 640));
     s.outputs.right_eye = options_.preset == DatasetPreset::transformations;
     s.outputs.segmentation_image = true;  // img_info.txt's blobPixels: visible object pixels
     s.cue = options_.cue.empty()

@@ -287,8 +287,10 @@ void SequenceWriter::write_frame(FrameOutput frame) {
       write_image(paths_.right_frames_dir / name, frame.right_frame);
     }
     record.image = relative_to_root(image, root_);
-    img_info_.push_back(format_img_info_line({name, record.t, frame.box_time.value_or(record.t),
-                                              record.box_detected, frame.blob_pixels}));
+    const auto box = record.box_detected ? frame.img_info_box.value_or(*record.box_detected)
+                                         : std::optional<perception::ImageBox>();
+    img_info_.push_back(format_img_info_line(
+        {name, record.t, frame.box_time.value_or(record.t), box, box ? frame.blob_pixels : 0}));
   }
   record.crop.clear();
   if (!frame.crop.empty()) {

@@ -87,7 +87,7 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
     EXPECT_EQ(s.frames, 200);
     EXPECT_EQ(s.key.mode,
               s.key.set == "robot" ? sim::ExplorationMode::robot : sim::ExplorationMode::human);
-    EXPECT_EQ(s.outputs.crop_side, 160);
+    EXPECT_EQ(s.outputs.crop_side, s.key.set == "robot" ? 320 : 160);  // the released sizes
   }
   EXPECT_EQ(per_set, (std::map<std::string, int>{{"train", 30},
                                                  {"demonstrator", 30},
@@ -349,6 +349,23 @@ TEST_F(GeneratorTest, SummaryReportsTheQualityFigures) {
   EXPECT_EQ(counts[1], 28);  // IoU 1/7
   EXPECT_NE(format_iou_histogram(r.summary.quality).find("[0.9, 1.0]      28"), std::string::npos)
       << format_iou_histogram(r.summary.quality);
+  // Robot-mode img_info.txt lines are what the real module writes: no blob (-1 pixels) and the
+  // square it crops around the hand; human-mode lines keep the detected box and its pixels.
+  std::istringstream robot(read(o.out / "frames/robot/train/bananas/img_info.txt"));
+  std::istringstream human(read(o.out / "frames/human/train/bananas/img_info.txt"));
+  std::string line;
+  for (int i = 0; std::getline(robot, line); ++i) {
+    const ImgInfoLine l = parse_img_info_line(line);
+    EXPECT_EQ(l.blob_pixels, -1) << line;
+    ASSERT_TRUE(l.box.has_value()) << line;
+    EXPECT_EQ(l.box->width, 24.0) << line;  // the fake's crop side
+    EXPECT_EQ(l.box->height, 24.0) << line;
+  }
+  ASSERT_TRUE(std::getline(human, line));
+  const ImgInfoLine h = parse_img_info_line(line);
+  EXPECT_EQ(h.blob_pixels, 256);
+  ASSERT_TRUE(h.box.has_value());
+  EXPECT_EQ(h.box->width, 16.0);
 }
 
 TEST(ManifestObjectCentre, RoundTripsAndIsOptional) {

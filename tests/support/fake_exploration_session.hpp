@@ -48,7 +48,10 @@ class FakeSession : public sim::ExplorationSession {
     f.segmentation = cv::Mat::zeros(size, CV_32S);
     f.segmentation(cv::Rect(int(truth.x), int(truth.y), 16, 16))
         .setTo(sim::ObjectCatalogue::builtin().get(s_.object).id);
-    f.crop = perception::crop_square(f.rgb, detected, 24).image;
+    const perception::ImageCrop crop = perception::crop_square(f.rgb, detected, 24);
+    f.crop = crop.image;
+    f.crop_window = perception::ImageBox{double(crop.window.x), double(crop.window.y),
+                                         double(crop.window.width), double(crop.window.height)};
     f.joints = {{"neck_pitch", 0.01 * index_}, {"eyes_tilt", -0.2}};
     f.world_from_camera.translation() = Eigen::Vector3d(0.1, 0.0, 0.5 + 0.001 * index_);
     ++index_;

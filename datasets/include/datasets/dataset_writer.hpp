@@ -109,8 +109,11 @@ struct FrameOutput {
   cv::Mat right_frame;             // transformations: the right eye; else empty
   cv::Mat crop;                    // empty → no crop written, "crop": null
   ManifestRecord record;           // the writer fills in image, crop, iou and the key's fields
-  int blob_pixels = 0;             // for img_info.txt
+  int blob_pixels = 0;             // for img_info.txt (-1: robot mode, no blob)
   std::optional<double> box_time;  // for img_info.txt; none → record.t
+  // img_info.txt's box when it is not the detected one (robot mode: the square crop window
+  // around the hand, as the real module writes).
+  std::optional<perception::ImageBox> img_info_box{};
   // The released tree (transformations): each eye's image time stamp (epoch seconds), whether
   // the eye writes the frame (none → record.not_written says why), the tracker's centroid and
   // the right eye's box.

@@ -148,7 +148,13 @@ void set_detected_box(Frame& frame, const std::optional<perception::ImageBox>& b
   const FrameStageScope stage(FrameStage::crop);
   frame.box_detected = box;
   frame.iou = box && frame.box_true ? iou(*box, *frame.box_true) : 0.0;
-  frame.crop = box ? crop_square(frame.rgb, *box, crop_side).image : cv::Mat();
+  frame.crop = cv::Mat();
+  frame.crop_window.reset();
+  if (!box) return;
+  perception::ImageCrop crop = crop_square(frame.rgb, *box, crop_side);
+  frame.crop = std::move(crop.image);
+  frame.crop_window = perception::ImageBox{double(crop.window.x), double(crop.window.y),
+                                           double(crop.window.width), double(crop.window.height)};
 }
 
 }  // namespace icub::sim

@@ -33,6 +33,7 @@ struct Frame {
   std::optional<cv::Point2d> object_centre_px;  // projection of the object's centre (robot-mode
                                                 // check); capture_frame always sets it
   cv::Mat crop;                                 // square crop around box_detected; empty if none
+  std::optional<perception::ImageBox> crop_window;  // where the crop was taken (in the image)
   // The depth cue's own report (none with the motion cue or without a blob): the blob's centroid
   // and pixel count in the left eye, its box and centroid in the right eye (input pixels).
   std::optional<cv::Point2d> blob_centroid;

@@ -59,7 +59,7 @@ std::optional<perception::ImageBox> segmentation_box(const cv::Mat& segmentation
                                                      int* pixels = nullptr);
 
 // Sets box_detected, iou (0 if either box is missing) and the square crop of side `crop_side`
-// around the detected box (CropBorder::shift; empty without a box).
+// around the detected box (CropBorder::shift; empty without a box) with its window.
 void set_detected_box(Frame& frame, const std::optional<perception::ImageBox>& box, int crop_side);
 
 // The crop side of a session: outputs.crop_side, or the real app's default for the mode.

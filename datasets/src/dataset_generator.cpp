@@ -106,6 +106,9 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
     out.blob_pixels = -1;
     out.img_info_box = frame.crop_window;
   }
+  if (sequence.write_masks && !frame.segmentation.empty())
+    out.mask = frame.segmentation == object_id;
+  if (sequence.write_depth) out.depth = frame.depth;
   out.centroid = frame.blob_centroid;
   out.right_centroid = frame.right_blob_centroid;
   out.right_box = frame.right_box_detected;
@@ -119,6 +122,14 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
   const Eigen::Quaterniond q(frame.world_from_camera.rotation());
   r.camera_pose = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
   r.seed = sequence.seed;
+  if (sequence.write_masks || sequence.write_depth) {
+    std::array<double, 9> K{};
+    for (int i = 0; i < 9; ++i) K[std::size_t(i)] = frame.K(i / 3, i % 3);
+    r.K = K;
+    const Eigen::Vector3d t = frame.world_from_object.translation();
+    const Eigen::Quaterniond o(frame.world_from_object.rotation());
+    r.object_pose = std::array<double, 7>{t.x(), t.y(), t.z(), o.w(), o.x(), o.y(), o.z()};
+  }
   // A centre left of or above the image is not recorded.
   if (frame.object_centre_px && frame.object_centre_px->x >= 0.0 &&
       frame.object_centre_px->y >= 0.0)

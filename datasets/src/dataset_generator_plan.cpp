@@ -90,6 +90,9 @@ class PlanBuilder {
           std::max(8, (key.mode == sim::ExplorationMode::robot ? 320 : 160) * width_ / 640));
     s.outputs.right_eye = options_.preset == DatasetPreset::transformations;
     s.outputs.segmentation_image = true;  // img_info.txt's blobPixels: visible object pixels
+    s.outputs.depth = options_.depth;
+    s.write_masks = options_.masks;
+    s.write_depth = options_.depth;
     s.cue = options_.cue.empty()
                 ? (options_.preset == DatasetPreset::transformations ? sim::TrackingCue::depth
                                                                      : sim::TrackingCue::motion)
@@ -307,6 +310,10 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
           .add("cue", &O::cue,
                "Human mode's tracking cue: motion | depth (default: depth for transformations, "
                "motion otherwise)")
+          .add("masks", &O::masks,
+               "Also write each frame's object mask (PNG, 255 = object) into DIR/masks/")
+          .add("depth", &O::depth,
+               "Also write each frame's depth (16-bit PNG, millimetres) into DIR/depth/")
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
           .add("resume", &O::resume,
                "Keep the complete sequences of the directory, redo partial and damaged ones")

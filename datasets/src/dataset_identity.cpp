@@ -18,9 +18,9 @@ constexpr int kFormatVersion = 3;
 
 // The inputs are compared in this order; the first that differs is the one reported.
 constexpr const char* kIdentityKeys[] = {
-    "preset",           "seed",   "frames",     "resolution", "scene", "png_compression",
-    "jpeg_quality",     "format", "categories", "instances",  "cue",   "sequences",
-    "generator_version"};
+    "preset",       "seed",      "frames",           "resolution", "scene", "png_compression",
+    "jpeg_quality", "format",    "categories",       "instances",  "cue",   "masks",
+    "depth",        "sequences", "generator_version"};
 
 nlohmann::json scene_identity(const fs::path& scene) {
   if (scene.empty()) return "none";
@@ -62,6 +62,8 @@ nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPl
           {"categories", options.categories},
           {"instances", options.instances},
           {"cue", options.cue},
+          {"masks", options.masks},
+          {"depth", options.depth},
           {"sequences", plan.sequences.size()}};
 }
 
@@ -112,6 +114,8 @@ GeneratorOptions options_from_identity(const nlohmann::json& identity, const std
       options.categories = identity.at("categories").get<std::string>();
     if (identity.contains("instances")) options.instances = identity.at("instances").get<int>();
     if (identity.contains("cue")) options.cue = identity.at("cue").get<std::string>();
+    if (identity.contains("masks")) options.masks = identity.at("masks").get<bool>();
+    if (identity.contains("depth")) options.depth = identity.at("depth").get<bool>();
   } catch (const nlohmann::json::exception& e) {
     throw Error("generator.json: " + describe_json_error(e)).file(source);
   } catch (Error& e) {

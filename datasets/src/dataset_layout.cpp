@@ -108,6 +108,8 @@ SequencePaths sequence_paths(const std::filesystem::path& root, const SequenceKe
       break;
     }
   }
+  paths.masks_dir = root / "masks" / id;
+  paths.depth_dir = root / "depth" / id;
   paths.manifest = root / "sequences" / (id + ".jsonl");
   paths.manifest_partial = root / "sequences" / (id + ".jsonl.partial");
   return paths;

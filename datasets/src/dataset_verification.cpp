@@ -45,6 +45,8 @@ struct PendingFolders {
     if (!paths.right_frames_dir.empty())
       prefixes.push_back(relative_name(paths.right_frames_dir, root) + "/");
     prefixes.push_back(relative_name(paths.crops_dir, root) + "/" + paths.crop_prefix);
+    prefixes.push_back(relative_name(paths.masks_dir, root) + "/");
+    prefixes.push_back(relative_name(paths.depth_dir, root) + "/");
     if (paths.released_tree()) {
       prefixes.push_back(relative_name(paths.day_dir, root) + "/img_info_LR.txt");
       for (const fs::path* dir : {&paths.cropped_dir, &paths.right_cropped_dir,

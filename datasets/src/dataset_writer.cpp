@@ -95,6 +95,12 @@ std::string manifest_line(const ManifestRecord& r) {
   j["image"] = r.image.empty() ? json(nullptr) : json(r.image);
   j["crop"] = r.crop.empty() ? json(nullptr) : json(r.crop);
   // The released tree's two eyes, and why a frame is not in it (transformations only).
+  if (r.K || r.object_pose || !r.mask.empty() || !r.depth.empty()) {
+    j["mask"] = r.mask.empty() ? json(nullptr) : json(r.mask);
+    j["depth"] = r.depth.empty() ? json(nullptr) : json(r.depth);
+    if (r.K) j["K"] = *r.K;
+    if (r.object_pose) j["object_pose"] = *r.object_pose;
+  }
   if (!r.right_image.empty() || !r.not_written.empty()) {
     j["right_image"] = r.right_image.empty() ? json(nullptr) : json(r.right_image);
     j["not_written"] = r.not_written.empty() ? json(nullptr) : json(r.not_written);
@@ -131,8 +137,13 @@ ManifestRecord parse_manifest_line(std::string_view line) {
   r.image = member(j, "image").is_null() ? std::string() : value<std::string>(j, "image");
   const json& crop = member(j, "crop");
   r.crop = crop.is_null() ? std::string() : value<std::string>(j, "crop");
+  if (const auto it = j.find("K"); it != j.end() && !it->is_null())
+    r.K = value<std::array<double, 9>>(j, "K");
+  if (const auto it = j.find("object_pose"); it != j.end() && !it->is_null())
+    r.object_pose = value<std::array<double, 7>>(j, "object_pose");
   for (const auto& [key, field] :
-       {std::pair{"right_image", &r.right_image}, std::pair{"not_written", &r.not_written}})
+       {std::pair{"right_image", &r.right_image}, std::pair{"not_written", &r.not_written},
+        std::pair{"mask", &r.mask}, std::pair{"depth", &r.depth}})
     if (const auto it = j.find(key); it != j.end() && !it->is_null())
       *field = value<std::string>(j, key);
   r.t = value<double>(j, "t");
@@ -242,6 +253,8 @@ void clear_sequence(const fs::path& root, const SequenceKey& key) {
     }
     for (const auto& path : owned) remove_tree(path);
   }
+  remove_tree(paths.masks_dir);
+  remove_tree(paths.depth_dir);
   remove_tree(paths.manifest);
   remove_tree(paths.manifest_partial);
 }
@@ -293,6 +306,21 @@ void SequenceWriter::write_frame(FrameOutput frame) {
         {name, record.t, frame.box_time.value_or(record.t), box, box ? frame.blob_pixels : 0}));
   }
   record.crop.clear();
+  const std::string stem = name.substr(0, name.size() - paths_.frame_extension.size());
+  if (!frame.mask.empty()) {
+    const fs::path mask = paths_.masks_dir / (stem + ".png");
+    make_directories(paths_.masks_dir);
+    write_image(mask, frame.mask);
+    record.mask = relative_to_root(mask, root_);
+  }
+  if (!frame.depth.empty()) {
+    cv::Mat millimetres;
+    frame.depth.convertTo(millimetres, CV_16U, 1000.0);  // saturates beyond 65.535 m
+    const fs::path depth = paths_.depth_dir / (stem + ".png");
+    make_directories(paths_.depth_dir);
+    write_image(depth, millimetres);
+    record.depth = relative_to_root(depth, root_);
+  }
   if (!frame.crop.empty()) {
     const fs::path crop = paths_.crops_dir / paths_.crop_name(frame.index);
     write_image(crop, frame.crop);

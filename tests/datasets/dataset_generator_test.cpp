@@ -16,6 +16,7 @@
 
 #include "common/error.hpp"
 #include "common/option_table.hpp"
+#include "datasets/dataset_verification.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "support/dataset_files.hpp"
@@ -368,6 +369,41 @@ TEST_F(GeneratorTest, SummaryReportsTheQualityFigures) {
   EXPECT_EQ(h.box->width, 16.0);
 }
 
+// --masks and --depth: per-frame PNGs in their own folders, K and the object's pose in the
+// manifest, every file in the sequence's record.
+TEST_F(GeneratorTest, MasksAndDepthAreWrittenBesideTheFramesWhenAsked) {
+  GeneratorOptions o = small("extras");
+  o.masks = true;
+  o.depth = true;
+  o.shard = ShardSpec{0, 28};  // one sequence
+  const GeneratorResult r = generate_dataset(o, FakeFactory{}.factory());
+  const auto records = read_manifest(r.manifest);
+  ASSERT_EQ(records.size(), 4u);
+  const ManifestRecord& first = records.front();
+  EXPECT_EQ(first.mask, "masks/human/train/bananas/00000.png");
+  EXPECT_EQ(first.depth, "depth/human/train/bananas/00000.png");
+  const cv::Mat mask = cv::imread((o.out / first.mask).string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(mask.type(), CV_8UC1);
+  EXPECT_EQ(cv::countNonZero(mask == 255), 256);  // the fake's 16×16 object
+  EXPECT_EQ(cv::countNonZero(mask), 256);
+  const cv::Mat depth = cv::imread((o.out / first.depth).string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(depth.type(), CV_16UC1);
+  EXPECT_EQ(depth.at<std::uint16_t>(10, 10), 500);  // 0.5 m in millimetres
+  ASSERT_TRUE(first.K.has_value());
+  ASSERT_TRUE(first.object_pose.has_value());
+  EXPECT_DOUBLE_EQ((*first.object_pose)[0], 0.4);
+  EXPECT_DOUBLE_EQ((*first.object_pose)[3], 1.0);  // qw of the identity rotation
+  EXPECT_EQ(parse_manifest_line(manifest_line(first)), first);
+  EXPECT_TRUE(verify_dataset(o.out, FileCheck::checksum, o.shard).ok());
+  // Without the flags the lines carry none of it.
+  GeneratorOptions plain = small("plain");
+  plain.shard = o.shard;
+  const auto without = read_manifest(generate_dataset(plain, FakeFactory{}.factory()).manifest);
+  EXPECT_TRUE(without.front().mask.empty());
+  EXPECT_FALSE(without.front().K.has_value());
+  EXPECT_FALSE(fs::exists(plain.out / "masks"));
+}
+
 TEST(ManifestObjectCentre, RoundTripsAndIsOptional) {
   ManifestRecord r;
   r.image = "frames/a.png";
@@ -448,8 +484,8 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   std::vector<std::string> names;
   for (const auto& field : table.fields()) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
-                                             "shard", "categories", "instances", "cue", "jobs",
-                                             "resume", "verify"}));
+                                             "shard", "categories", "instances", "cue", "masks",
+                                             "depth", "jobs", "resume", "verify"}));
   GeneratorOptions o;
   table.set(o, "preset", "categorization");
   table.set(o, "out", "data");

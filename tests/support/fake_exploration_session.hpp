@@ -45,6 +45,8 @@ class FakeSession : public sim::ExplorationSession {
     f.box_detected = detected;
     f.object_centre_px = truth.centre();
     f.visible_fraction = 0.9;
+    if (s_.outputs.depth) f.depth = cv::Mat(size, CV_32F, cv::Scalar(0.5));
+    f.world_from_object.translation() = Eigen::Vector3d(0.4, 0.0, 0.9);
     f.segmentation = cv::Mat::zeros(size, CV_32S);
     f.segmentation(cv::Rect(int(truth.x), int(truth.y), 16, 16))
         .setTo(sim::ObjectCatalogue::builtin().get(s_.object).id);

@@ -81,6 +81,7 @@ struct GeneratorOptions {
   std::string categories;
   int instances = 0;
   std::string cue;  // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
+  bool masks = false, depth = false;  // also write each frame's object mask / depth image
   // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
   // docs/tuning.md#png-setting).
   ImageWriteOptions images{.png_compression = kPngFastest};
@@ -109,6 +110,7 @@ struct PlannedSequence {
   sim::SessionOutputs outputs;                        // size, crop side, frame rate, right eye
   sim::TrackingCue cue = sim::TrackingCue::motion;    // human mode
   double start_time = 0.0;  // transformations: epoch seconds of the first frame's image
+  bool write_masks = false, write_depth = false;  // GeneratorOptions::masks / depth
 };
 
 struct DatasetPlan {

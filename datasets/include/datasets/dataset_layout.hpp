@@ -86,6 +86,8 @@ struct SequencePaths {
   std::filesystem::path annotations_dir;                 // Annotations/.../left
   std::filesystem::path detection_images_dir;            // Images/.../left
   bool released_tree() const { return !day_dir.empty(); }
+  // The twin's extras, with generate --masks / --depth: DIR/masks/<id>/, DIR/depth/<id>/.
+  std::filesystem::path masks_dir, depth_dir;
   std::filesystem::path manifest;          // DIR/sequences/<id>.jsonl (exists ⇔ complete)
   std::filesystem::path manifest_partial;  // DIR/sequences/<id>.jsonl.partial while writing
 

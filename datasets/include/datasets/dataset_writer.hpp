@@ -6,7 +6,8 @@
 //    "category": ..., "instance": ..., "day": n, "box_detected": [x,y,w,h]|null,
 //    "box_true": [x,y,w,h]|null, "iou": x, "visible_fraction": x, "joints": {name: rad},
 //    "camera_pose": [x,y,z,qw,qx,qy,qz], "seed": n, "object_centre_px": [x,y]|null,
-//    transformations only: "right_image": path|null, "not_written": reason|null}
+//    transformations only: "right_image": path|null, "not_written": reason|null;
+//    with --masks / --depth: "mask": path|null, "depth": path|null, "K": [9], "object_pose": [7]}
 // ("image" is null for a transformations frame the left eye did not write.)
 // ("object_centre_px", the projection of the object's centre, serves the robot-mode quality
 // check; lines without it parse as null.) Paths are relative to the dataset
@@ -67,6 +68,12 @@ struct ManifestRecord {
   // Transformations: the right eye's frame ("" if not written), and why a frame is missing from
   // the released tree ("" if both eyes wrote it): "no blob", "dropped by the left eye", ...
   std::string right_image{}, not_written{};
+  // With generate --masks / --depth: the left eye's object mask and depth image (paths, "" →
+  // null), the intrinsics K (row-major 3×3, pixels) and the object's world pose
+  // [x y z qw qx qy qz] (absent from lines written without them).
+  std::string mask{}, depth{};
+  std::optional<std::array<double, 9>> K{};
+  std::optional<std::array<double, 7>> object_pose{};
 
   bool operator==(const ManifestRecord&) const = default;
 };
@@ -114,6 +121,9 @@ struct FrameOutput {
   // img_info.txt's box when it is not the detected one (robot mode: the square crop window
   // around the hand, as the real module writes).
   std::optional<perception::ImageBox> img_info_box{};
+  // --masks: the object's pixels (CV_8U, 255 = object); --depth: metres along the optical axis
+  // (CV_32F), written as 16-bit PNG in millimetres (0: nothing within 65.5 m).
+  cv::Mat mask{}, depth{};
   // The released tree (transformations): each eye's image time stamp (epoch seconds), whether
   // the eye writes the frame (none → record.not_written says why), the tracker's centroid and
   // the right eye's box.

@@ -1,6 +1,9 @@
-// `icub-twin dataset check DIR`: whether a folder is an iCubWorld Transformations (iCWT) tree as
-// the real set was released, so that the loaders written for it read it unchanged. The rules are
-// listed in docs/datasets.md#the-released-icubworld-transformations-format; in short:
+// `icub-twin dataset check DIR`: whether a folder is an iCubWorld tree that the loaders written
+// for the real sets read unchanged. Three formats (ReleaseCheckOptions::format; by default the one
+// the tree holds):
+//
+// iCubWorld Transformations (iCWT) as the real set was released; the rules are listed in
+// docs/datasets.md#the-released-icubworld-transformations-format; in short:
 //
 //   DIR/partK/<category>/<category><N>/<SET>/day<D>/{left,right}/<8 digits>.jpg   (K = 1..4)
 //       each eye folder with img_info.txt, each day folder with img_info_LR.txt
@@ -9,10 +12,19 @@
 //   DIR/Annotations/<same>/<8 digits>.xml       Pascal-VOC box of one object per image
 //   DIR/ImageSets/**/*.txt                      frame ids "<category>/.../<eye>/<8 digits>"
 //
+// The twin's trees of iCubWorld 1.0 (hello-icubworld) and iCubWorld Categorization, with the
+// released crop sides and img_info.txt lines (docs/datasets.md#the-other-presets-trees):
+//
+//   DIR/frames/{human,robot}/{train,test}/<object>/<5 digits>.png + img_info.txt
+//   DIR/crops/{human,robot}/{train,test}/<object>/<5 digits>.png  (a crop per frame with a box)
+//   DIR/frames/<set>/<category>/<category><N>/<5 digits>.png + img_info.txt
+//   DIR/crops/<set>/<category>/<category><N>_<5 digits>.png
+//       set: train, demonstrator, categorization, robot, background
+//
 // Checking only reads: nothing under DIR is written, symbolic links that lead outside DIR are
 // not followed, lines longer than kReleaseMaxLineBytes and oversized files are deviations, and
-// the memory used is bounded by one day folder's listings. Every deviation names its file
-// (relative to DIR), its line when it is one, and a stable rule id:
+// the memory used is bounded by one folder's listings. Every deviation names its file (relative
+// to DIR), its line when it is one, and a stable rule id:
 //
 //   ReleaseCheckOptions options;
 //   options.check_frame_count = false;           // a short test set
@@ -27,13 +39,27 @@
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.hpp"
+
 namespace icub::datasets {
 
 // Longer lines are a deviation of their own (rule "line.too_long"), never read whole.
 inline constexpr std::size_t kReleaseMaxLineBytes = 4096;
 
+// The formats checked: automatic is the one the tree holds (partK/, partK_cropped/ or
+// Annotations/: icwt; else frames/ or crops/: the preset that generator.json names, or that the
+// folders under frames/ are of).
+enum class ReleaseFormat { automatic, icwt, hello_icubworld, categorization };
+inline constexpr auto kReleaseFormatNames =
+    enum_names<ReleaseFormat>("format", {{ReleaseFormat::automatic, "auto"},
+                                         {ReleaseFormat::icwt, "icwt"},
+                                         {ReleaseFormat::hello_icubworld, "hello-icubworld"},
+                                         {ReleaseFormat::categorization, "categorization"}});
+
 struct ReleaseCheckOptions {
-  // A frame folder holds 100..499 frames (the public loaders assert it); off for short sets.
+  ReleaseFormat format = ReleaseFormat::automatic;
+  // iCWT: a frame folder holds 100..499 frames (the public loaders assert it); off for short
+  // sets. The other formats have no such range.
   bool check_frame_count = true;
   // Deviations kept in ReleaseCheckReport::deviations; all are counted.
   std::size_t max_reported = 1000;
@@ -49,16 +75,20 @@ struct ReleaseDeviation {
 struct ReleaseCheckCounts {
   std::size_t parts = 0;          // partK folders
   std::size_t cropped_parts = 0;  // partK_cropped folders
-  std::size_t objects = 0;        // <category><N> folders, over every tree
-  std::size_t frame_folders = 0;  // eye folders
-  std::size_t frames = 0;         // .jpg files whose header was read
+  std::size_t objects = 0;        // iCWT: <category><N> folders, over every tree; else the
+                                  // distinct objects (<category>/<category><N> in categorization)
+  std::size_t frame_folders = 0;  // eye folders; else frames/.../<object> folders
+  std::size_t frames = 0;         // .jpg (.png) frames whose header was read
   std::size_t lines = 0;          // lines of img_info.txt, img_info_LR.txt and ImageSets lists
   std::size_t annotations = 0;    // Annotations XML files
   std::size_t image_set_ids = 0;  // ids listed in ImageSets
+  std::size_t crops{};            // hello-icubworld, categorization: crops/ PNGs read
 };
 
 struct ReleaseCheckReport {
-  std::vector<std::string> top_folders;  // what DIR holds of the release: "part3", "Images", ...
+  // The format checked; automatic when DIR is none of them (rule "tree.not_icubworld").
+  ReleaseFormat format = ReleaseFormat::automatic;
+  std::vector<std::string> top_folders;  // what DIR holds of the release: "part3", "frames", ...
   std::vector<ReleaseDeviation> deviations;            // the first options.max_reported
   std::size_t deviation_count = 0;                     // all of them
   std::map<std::string, std::size_t> count_by_rule{};  // rule id → deviations

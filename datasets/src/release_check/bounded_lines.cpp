@@ -63,8 +63,12 @@ std::optional<int> parse_int(std::string_view text) {
 }
 
 bool is_frame_name(std::string_view name, std::string_view extension) {
-  if (name.size() != 8 + extension.size() || !name.ends_with(extension)) return false;
-  for (std::size_t i = 0; i < 8; ++i)
+  return is_numbered_name(name, 8, extension);
+}
+
+bool is_numbered_name(std::string_view name, std::size_t digits, std::string_view extension) {
+  if (name.size() != digits + extension.size() || !name.ends_with(extension)) return false;
+  for (std::size_t i = 0; i < digits; ++i)
     if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
   return true;
 }

@@ -36,5 +36,7 @@ std::optional<int> parse_int(std::string_view text);         // optional '-', di
 
 // "00005481.jpg" with `extension` ".jpg": eight digits and the extension.
 bool is_frame_name(std::string_view name, std::string_view extension);
+// "00042.png" with 5 digits and ".png": `digits` digits and the extension.
+bool is_numbered_name(std::string_view name, std::size_t digits, std::string_view extension);
 
 }  // namespace icub::datasets::release_check

@@ -1,4 +1,4 @@
-#include "release_check/jpeg_header.hpp"
+#include "release_check/image_headers.hpp"
 
 #include <algorithm>
 #include <cerrno>

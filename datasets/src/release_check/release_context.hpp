@@ -1,6 +1,7 @@
 // What the checks of a released iCubWorld Transformations tree share: the release's fixed names
 // (the part table, the sets, the day pairs), the report that deviations go to, a folder listing
-// that stays inside the checked folder, and the walk over <category>/<object>/<SET>/day<D>.
+// that stays inside the checked folder, and the walk over <category>/<object>/<SET>/day<D>; and
+// what the checks of the twin's hello-icubworld and categorization trees share.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -98,5 +100,53 @@ void walk_tree(Context& context, const fs::path& top, TreeKind kind, int part,
 void check_frame_day(Context& context, const DayFolder& day);
 void check_annotation_day(Context& context, const DayFolder& day, bool images_present);
 void check_image_sets(Context& context, const fs::path& top, bool images_present);
+
+// The twin's hello-icubworld and categorization trees (preset_tree.cpp, preset_frames.cpp).
+
+// What generator.json at the root says, when it is there and readable.
+struct GeneratorFile {
+  bool present = false;
+  std::string preset;         // "" when it names none
+  int width = 0, height = 0;  // its resolution; 0 when it has none
+};
+GeneratorFile read_generator_file(Context& context);
+
+// The preset the root's frames/ (or crops/) folder holds, or ReleaseFormat::automatic (and what
+// was looked for in `looked_for`) when it is neither.
+ReleaseFormat preset_of_tree(Context& context, std::string& looked_for);
+// Walks frames/ and crops/ as `format` (hello_icubworld or categorization) lays them out.
+void check_preset_tree(Context& context, ReleaseFormat format, const GeneratorFile& generator);
+
+// The frame size of the tree being checked and its crop sides.
+struct PresetImages {
+  bool categorization = false;
+  int width = 0, height = 0;  // 0 until known
+  std::string size_source;    // "generator.json's resolution", or the first frame's path
+  // The crop sides allowed in a mode: base·W/reference rounded either way, at most the height.
+  std::pair<int, int> crop_sides(bool robot) const;
+  std::string crop_rule(bool robot) const;  // "80·W/320 (human mode)" for messages
+};
+
+// What the crops of a frame folder are checked against.
+struct PresetFrames {
+  bool listed = false;            // the folder could be listed
+  std::set<std::string> frames;   // its frame names
+  std::set<std::string> boxed;    // frames whose img_info.txt line has a box
+  std::set<std::string> unboxed;  // frames whose line is the no-box line
+};
+// Checks a frame folder: its PNGs, their numbering and its img_info.txt (robot: robot mode).
+PresetFrames check_preset_frames(Context& context, PresetImages& images, const fs::path& folder,
+                                 bool robot);
+
+struct PresetCrop {
+  Entry entry;
+  std::string frame;  // the name of the frame it is a crop of, "00042.png"
+};
+// Checks the crops of one frame folder, and that every frame with a box has one (`crop_path`:
+// where a frame's crop would be).
+void check_preset_crops(Context& context, const PresetImages& images, const PresetFrames& frames,
+                        const fs::path& frames_folder, const std::vector<PresetCrop>& crops,
+                        const std::function<fs::path(const std::string&)>& crop_path,
+                        bool robot);
 
 }  // namespace icub::datasets::release_check

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "release_check/bounded_lines.hpp"
-#include "release_check/jpeg_header.hpp"
+#include "release_check/image_headers.hpp"
 #include "release_check/release_context.hpp"
 #include "release_check/release_lines.hpp"
 

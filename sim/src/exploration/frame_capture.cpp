@@ -120,6 +120,8 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   if (out.segmentation_image) frame.segmentation = left.segmentation;
 
   const Pose pose = world.object_pose(request.object);
+  frame.world_from_object.linear() = pose.rotation.toRotationMatrix();
+  frame.world_from_object.translation() = pose.position;
   const Eigen::Vector3d centre =
       pose.position + pose.rotation * Eigen::Vector3d(0.0, 0.0, spec.size.z() / 2.0);
   const Eigen::Vector2d uv = left.project(centre);

@@ -27,9 +27,9 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset",     "out",       "seed",  "frames",
-                                       "categories", "instances", "cue",   "shard",
-                                       "jobs",       "resume",    "verify"};
+const std::vector<std::string> kFields{"preset",    "out",    "seed",  "frames", "categories",
+                                       "instances", "cue",    "masks", "depth",  "shard",
+                                       "jobs",      "resume", "verify"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {

@@ -42,6 +42,7 @@ struct Frame {
   std::optional<cv::Point2d> right_blob_centroid;
   std::map<std::string, double> joints;  // robot joint positions by official name (rad)
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();  // OpenCV axes
+  Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();  // the shown object's pose
   Eigen::Matrix3d K = Eigen::Matrix3d::Identity();
   // The right eye's pose and intrinsics, with SessionOutputs::right_eye.
   Eigen::Isometry3d right_world_from_camera = Eigen::Isometry3d::Identity();

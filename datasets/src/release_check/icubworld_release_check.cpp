@@ -1,6 +1,8 @@
-// check_icubworld_release: which trees of the release DIR holds, each walked by its own rules.
+// check_icubworld_release: which format DIR is in (or is asked for), and which trees of it DIR
+// holds, each walked by its own rules.
 #include "datasets/icubworld_release_check.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -34,21 +36,13 @@ std::optional<PartName> part_name(std::string_view name) {
   return result;
 }
 
-}  // namespace
-
-ReleaseCheckReport check_icubworld_release(const std::filesystem::path& root,
-                                           const ReleaseCheckOptions& options) {
-  std::error_code error;
-  if (!std::filesystem::is_directory(root, error))
-    throw Error("not a folder", Error::Kind::bad_usage).file(root.string());
-  ReleaseCheckReport report;
-  rc::Context context(root, options, report);
-  const auto entries = context.list(root);
-  if (!entries) return report;
-
+// The iCWT trees among the root's entries; tree.not_icwt when there are none.
+void check_icwt(rc::Context& context, const std::vector<rc::Entry>& entries,
+                ReleaseCheckReport& report) {
+  const std::filesystem::path& root = context.root();
   std::vector<std::pair<int, rc::Entry>> parts, cropped;
   std::optional<rc::Entry> images, annotations, image_sets;
-  for (const rc::Entry& entry : *entries) {
+  for (const rc::Entry& entry : entries) {
     if (!entry.directory) continue;
     if (const std::optional<PartName> name = part_name(entry.name)) {
       if (name->part == 0) {
@@ -69,7 +63,7 @@ ReleaseCheckReport check_icubworld_release(const std::filesystem::path& root,
     context.deviation(root, 0, "tree.not_icwt",
                       "not an iCubWorld Transformations tree: no part1 .. part4, "
                       "part1_cropped .. part4_cropped or Annotations folder in it");
-    return report;
+    return;
   }
   for (const auto& [part, entry] : parts) {
     report.top_folders.push_back(entry.name);
@@ -103,6 +97,83 @@ ReleaseCheckReport check_icubworld_release(const std::filesystem::path& root,
     report.top_folders.push_back(image_sets->name);
     rc::check_image_sets(context, image_sets->path, images.has_value());
   }
+}
+
+bool holds_icwt(const std::vector<rc::Entry>& entries) {
+  return std::any_of(entries.begin(), entries.end(), [](const rc::Entry& entry) {
+    return entry.directory && (part_name(entry.name) || entry.name == "Annotations");
+  });
+}
+
+bool holds_folder(const std::vector<rc::Entry>& entries, std::string_view name) {
+  return std::any_of(entries.begin(), entries.end(),
+                     [&](const rc::Entry& entry) { return entry.directory && entry.name == name; });
+}
+
+// hello-icubworld or categorization: `format`, or (automatic) what generator.json or the tree
+// says; automatic when it is neither (reported).
+ReleaseFormat preset_format(rc::Context& context, ReleaseFormat format,
+                            const rc::GeneratorFile& generator) {
+  const auto named = [&]() -> std::optional<ReleaseFormat> {
+    if (generator.preset == "hello-icubworld") return ReleaseFormat::hello_icubworld;
+    if (generator.preset == "categorization") return ReleaseFormat::categorization;
+    return std::nullopt;
+  }();
+  if (format == ReleaseFormat::automatic) {
+    if (named) return *named;
+    std::string looked_for;
+    format = rc::preset_of_tree(context, looked_for);
+    if (format == ReleaseFormat::automatic) {
+      context.deviation(context.root(), 0, "tree.not_icubworld",
+                        "not an iCubWorld tree: " + looked_for);
+      return format;
+    }
+  }
+  if (generator.present && !generator.preset.empty() && named != format) {
+    std::string message = "names the preset '";
+    message.append(generator.preset).append("', but the tree is checked as ");
+    message.append(kReleaseFormatNames.name_of(format));
+    context.deviation(context.root() / "generator.json", 0, "generator.preset", message);
+  }
+  return format;
+}
+
+}  // namespace
+
+ReleaseCheckReport check_icubworld_release(const std::filesystem::path& root,
+                                           const ReleaseCheckOptions& options) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(root, error))
+    throw Error("not a folder", Error::Kind::bad_usage).file(root.string());
+  ReleaseCheckReport report;
+  rc::Context context(root, options, report);
+  const auto entries = context.list(root);
+  if (!entries) return report;
+
+  ReleaseFormat format = options.format;
+  const bool frames = holds_folder(*entries, "frames"), crops = holds_folder(*entries, "crops");
+  if (format == ReleaseFormat::automatic) {
+    if (holds_icwt(*entries)) {
+      format = ReleaseFormat::icwt;
+    } else if (!frames && !crops) {
+      context.deviation(root, 0, "tree.not_icubworld",
+                        "not an iCubWorld tree: no part1 .. part4, part1_cropped .. "
+                        "part4_cropped or Annotations folder (icwt) and no frames or crops "
+                        "folder (hello-icubworld, categorization) in it");
+      return report;
+    }
+  }
+  if (format == ReleaseFormat::icwt) {
+    report.format = format;
+    check_icwt(context, *entries, report);
+    return report;
+  }
+  const rc::GeneratorFile generator = rc::read_generator_file(context);
+  report.format = preset_format(context, format, generator);
+  if (report.format == ReleaseFormat::automatic) return report;
+  if (frames) report.top_folders.emplace_back("frames");
+  if (crops) report.top_folders.emplace_back("crops");
+  rc::check_preset_tree(context, report.format, generator);
   return report;
 }
 

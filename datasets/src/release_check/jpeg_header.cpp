@@ -1,10 +1,10 @@
-#include "release_check/image_headers.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <vector>
+
+#include "release_check/image_headers.hpp"
 
 namespace icub::datasets::release_check {
 namespace {

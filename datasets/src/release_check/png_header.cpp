@@ -21,7 +21,8 @@ PngProbe failed(Result result, std::string detail) {
 
 constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 // Length 0, "IEND" and its CRC: the last 12 bytes of every PNG.
-constexpr std::array<unsigned char, 12> kEnd{0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+constexpr std::array<unsigned char, 12> kEnd{0,   0,   0,    0,    'I',  'E',
+                                             'N', 'D', 0xAE, 0x42, 0x60, 0x82};
 // The signature, IHDR (length, type, 13 bytes of data, CRC): where the image data starts.
 constexpr std::uintmax_t kHeaderBytes = 8 + 4 + 4 + 13 + 4;
 
@@ -38,12 +39,18 @@ int channels_of(int colour_type, int bit_depth) {
     return false;
   };
   switch (colour_type) {
-    case 0: return depth_in({1, 2, 4, 8, 16}) ? 1 : 0;
-    case 2: return depth_in({8, 16}) ? 3 : 0;
-    case 3: return depth_in({1, 2, 4, 8}) ? 3 : 0;
-    case 4: return depth_in({8, 16}) ? 2 : 0;
-    case 6: return depth_in({8, 16}) ? 4 : 0;
-    default: return 0;
+    case 0:
+      return depth_in({1, 2, 4, 8, 16}) ? 1 : 0;
+    case 2:
+      return depth_in({8, 16}) ? 3 : 0;
+    case 3:
+      return depth_in({1, 2, 4, 8}) ? 3 : 0;
+    case 4:
+      return depth_in({8, 16}) ? 2 : 0;
+    case 6:
+      return depth_in({8, 16}) ? 4 : 0;
+    default:
+      return 0;
   }
 }
 

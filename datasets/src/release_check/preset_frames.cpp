@@ -72,8 +72,8 @@ void check_frame_png(Context& context, PresetImages& images, const Entry& frame)
   if (probe->width != images.width || probe->height != images.height || probe->channels != 3)
     context.deviation(frame.path, 0, "png.size",
                       size_text(probe->width, probe->height, probe->channels) + ", not " +
-                          size_text(images.width, images.height, 3) + " (" +
-                          images.size_source + ")");
+                          size_text(images.width, images.height, 3) + " (" + images.size_source +
+                          ")");
 }
 
 const char* line_fields = "name img_t bb_t bb_cx bb_cy bbpxN bb_tlx bb_tly bb_w bb_h";
@@ -86,8 +86,8 @@ bool is_no_box_line(const ReleasedImgInfoLine& v) {
 void check_box(Context& context, const PresetImages& images, const fs::path& file, int line,
                const ReleasedImgInfoLine& v, bool robot) {
   const std::string box = "(tlx " + std::to_string(v.top_left_x) + ", tly " +
-                          std::to_string(v.top_left_y) + ", w " + std::to_string(v.width) +
-                          ", h " + std::to_string(v.height) + ")";
+                          std::to_string(v.top_left_y) + ", w " + std::to_string(v.width) + ", h " +
+                          std::to_string(v.height) + ")";
   if (images.width > 0) {
     const std::string image =
         std::to_string(images.width) + "×" + std::to_string(images.height) + " image";
@@ -117,17 +117,17 @@ void check_box(Context& context, const PresetImages& images, const fs::path& fil
                       "bbpxN " + std::to_string(v.blob_pixels) +
                           ": robot-mode lines have -1 (the hand is tracked, not a blob)");
   if (v.width != v.height) {
-    context.deviation(file, line, "img_info.robot_box",
-                      "the box " + box +
-                          " is not square: robot-mode lines have the square crop window");
+    context.deviation(
+        file, line, "img_info.robot_box",
+        "the box " + box + " is not square: robot-mode lines have the square crop window");
   } else if (images.width > 0) {
     const auto [low, high] = images.crop_sides(true);
     if (v.width < low || v.width > high)
       context.deviation(file, line, "img_info.robot_box",
                         "the square's side " + std::to_string(v.width) +
                             " is not the robot crop side " + std::to_string(low) +
-                            (high != low ? " or " + std::to_string(high) : std::string()) +
-                            " (" + images.crop_rule(true) + ")");
+                            (high != low ? " or " + std::to_string(high) : std::string()) + " (" +
+                            images.crop_rule(true) + ")");
   }
 }
 
@@ -273,8 +273,7 @@ PresetFrames check_preset_frames(Context& context, PresetImages& images, const f
 
 void check_preset_crops(Context& context, const PresetImages& images, const PresetFrames& frames,
                         const fs::path& frames_folder, const std::vector<PresetCrop>& crops,
-                        const std::function<fs::path(const std::string&)>& crop_path,
-                        bool robot) {
+                        const std::function<fs::path(const std::string&)>& crop_path, bool robot) {
   std::set<std::string> cropped;
   const std::string frames_name = context.relative(frames_folder);
   for (const PresetCrop& crop : crops) {
@@ -302,9 +301,9 @@ void check_preset_crops(Context& context, const PresetImages& images, const Pres
   }
   for (const std::string& frame : frames.boxed)
     if (frames.frames.contains(frame) && !cropped.contains(frame))
-      context.deviation(crop_path(frame), 0, "crop.missing",
-                        "no crop of " + frames_name + "/" + frame +
-                            ", whose img_info.txt line has a box");
+      context.deviation(
+          crop_path(frame), 0, "crop.missing",
+          "no crop of " + frames_name + "/" + frame + ", whose img_info.txt line has a box");
 }
 
 }  // namespace icub::datasets::release_check

@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "datasets/icubworld_release_check.hpp"
@@ -146,7 +147,6 @@ struct PresetCrop {
 // where a frame's crop would be).
 void check_preset_crops(Context& context, const PresetImages& images, const PresetFrames& frames,
                         const fs::path& frames_folder, const std::vector<PresetCrop>& crops,
-                        const std::function<fs::path(const std::string&)>& crop_path,
-                        bool robot);
+                        const std::function<fs::path(const std::string&)>& crop_path, bool robot);
 
 }  // namespace icub::datasets::release_check

@@ -1,18 +1,21 @@
 // `icub-twin dataset check DIR` on the small valid iCWT tree of support/icubworld_release_tree.hpp:
 // exit 0 with --any-length, 1 with the frame-count rule or a broken line (printed as
-// `path:line: [rule] message`), the JSON report, and exit 2 for a DIR that is not a folder or a
-// report that would be written inside it.
+// `path:line: [rule] message`), the JSON report, and exit 2 for a DIR that is not a folder, a
+// report that would be written inside it or an unknown --format; and on the hello-icubworld and
+// categorization trees of support/icubworld_preset_tree.hpp.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "support/icubworld_preset_tree.hpp"
 #include "support/icubworld_release_tree.hpp"
 #include "support/run_command.hpp"
 
 namespace {
 namespace fs = std::filesystem;
+using icub::testing::PresetTree;
 using icub::testing::ReleaseTree;
 using icub::testing::run_command;
 
@@ -86,11 +89,65 @@ TEST(DatasetCheckCommand, ExitCodesAndThePrintedDeviations) {
   EXPECT_TRUE(contains(inside.err, "--json")) << inside.err;
   EXPECT_FALSE(fs::exists(tree.root() / "check.json"));
 
-  // Not a tree at all.
-  const auto empty = run_command(cli + " dataset check " + (tree.root() / "ImageSets").string());
+  // Not a tree at all: of no format, or not of the one asked for.
+  const std::string images_sets = cli + " dataset check " + (tree.root() / "ImageSets").string();
+  const auto empty = run_command(images_sets);
   EXPECT_EQ(empty.exit_code, 1);
-  EXPECT_TRUE(contains(empty.out, ".: [tree.not_icwt] not an iCubWorld Transformations tree"))
-      << empty.out;
+  EXPECT_TRUE(contains(empty.out, ".: [tree.not_icubworld] not an iCubWorld tree")) << empty.out;
+  EXPECT_TRUE(contains(empty.err, "1 deviation from every iCubWorld tree format")) << empty.err;
+  const auto not_icwt = run_command(images_sets + " --format icwt");
+  EXPECT_EQ(not_icwt.exit_code, 1);
+  EXPECT_TRUE(contains(not_icwt.out, ".: [tree.not_icwt] not an iCubWorld Transformations tree"))
+      << not_icwt.out;
+  const auto unknown = run_command(images_sets + " --format icubworld28");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(contains(unknown.err, "--format")) << unknown.err;
+  fs::remove_all(root);
+}
+
+TEST(DatasetCheckCommand, TheOtherPresetsTrees) {
+  const fs::path root =
+      fs::temp_directory_path() / ("icub-dataset-check-presets-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const PresetTree hello(root / "hello", PresetTree::Kind::hello);
+  hello.write();
+  const PresetTree categorization(root / "categorization", PresetTree::Kind::categorization);
+  categorization.write();
+
+  const fs::path json = root / "check.json";
+  const auto sound =
+      run_command(cli + " dataset check " + hello.root().string() + " --json " + json.string());
+  EXPECT_EQ(sound.exit_code, 0) << sound.out << sound.err;
+  EXPECT_TRUE(contains(sound.out,
+                       "as hello-icubworld: frames, crops; 2 objects, 8 frame "
+                       "folders, 24 frames, 24 lines, 16 crops read\n"))
+      << sound.out;
+  EXPECT_TRUE(contains(sound.out, "no deviations from the hello-icubworld (iCubWorld 1.0) tree"))
+      << sound.out;
+  const nlohmann::json report = nlohmann::json::parse(ReleaseTree::read_text(json));
+  EXPECT_EQ(report["format"], "hello-icubworld");
+  EXPECT_EQ(report["ok"], true);
+  EXPECT_EQ(report["counts"]["crops"], 16);
+
+  const auto other = run_command(cli + " dataset check " + categorization.root().string() +
+                                 " --format categorization");
+  EXPECT_EQ(other.exit_code, 0) << other.out << other.err;
+  EXPECT_TRUE(contains(other.out,
+                       "no deviations from the categorization (iCubWorld "
+                       "Categorization) tree format"))
+      << other.out;
+
+  // A robot-mode line with a blob's pixel count.
+  const fs::path info = hello.frames("robot", "test", "pig") / "img_info.txt";
+  ReleaseTree::replace_line(
+      info, 2, PresetTree::frame_name(1) + " " + PresetTree::stamps(1) + " 32 24 250 16 8 32 32");
+  const auto robot = run_command(cli + " dataset check " + hello.root().string());
+  EXPECT_EQ(robot.exit_code, 1);
+  EXPECT_TRUE(
+      contains(robot.out, "frames/robot/test/pig/img_info.txt:2: [img_info.robot_box] bbpxN 250"))
+      << robot.out;
+  EXPECT_TRUE(contains(robot.err, "1 deviation from the hello-icubworld (iCubWorld 1.0) tree"))
+      << robot.err;
   fs::remove_all(root);
 }
 

@@ -2,9 +2,10 @@
 // generated dataset without generating (datasets/dataset_verification.hpp), and combine shards
 // that wrote their own directories into one dataset (datasets/dataset_merge.hpp).
 // `icub-twin dataset check DIR`: whether DIR is in the released iCubWorld Transformations format
-// (datasets/icubworld_release_check.hpp). JSON (--json FILE): {"root", "ok", "top_folders",
-// "counts": {...}, "deviation_count", "count_by_rule": {rule: n}, "deviations": [{"path",
-// "line", "rule", "message"}]} with the deviations listed up to --max-report.
+// or in the twin's hello-icubworld or categorization layout (datasets/icubworld_release_check.hpp).
+// JSON (--json FILE): {"root", "format", "ok", "top_folders", "counts": {...},
+// "deviation_count", "count_by_rule": {rule: n}, "deviations": [{"path", "line", "rule",
+// "message"}]} with the deviations listed up to --max-report.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -103,6 +104,7 @@ void run_merge(const MergeArguments& args) {
 
 struct CheckArguments {
   std::string directory;
+  std::string format = "auto";
   bool any_length = false;
   std::size_t max_report = 1000;
   std::string json;
@@ -119,6 +121,7 @@ nlohmann::json to_json(const datasets::ReleaseCheckReport& report, const std::st
     deviations.push_back(
         {{"path", d.path}, {"line", d.line}, {"rule", d.rule}, {"message", d.message}});
   return {{"root", root},
+          {"format", datasets::kReleaseFormatNames.print(report.format)},
           {"ok", report.ok()},
           {"top_folders", report.top_folders},
           {"counts",
@@ -129,7 +132,8 @@ nlohmann::json to_json(const datasets::ReleaseCheckReport& report, const std::st
             {"frames", c.frames},
             {"lines", c.lines},
             {"annotations", c.annotations},
-            {"image_set_ids", c.image_set_ids}}},
+            {"image_set_ids", c.image_set_ids},
+            {"crops", c.crops}}},
           {"deviation_count", report.deviation_count},
           {"count_by_rule", report.count_by_rule},
           {"deviations", deviations}};
@@ -148,9 +152,48 @@ void refuse_json_inside(const CheckArguments& args) {
                       "--json");
 }
 
+// What the check compared DIR with, for the last line and the error.
+std::string format_description(datasets::ReleaseFormat format) {
+  switch (format) {
+    case datasets::ReleaseFormat::icwt:
+      return "the released iCubWorld Transformations format";
+    case datasets::ReleaseFormat::hello_icubworld:
+      return "the hello-icubworld (iCubWorld 1.0) tree format";
+    case datasets::ReleaseFormat::categorization:
+      return "the categorization (iCubWorld Categorization) tree format";
+    case datasets::ReleaseFormat::automatic:
+      break;
+  }
+  return "every iCubWorld tree format";
+}
+
+std::string found_counts(const datasets::ReleaseCheckReport& report) {
+  const datasets::ReleaseCheckCounts& c = report.counts;
+  if (report.format == datasets::ReleaseFormat::hello_icubworld ||
+      report.format == datasets::ReleaseFormat::categorization)
+    return plural(c.objects, "object", "objects") + ", " +
+           plural(c.frame_folders, "frame folder", "frame folders") + ", " +
+           plural(c.frames, "frame", "frames") + ", " + plural(c.lines, "line", "lines") + ", " +
+           plural(c.crops, "crop", "crops") + " read";
+  std::string text = "(";
+  text.append(plural(c.parts, "part", "parts")).append(", ");
+  text.append(plural(c.cropped_parts, "cropped part", "cropped parts")).append("); ");
+  text.append(plural(c.objects, "object", "objects")).append(", ");
+  text.append(plural(c.frame_folders, "frame folder", "frame folders")).append(", ");
+  text.append(plural(c.frames, "frame", "frames")).append(", ");
+  text.append(plural(c.lines, "line", "lines")).append(" read; ");
+  text.append(plural(c.annotations, "annotation", "annotations")).append(", ");
+  return text.append(plural(c.image_set_ids, "image-set id", "image-set ids"));
+}
+
 void run_check(const CheckArguments& args) {
   refuse_json_inside(args);
   datasets::ReleaseCheckOptions options;
+  try {
+    options.format = datasets::kReleaseFormatNames.parse(args.format);
+  } catch (const Error& e) {
+    throw usage_error(e.message(), "--format");
+  }
   options.check_frame_count = !args.any_length;
   options.max_reported = args.max_report;
   const datasets::ReleaseCheckReport report =
@@ -167,34 +210,32 @@ void run_check(const CheckArguments& args) {
   std::string found;
   for (const std::string& folder : report.top_folders)
     found += (found.empty() ? "" : ", ") + folder;
-  const datasets::ReleaseCheckCounts& c = report.counts;
-  std::printf("checked %s: %s (%s, %s); %s, %s, %s, %s read; %s, %s\n", args.directory.c_str(),
-              found.empty() ? "nothing of the release" : found.c_str(),
-              plural(c.parts, "part", "parts").c_str(),
-              plural(c.cropped_parts, "cropped part", "cropped parts").c_str(),
-              plural(c.objects, "object", "objects").c_str(),
-              plural(c.frame_folders, "frame folder", "frame folders").c_str(),
-              plural(c.frames, "frame", "frames").c_str(), plural(c.lines, "line", "lines").c_str(),
-              plural(c.annotations, "annotation", "annotations").c_str(),
-              plural(c.image_set_ids, "image-set id", "image-set ids").c_str());
+  const bool preset = report.format == datasets::ReleaseFormat::hello_icubworld ||
+                      report.format == datasets::ReleaseFormat::categorization;
+  std::printf("checked %s%s%s: %s%s%s\n", args.directory.c_str(), preset ? " as " : "",
+              preset ? datasets::kReleaseFormatNames.print(report.format).c_str() : "",
+              found.empty() ? "nothing of the release" : found.c_str(), preset ? "; " : " ",
+              found_counts(report).c_str());
   if (!report.ok()) std::printf("deviations by rule:\n");
   for (const auto& [rule, n] : report.count_by_rule) std::printf("  %-28s %zu\n", rule.c_str(), n);
   if (!args.json.empty())
     icub::write_file_atomically(args.json, to_json(report, args.directory).dump(2) + "\n");
+  const std::string against = format_description(report.format);
   if (report.ok()) {
-    std::printf("no deviations from the released iCubWorld Transformations format\n");
+    std::printf("no deviations from %s\n", against.c_str());
     return;
   }
-  throw Error(plural(report.deviation_count, "deviation", "deviations") +
-              " from the released iCubWorld Transformations format")
-      .file(args.directory);
+  std::string message = plural(report.deviation_count, "deviation", "deviations");
+  message.append(" from ").append(against);
+  throw Error(message).file(args.directory);
 }
 
 void register_dataset_command(CLI::App& app) {
   auto* dataset = app.add_subcommand(
       "dataset",
       "Check a dataset written by `icub-twin generate`, merge shard directories, or check a "
-      "tree in the released iCubWorld Transformations format");
+      "tree in the released iCubWorld Transformations format or the twin's hello-icubworld or "
+      "categorization layout");
   dataset->require_subcommand(1);
 
   auto verify_args = std::make_shared<VerifyArguments>();
@@ -243,9 +284,10 @@ Examples:
   auto* check = dataset->add_subcommand(
       "check",
       "Check that DIR is an iCubWorld Transformations tree as the real set was released, so that "
-      "its loaders read it unchanged; only reads DIR. Prints each deviation as "
-      "`path:line: [rule] message` (paths relative to DIR), then what was found and the "
-      "deviations by rule. Exit 0 without deviations, 1 with any.");
+      "its loaders read it unchanged, or a hello-icubworld or categorization tree as the twin "
+      "lays them out (--format; by default what DIR holds); only reads DIR. Prints each "
+      "deviation as `path:line: [rule] message` (paths relative to DIR), then what was found "
+      "and the deviations by rule. Exit 0 without deviations, 1 with any.");
   check->footer(R"(
 What is checked (docs/datasets.md#the-released-icubworld-transformations-format):
   partK/<category>/<category><N>/<SET>/day<D>/{left,right}/<8 digits>.jpg
@@ -263,16 +305,35 @@ What is checked (docs/datasets.md#the-released-icubworld-transformations-format)
   Annotations/<id>.xml (Pascal VOC: filename, size 640x480x3, imgtstamp, day, one object with
     name = the object, difficult, bndbox inside the image), Images/<id>.jpg, ImageSets/**/*.txt
     lists of ids such as mug/mug1/ROT2D/day5/left/00000147
+hello-icubworld, categorization (docs/datasets.md#the-other-presets-trees):
+  frames/{human,robot}/{train,test}/<object>/<5 digits>.png, the same objects in all four;
+  frames/{train,demonstrator,categorization,robot,background}/<category>/<category><N>/...
+    PNG frames of one size (generator.json's resolution, else the first frame's), numbered
+    from 00000 without gaps, with img_info.txt: a line per frame, the same 10 fields; stamps
+    in seconds from the sequence's start, non-decreasing; a box inside the image (bbpxN >= 0)
+    or the no-box line `-1 -1 0 -1 -1 -1 -1`; robot mode: bbpxN -1 and the square crop window
+  crops/<mode>/<split>/<object>/<5 digits>.png, crops/<set>/<category>/<instance>_<5 digits>.png:
+    a crop for every frame with a box and none for the others; square, of side 80*W/320
+    (human) or 160*W/320 (robot); 160*W/640 and 320*W/640 in categorization
 Lines over 4096 bytes, unreadable files and links leading out of DIR are deviations too.
 
 Examples:
   icub-twin dataset check /data/iCWT
-  icub-twin dataset check small-set --any-length --max-report 20 --json check.json)");
-  check->add_option("DIR", check_args->directory, "The tree's folder (holding part1 .. part4)")
+  icub-twin dataset check small-set --any-length --max-report 20 --json check.json
+  icub-twin dataset check hello          # written by generate --preset hello-icubworld)");
+  check
+      ->add_option("DIR", check_args->directory,
+                   "The tree's folder (holding part1 .. part4, or frames and crops)")
       ->required()
       ->check(input_directory());
+  check
+      ->add_option("--format", check_args->format,
+                   "The tree's format: " + datasets::kReleaseFormatNames.list() +
+                       " (auto: partK/ or Annotations/ is icwt, frames/ or crops/ the preset that "
+                       "generator.json or the folders name)")
+      ->capture_default_str();
   check->add_flag("--any-length", check_args->any_length,
-                  "Accept frame folders of any number of frames (short test sets)");
+                  "icwt: accept frame folders of any number of frames (short test sets)");
   check
       ->add_option("--max-report", check_args->max_report,
                    "List at most N deviations (all are counted)")

@@ -94,6 +94,7 @@ TEST_F(ReleaseCheckTest, TheSmallValidTreeHasNoDeviation) {
   const ReleaseCheckReport report = check();
   EXPECT_TRUE(report.ok()) << listing(report);
   EXPECT_EQ(report.deviation_count, 0u);
+  EXPECT_EQ(report.format, ReleaseFormat::icwt);
   EXPECT_EQ(report.top_folders, (std::vector<std::string>{"part3", "part3_cropped", "Images",
                                                           "Annotations", "ImageSets"}));
   const ReleaseCheckCounts& c = report.counts;
@@ -472,8 +473,15 @@ TEST_F(ReleaseCheckTest, AFolderThatIsNotATree) {
   const fs::path empty = root_ / "ImageSets";
   ReleaseCheckOptions options;
   options.check_frame_count = false;
+  // None of the formats.
+  const ReleaseCheckReport any = check_icubworld_release(empty, options);
+  EXPECT_TRUE(only(any, "tree.not_icubworld", "."));
+  EXPECT_EQ(any.format, ReleaseFormat::automatic);
+  // Asked for iCWT.
+  options.format = ReleaseFormat::icwt;
   const ReleaseCheckReport report = check_icubworld_release(empty, options);
   EXPECT_TRUE(only(report, "tree.not_icwt", "."));
+  EXPECT_EQ(report.format, ReleaseFormat::icwt);
   EXPECT_NE(report.deviations.front().message.find("no part1 .. part4"), std::string::npos);
   EXPECT_THROW(check_icubworld_release(root_ / "ImageSets/train.txt", options), icub::Error);
   EXPECT_THROW(check_icubworld_release(root_ / "nowhere", options), icub::Error);

@@ -174,6 +174,13 @@ void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& pla
 // The iCWT categories a run asks for, in release order; usage errors name the valid ones.
 std::vector<std::string> selected_categories(const std::string& list) {
   if (list.empty()) return {kIcwtCategories.begin(), kIcwtCategories.end()};
+  // A number N: the release's first N categories (5 = part1).
+  if (std::all_of(list.begin(), list.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    const std::size_t n = list.size() <= 2 ? std::stoul(list) : 0;
+    if (n < 1 || n > kIcwtCategories.size())
+      throw usage_error("give 1 .. 20 categories, or their names", "categories");
+    return {kIcwtCategories.begin(), kIcwtCategories.begin() + long(n)};
+  }
   std::vector<std::string> wanted;
   for (std::size_t start = 0; start <= list.size();) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
@@ -302,8 +309,8 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "task or Kubernetes Indexed Job)",
                {}, shard_codec())
           .add("categories", &O::categories,
-               "Transformations: comma-separated iCWT categories (default: all 20), e.g. "
-               "mug,book")
+               "Transformations: comma-separated iCWT categories, e.g. mug,book, or a number N "
+               "for the release's first N (default: all 20)")
           .add("instances", &O::instances,
                "Transformations: instances per category (0: the release's 10)",
                checks::in_range(0, 10))

@@ -140,6 +140,13 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
   ASSERT_EQ(some.sequences.size(), 2u * 3 * 2 * 5);
   EXPECT_EQ(some.sequences.front().object, "mug1");
   EXPECT_EQ(some.sequences.back().object, "sprayer3");
+  o.categories = "5";  // the release's first five: part1
+  o.instances = 1;
+  DatasetPlan first_five = plan_dataset(o);
+  ASSERT_EQ(first_five.sequences.size(), 5u * 2 * 5);
+  EXPECT_EQ(first_five.sequences.back().object, "ringbinder1");
+  o.categories = "21";
+  EXPECT_THROW(plan_dataset(o), Error);
   o.categories.clear();
   o.instances = 0;
 

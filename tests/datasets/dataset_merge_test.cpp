@@ -138,7 +138,8 @@ TEST_F(MergeTest, ShardsOfAnotherSeedOrOfOneIndexAreRefusedNamingThem) {
 TEST_F(MergeTest, ATruncatedFileOrARecordWithoutFilesIsRefusedAndNothingIsPlaced) {
   const std::vector<fs::path> roots = shards(2);
   GeneratorOptions second = options("plan", ShardSpec{1, 2});
-  const PlannedSequence& sequence = plan_dataset(second).sequences[plan_dataset(second).shard[0]];
+  const DatasetPlan plan = plan_dataset(second);
+  const PlannedSequence& sequence = plan.sequences[plan.shard[0]];
   const SequencePaths paths = sequence_paths(roots[1], sequence.key);
   const fs::path frame = paths.frames_dir / paths.frame_name(1);
   ASSERT_TRUE(fs::exists(frame)) << frame;

@@ -8,20 +8,12 @@
 #include "release_check/bounded_lines.hpp"
 #include "release_check/image_headers.hpp"
 #include "release_check/release_context.hpp"
-#include "release_check/release_lines.hpp"
 
 namespace icub::datasets::release_check {
 namespace {
 
-constexpr double kMaxBoxDelaySeconds = 0.5;
 constexpr double kEpochStampSeconds = 1e9;  // 2001: a sequence's own clock never gets there
 constexpr std::size_t kFrameDigits = 5;
-
-std::string seconds(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6f", value);
-  return text;
-}
 
 std::string frame_name(std::size_t index) {
   char text[32];
@@ -32,31 +24,12 @@ std::string frame_name(std::size_t index) {
 bool is_png_frame(std::string_view name) {
   return is_numbered_name(name, kFrameDigits, ".png");
 }
-
-std::string size_text(int width, int height, int channels) {
-  return std::to_string(width) + "×" + std::to_string(height) + " with " +
-         std::to_string(channels) + " channels";
-}
+constexpr FrameNaming kPngFrames{is_png_frame, "5 digits and .png", "00042.png"};
 
 // A PNG's header; nullopt (reported) when the file is not a whole PNG.
 std::optional<PngProbe> read_png(Context& context, const fs::path& path) {
   const PngProbe probe = probe_png(path);
-  switch (probe.result) {
-    case PngProbe::Result::unreadable:
-      context.deviation(path, 0, "file.unreadable", "cannot read it: " + probe.detail);
-      return std::nullopt;
-    case PngProbe::Result::not_png:
-      context.deviation(path, 0, "png.not_png", "not a PNG: " + probe.detail);
-      return std::nullopt;
-    case PngProbe::Result::malformed:
-      context.deviation(path, 0, "png.malformed", "a broken PNG: " + probe.detail);
-      return std::nullopt;
-    case PngProbe::Result::truncated:
-      context.deviation(path, 0, "png.truncated", "a truncated PNG: " + probe.detail);
-      return std::nullopt;
-    case PngProbe::Result::ok:
-      break;
-  }
+  if (!whole_image(context, path, probe, "png", "PNG")) return std::nullopt;
   return probe;
 }
 
@@ -76,8 +49,6 @@ void check_frame_png(Context& context, PresetImages& images, const Entry& frame)
                           ")");
 }
 
-const char* line_fields = "name img_t bb_t bb_cx bb_cy bbpxN bb_tlx bb_tly bb_w bb_h";
-
 bool is_no_box_line(const ReleasedImgInfoLine& v) {
   return v.centroid_x == -1 && v.centroid_y == -1 && v.blob_pixels == 0 && v.top_left_x == -1 &&
          v.top_left_y == -1 && v.width == -1 && v.height == -1;
@@ -85,24 +56,7 @@ bool is_no_box_line(const ReleasedImgInfoLine& v) {
 
 void check_box(Context& context, const PresetImages& images, const fs::path& file, int line,
                const ReleasedImgInfoLine& v, bool robot) {
-  const std::string box = "(tlx " + std::to_string(v.top_left_x) + ", tly " +
-                          std::to_string(v.top_left_y) + ", w " + std::to_string(v.width) + ", h " +
-                          std::to_string(v.height) + ")";
-  if (images.width > 0) {
-    const std::string image =
-        std::to_string(images.width) + "×" + std::to_string(images.height) + " image";
-    const long long right = static_cast<long long>(v.top_left_x) + v.width;
-    const long long bottom = static_cast<long long>(v.top_left_y) + v.height;
-    if (v.top_left_x < 0 || v.top_left_y < 0 || v.width <= 0 || v.height <= 0 ||
-        right > images.width || bottom > images.height)
-      context.deviation(file, line, "img_info.box_outside",
-                        "the box " + box + " is not a non-empty box inside the " + image);
-    if (v.centroid_x < 0 || v.centroid_x >= images.width || v.centroid_y < 0 ||
-        v.centroid_y >= images.height)
-      context.deviation(file, line, "img_info.centroid_outside",
-                        "the centroid (" + std::to_string(v.centroid_x) + ", " +
-                            std::to_string(v.centroid_y) + ") is outside the " + image);
-  }
+  if (images.width > 0) check_box_inside(context, file, line, v, images.width, images.height);
   if (!robot) {
     if (v.blob_pixels < 0)
       context.deviation(file, line, "img_info.blob_pixels",
@@ -119,7 +73,7 @@ void check_box(Context& context, const PresetImages& images, const fs::path& fil
   if (v.width != v.height) {
     context.deviation(
         file, line, "img_info.robot_box",
-        "the box " + box + " is not square: robot-mode lines have the square crop window");
+        "the box " + box_text(v) + " is not square: robot-mode lines have the square crop window");
   } else if (images.width > 0) {
     const auto [low, high] = images.crop_sides(true);
     if (v.width < low || v.width > high)
@@ -133,78 +87,39 @@ void check_box(Context& context, const PresetImages& images, const fs::path& fil
 
 void check_img_info(Context& context, const PresetImages& images, const fs::path& path,
                     PresetFrames& folder, bool robot) {
-  std::optional<std::ifstream> in = open_text(context, path);
-  if (!in) return;
-  BoundedLineReader reader(*in, kReleaseMaxLineBytes);
-  std::string text;
-  std::set<std::string> seen;
-  std::optional<std::string> previous_name;
   std::optional<double> previous_time;
-  while (next_line(context, path, reader, text, kMaxInfoLines, "img_info.too_many_lines")) {
-    const int n = reader.number();
-    ReleasedImgInfoLine v;
-    if (const auto problem = read_img_info_fields(text, v)) {
-      if (problem->field == "fields")
-        context.deviation(path, n, "img_info.field_count",
-                          problem->message + " (" + line_fields + ")");
-      else
-        context.deviation(path, n, "img_info.field", problem->field + ": " + problem->message);
-      if (problem->field != "fields" && is_png_frame(v.name)) seen.insert(v.name);
-      continue;
-    }
-    if (!is_png_frame(v.name)) {
-      context.deviation(path, n, "img_info.name",
-                        "'" + v.name + "' is not a frame name (5 digits and .png)");
-      continue;
-    }
-    if (!folder.frames.contains(v.name))
-      context.deviation(path, n, "img_info.no_frame", v.name + " is not in the folder");
-    if (seen.contains(v.name)) {
-      context.deviation(path, n, "img_info.duplicate", "a second line for " + v.name);
-    } else if (previous_name && v.name <= *previous_name) {
-      context.deviation(path, n, "img_info.order",
-                        v.name + " after " + *previous_name + ": names increase line by line");
-    }
-    seen.insert(v.name);
-    previous_name = v.name;
+  check_img_info_lines(
+      context, path, folder.frames, kPngFrames, [&](int n, const ReleasedImgInfoLine& v) {
+        if (v.image_time < 0 || v.box_time < 0) {
+          context.deviation(
+              path, n, "img_info.time",
+              "img_t " + seconds(v.image_time) + ", bb_t " + seconds(v.box_time) +
+                  ": stamps are seconds since the start of the sequence, not negative");
+        } else if (v.image_time >= kEpochStampSeconds) {
+          context.deviation(path, n, "img_info.time",
+                            "img_t " + seconds(v.image_time) +
+                                " is an epoch stamp: stamps are seconds since the start of the "
+                                "sequence");
+        } else {
+          if (previous_time && v.image_time < *previous_time)
+            context.deviation(path, n, "img_info.time_order",
+                              "img_t " + seconds(v.image_time) + " is before the line before's " +
+                                  seconds(*previous_time));
+          previous_time = v.image_time;
+        }
+        check_box_time(context, path, n, v);
 
-    if (v.image_time < 0 || v.box_time < 0) {
-      context.deviation(path, n, "img_info.time",
-                        "img_t " + seconds(v.image_time) + ", bb_t " + seconds(v.box_time) +
-                            ": stamps are seconds since the start of the sequence, not negative");
-    } else if (v.image_time >= kEpochStampSeconds) {
-      context.deviation(path, n, "img_info.time",
-                        "img_t " + seconds(v.image_time) +
-                            " is an epoch stamp: stamps are seconds since the start of the "
-                            "sequence");
-    } else {
-      if (previous_time && v.image_time < *previous_time)
-        context.deviation(path, n, "img_info.time_order",
-                          "img_t " + seconds(v.image_time) + " is before the line before's " +
-                              seconds(*previous_time));
-      previous_time = v.image_time;
-    }
-    const double delay = std::abs(v.image_time - v.box_time);
-    if (delay > kMaxBoxDelaySeconds)
-      context.deviation(path, n, "img_info.box_time",
-                        "bb_t " + seconds(v.box_time) + " is " + seconds(delay) +
-                            " s from img_t (more than 0.5 s)");
-
-    if (is_no_box_line(v)) {
-      folder.unboxed.insert(v.name);
-    } else if (v.width < 0 || v.height < 0) {
-      context.deviation(path, n, "img_info.no_box",
-                        "a negative box size: a line without a box reads "
-                        "-1 -1 0 -1 -1 -1 -1 after its stamps");
-    } else {
-      folder.boxed.insert(v.name);
-      check_box(context, images, path, n, v, robot);
-    }
-  }
-  for (const std::string& frame : folder.frames)
-    if (!seen.contains(frame))
-      context.deviation(path.parent_path() / frame, 0, "img_info.missing_line",
-                        "no line for it in img_info.txt");
+        if (is_no_box_line(v)) {
+          folder.unboxed.insert(v.name);
+        } else if (v.width < 0 || v.height < 0) {
+          context.deviation(path, n, "img_info.no_box",
+                            "a negative box size: a line without a box reads "
+                            "-1 -1 0 -1 -1 -1 -1 after its stamps");
+        } else {
+          folder.boxed.insert(v.name);
+          check_box(context, images, path, n, v, robot);
+        }
+      });
 }
 
 }  // namespace
@@ -231,23 +146,11 @@ PresetFrames check_preset_frames(Context& context, PresetImages& images, const f
   if (!entries) return frames;
   frames.listed = true;
   ++context.counts().frame_folders;
-  std::optional<fs::path> info;
-  for (const Entry& entry : *entries) {
-    if (entry.name == "img_info.txt" && entry.regular) {
-      info = entry.path;
-    } else if (!entry.regular) {
-      context.deviation(
-          entry.path, 0, "tree.unexpected_entry",
-          std::string(entry.directory ? "a folder" : "a special file") + " in a frame folder");
-    } else if (!is_png_frame(entry.name)) {
-      context.deviation(
-          entry.path, 0, "frames.name",
-          "'" + entry.name + "' is not a frame name (5 digits and .png, e.g. 00042.png)");
-    } else {
-      frames.frames.insert(entry.name);
-      check_frame_png(context, images, entry);
-    }
-  }
+  const std::optional<fs::path> info =
+      sort_frame_entries(context, *entries, kPngFrames, "frames.name", [&](const Entry& entry) {
+        frames.frames.insert(entry.name);
+        check_frame_png(context, images, entry);
+      });
   if (frames.frames.empty()) {
     context.deviation(folder, 0, "frames.missing", "no frames (<5 digits>.png) in it");
   } else {

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <utility>
 
 #include "datasets/dataset_layout.hpp"
+#include "release_check/release_lines.hpp"
 
 namespace icub::datasets::release_check {
 namespace {
@@ -186,6 +189,117 @@ bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader
     context.deviation(path, reader.number(), "line.too_long",
                       "longer than " + std::to_string(kReleaseMaxLineBytes) + " bytes");
   }
+}
+
+std::string seconds(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6f", value);
+  return text;
+}
+
+std::string size_text(int width, int height, int channels) {
+  return std::to_string(width) + "×" + std::to_string(height) + " with " +
+         std::to_string(channels) + " channels";
+}
+
+std::string box_text(const ReleasedImgInfoLine& v) {
+  return "(tlx " + std::to_string(v.top_left_x) + ", tly " + std::to_string(v.top_left_y) + ", w " +
+         std::to_string(v.width) + ", h " + std::to_string(v.height) + ")";
+}
+
+std::optional<fs::path> sort_frame_entries(Context& context, const std::vector<Entry>& entries,
+                                           const FrameNaming& naming, std::string_view name_rule,
+                                           const std::function<void(const Entry&)>& frame) {
+  std::optional<fs::path> info;
+  for (const Entry& entry : entries) {
+    if (entry.name == "img_info.txt" && entry.regular) {
+      info = entry.path;
+    } else if (!entry.regular) {
+      context.deviation(
+          entry.path, 0, "tree.unexpected_entry",
+          std::string(entry.directory ? "a folder" : "a special file") + " in a frame folder");
+    } else if (!naming.is_frame(entry.name)) {
+      context.deviation(entry.path, 0, name_rule,
+                        "'" + entry.name + "' is not a frame name (" +
+                            std::string(naming.description) + ", e.g. " +
+                            std::string(naming.example) + ")");
+    } else {
+      frame(entry);
+    }
+  }
+  return info;
+}
+
+void check_img_info_lines(Context& context, const fs::path& path,
+                          const std::set<std::string>& frames, const FrameNaming& naming,
+                          const std::function<void(int, const ReleasedImgInfoLine&)>& check) {
+  std::optional<std::ifstream> in = open_text(context, path);
+  if (!in) return;
+  BoundedLineReader reader(*in, kReleaseMaxLineBytes);
+  std::string text;
+  std::set<std::string> seen;
+  std::optional<std::string> previous_name;
+  while (next_line(context, path, reader, text, kMaxInfoLines, "img_info.too_many_lines")) {
+    const int n = reader.number();
+    ReleasedImgInfoLine v;
+    if (const auto problem = read_img_info_fields(text, v)) {
+      if (problem->field == "fields")
+        context.deviation(
+            path, n, "img_info.field_count",
+            problem->message + " (name img_t bb_t bb_cx bb_cy bbpxN bb_tlx bb_tly bb_w bb_h)");
+      else
+        context.deviation(path, n, "img_info.field", problem->field + ": " + problem->message);
+      // The line is there, only broken: its frame is not also without a line.
+      if (problem->field != "fields" && naming.is_frame(v.name)) seen.insert(v.name);
+      continue;
+    }
+    if (!naming.is_frame(v.name)) {
+      context.deviation(
+          path, n, "img_info.name",
+          "'" + v.name + "' is not a frame name (" + std::string(naming.description) + ")");
+      continue;
+    }
+    if (!frames.contains(v.name))
+      context.deviation(path, n, "img_info.no_frame", v.name + " is not in the folder");
+    if (seen.contains(v.name)) {
+      context.deviation(path, n, "img_info.duplicate", "a second line for " + v.name);
+    } else if (previous_name && v.name <= *previous_name) {
+      context.deviation(path, n, "img_info.order",
+                        v.name + " after " + *previous_name + ": names increase line by line");
+    }
+    seen.insert(v.name);
+    previous_name = v.name;
+    check(n, v);
+  }
+  for (const std::string& frame : frames)
+    if (!seen.contains(frame))
+      context.deviation(path.parent_path() / frame, 0, "img_info.missing_line",
+                        "no line for it in img_info.txt");
+}
+
+void check_box_time(Context& context, const fs::path& path, int line,
+                    const ReleasedImgInfoLine& v) {
+  constexpr double kMaxBoxDelaySeconds = 0.5;  // the blob is matched to the image within this
+  const double delay = std::abs(v.image_time - v.box_time);
+  if (delay > kMaxBoxDelaySeconds)
+    context.deviation(path, line, "img_info.box_time",
+                      "bb_t " + seconds(v.box_time) + " is " + seconds(delay) +
+                          " s from img_t (more than 0.5 s)");
+}
+
+void check_box_inside(Context& context, const fs::path& path, int line,
+                      const ReleasedImgInfoLine& v, int width, int height) {
+  const std::string image = std::to_string(width) + "×" + std::to_string(height) + " image";
+  const long long right = static_cast<long long>(v.top_left_x) + v.width;
+  const long long bottom = static_cast<long long>(v.top_left_y) + v.height;
+  if (v.top_left_x < 0 || v.top_left_y < 0 || v.width <= 0 || v.height <= 0 || right > width ||
+      bottom > height)
+    context.deviation(path, line, "img_info.box_outside",
+                      "the box " + box_text(v) + " is not a non-empty box inside the " + image);
+  if (v.centroid_x < 0 || v.centroid_x >= width || v.centroid_y < 0 || v.centroid_y >= height)
+    context.deviation(path, line, "img_info.centroid_outside",
+                      "the centroid (" + std::to_string(v.centroid_x) + ", " +
+                          std::to_string(v.centroid_y) + ") is outside the " + image);
 }
 
 namespace {

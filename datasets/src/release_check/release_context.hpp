@@ -78,6 +78,58 @@ std::optional<std::ifstream> open_text(Context& context, const fs::path& path);
 bool next_line(Context& context, const fs::path& path, BoundedLineReader& reader, std::string& line,
                int max_lines, std::string_view too_many_rule);
 
+// What the frame folders of the release (release_frames.cpp) and of the presets
+// (preset_frames.cpp) share.
+
+std::string seconds(double value);                           // "12.500000"
+std::string size_text(int width, int height, int channels);  // "640×480 with 3 channels"
+std::string box_text(const ReleasedImgInfoLine& line);       // "(tlx 1, tly 2, w 3, h 4)"
+
+// Whether a frame's header probe (image_headers.hpp) found a whole image; if not, it is reported
+// as file.unreadable, or as `rule`.not_`rule`, .malformed or .truncated ("jpeg", "JPEG").
+template <class Probe>
+bool whole_image(Context& context, const fs::path& path, const Probe& probe, std::string_view rule,
+                 std::string_view format) {
+  using Result = typename Probe::Result;
+  const std::string prefix(rule), name(format);
+  if (probe.result == Result::ok) return true;
+  if (probe.result == Result::unreadable)
+    context.deviation(path, 0, "file.unreadable", "cannot read it: " + probe.detail);
+  else if (probe.result == Result::malformed)
+    context.deviation(path, 0, prefix + ".malformed", "a broken " + name + ": " + probe.detail);
+  else if (probe.result == Result::truncated)
+    context.deviation(path, 0, prefix + ".truncated", "a truncated " + name + ": " + probe.detail);
+  else  // the one result left: not_jpeg, not_png
+    context.deviation(path, 0, prefix + ".not_" + prefix, "not a " + name + ": " + probe.detail);
+  return false;
+}
+
+// How a tree names its frames, for the checks and their messages.
+struct FrameNaming {
+  bool (*is_frame)(std::string_view name);
+  std::string_view description;  // "8 digits and .jpg"
+  std::string_view example;      // "00005481.jpg"
+};
+
+// Goes through a frame folder's entries: hands each frame to `frame` and returns the folder's
+// img_info.txt when it has one; a file not named as a frame is reported as `name_rule`, and
+// anything else as tree.unexpected_entry.
+std::optional<fs::path> sort_frame_entries(Context& context, const std::vector<Entry>& entries,
+                                           const FrameNaming& naming, std::string_view name_rule,
+                                           const std::function<void(const Entry&)>& frame);
+
+// Reads the img_info.txt of a folder holding `frames`: reports the lines that do not parse, the
+// names that are not frames, not in the folder, repeated or out of order, and the frames without
+// a line; hands every other line to `check` with its number.
+void check_img_info_lines(Context& context, const fs::path& path,
+                          const std::set<std::string>& frames, const FrameNaming& naming,
+                          const std::function<void(int, const ReleasedImgInfoLine&)>& check);
+// bb_t at most 0.5 s from img_t.
+void check_box_time(Context& context, const fs::path& path, int line, const ReleasedImgInfoLine& v);
+// The line's box non-empty and inside a width×height image, and its centroid too.
+void check_box_inside(Context& context, const fs::path& path, int line,
+                      const ReleasedImgInfoLine& v, int width, int height);
+
 // The trees of the release, which differ in what their day folders hold.
 enum class TreeKind { part, cropped, images, annotations };
 

@@ -1,6 +1,5 @@
 // The day folders of partK, partK_cropped and Images: frames, img_info.txt, img_info_LR.txt.
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 
@@ -14,15 +13,13 @@ namespace {
 
 // Stamps are printed with 6 decimals: the same stamp read twice differs by binary rounding only.
 constexpr double kSameStampSeconds = 1.2e-6;
-constexpr double kMaxBoxDelaySeconds = 0.5;    // the blob is matched to the image within this
 constexpr double kMaxPairGapSeconds = 0.05;    // the left and right frames of one pair
 constexpr double kEarliestStampSeconds = 1e9;  // 2001: anything smaller is not an epoch stamp
 
-std::string seconds(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6f", value);
-  return text;
+bool is_jpeg_frame(std::string_view name) {
+  return is_frame_name(name, ".jpg");
 }
+constexpr FrameNaming kJpegFrames{is_jpeg_frame, "8 digits and .jpg", "00005481.jpg"};
 
 struct EyeFolder {
   bool listed = false;                        // the folder exists and could be listed
@@ -33,24 +30,8 @@ struct EyeFolder {
 void check_frame_file(Context& context, const Entry& frame, TreeKind kind) {
   ++context.counts().frames;
   const JpegProbe probe = probe_jpeg(frame.path);
-  switch (probe.result) {
-    case JpegProbe::Result::unreadable:
-      context.deviation(frame.path, 0, "file.unreadable", "cannot read it: " + probe.detail);
-      return;
-    case JpegProbe::Result::not_jpeg:
-      context.deviation(frame.path, 0, "jpeg.not_jpeg", "not a JPEG: " + probe.detail);
-      return;
-    case JpegProbe::Result::malformed:
-      context.deviation(frame.path, 0, "jpeg.malformed", "a broken JPEG: " + probe.detail);
-      return;
-    case JpegProbe::Result::truncated:
-      context.deviation(frame.path, 0, "jpeg.truncated", "a truncated JPEG: " + probe.detail);
-      return;
-    case JpegProbe::Result::ok:
-      break;
-  }
-  const std::string size = std::to_string(probe.width) + "×" + std::to_string(probe.height) +
-                           " with " + std::to_string(probe.components) + " channels";
+  if (!whole_image(context, frame.path, probe, "jpeg", "JPEG")) return;
+  const std::string size = size_text(probe.width, probe.height, probe.components);
   if (kind == TreeKind::cropped) {
     if (probe.width > kCropSide || probe.height > kCropSide || probe.components != 3)
       context.deviation(frame.path, 0, "cropped.size",
@@ -73,20 +54,7 @@ void check_box(Context& context, const fs::path& file, int line, const ReleasedI
     context.deviation(file, line, "img_info.blob_pixels",
                       "bbpxN " + std::to_string(v.blob_pixels) +
                           " is negative (only -1, written in robot mode, is allowed)");
-  const long long right = static_cast<long long>(v.top_left_x) + v.width;
-  const long long bottom = static_cast<long long>(v.top_left_y) + v.height;
-  if (v.top_left_x < 0 || v.top_left_y < 0 || v.width <= 0 || v.height <= 0 ||
-      right > kImageWidth || bottom > kImageHeight)
-    context.deviation(file, line, "img_info.box_outside",
-                      "the box (tlx " + std::to_string(v.top_left_x) + ", tly " +
-                          std::to_string(v.top_left_y) + ", w " + std::to_string(v.width) + ", h " +
-                          std::to_string(v.height) +
-                          ") is not a non-empty box inside the 640×480 image");
-  if (v.centroid_x < 0 || v.centroid_x >= kImageWidth || v.centroid_y < 0 ||
-      v.centroid_y >= kImageHeight)
-    context.deviation(file, line, "img_info.centroid_outside",
-                      "the centroid (" + std::to_string(v.centroid_x) + ", " +
-                          std::to_string(v.centroid_y) + ") is outside the 640×480 image");
+  check_box_inside(context, file, line, v, kImageWidth, kImageHeight);
   std::string odd;
   const auto even = [&](const char* name, int value) {
     if (value % 2 != 0)
@@ -108,66 +76,24 @@ void check_box(Context& context, const fs::path& file, int line, const ReleasedI
 }
 
 void check_img_info(Context& context, const fs::path& path, EyeFolder& eye) {
-  std::optional<std::ifstream> in = open_text(context, path);
-  if (!in) return;
-  BoundedLineReader reader(*in, kReleaseMaxLineBytes);
-  std::string text;
-  std::set<std::string> seen;
-  std::optional<std::string> previous_name;
   std::optional<double> previous_time;
-  while (next_line(context, path, reader, text, kMaxInfoLines, "img_info.too_many_lines")) {
-    const int n = reader.number();
-    ReleasedImgInfoLine v;
-    if (const auto problem = read_img_info_fields(text, v)) {
-      if (problem->field == "fields")
-        context.deviation(
-            path, n, "img_info.field_count",
-            problem->message + " (name img_t bb_t bb_cx bb_cy bbpxN bb_tlx bb_tly bb_w bb_h)");
-      else
-        context.deviation(path, n, "img_info.field", problem->field + ": " + problem->message);
-      // The line is there, only broken: its frame is not also without a line.
-      if (problem->field != "fields" && is_frame_name(v.name, ".jpg")) seen.insert(v.name);
-      continue;
-    }
-    if (!is_frame_name(v.name, ".jpg")) {
-      context.deviation(path, n, "img_info.name",
-                        "'" + v.name + "' is not a frame name (8 digits and .jpg)");
-      continue;
-    }
-    if (!eye.frames.contains(v.name))
-      context.deviation(path, n, "img_info.no_frame", v.name + " is not in the folder");
-    if (seen.contains(v.name)) {
-      context.deviation(path, n, "img_info.duplicate", "a second line for " + v.name);
-    } else if (previous_name && v.name <= *previous_name) {
-      context.deviation(path, n, "img_info.order",
-                        v.name + " after " + *previous_name + ": names increase line by line");
-    }
-    seen.insert(v.name);
-    previous_name = v.name;
-
-    if (!(v.image_time > kEarliestStampSeconds)) {
-      context.deviation(
-          path, n, "img_info.time",
-          "img_t " + seconds(v.image_time) + " is not a time stamp in seconds since the epoch");
-    } else {
-      if (previous_time && v.image_time <= *previous_time)
-        context.deviation(path, n, "img_info.time_order",
-                          "img_t " + seconds(v.image_time) + " is not after the line before's " +
-                              seconds(*previous_time));
-      previous_time = v.image_time;
-    }
-    const double delay = std::abs(v.image_time - v.box_time);
-    if (delay > kMaxBoxDelaySeconds)
-      context.deviation(path, n, "img_info.box_time",
-                        "bb_t " + seconds(v.box_time) + " is " + seconds(delay) +
-                            " s from img_t (more than 0.5 s)");
-    check_box(context, path, n, v);
-    eye.image_times.emplace(v.name, v.image_time);
-  }
-  for (const std::string& frame : eye.frames)
-    if (!seen.contains(frame))
-      context.deviation(path.parent_path() / frame, 0, "img_info.missing_line",
-                        "no line for it in img_info.txt");
+  check_img_info_lines(
+      context, path, eye.frames, kJpegFrames, [&](int n, const ReleasedImgInfoLine& v) {
+        if (!(v.image_time > kEarliestStampSeconds)) {
+          context.deviation(
+              path, n, "img_info.time",
+              "img_t " + seconds(v.image_time) + " is not a time stamp in seconds since the epoch");
+        } else {
+          if (previous_time && v.image_time <= *previous_time)
+            context.deviation(path, n, "img_info.time_order",
+                              "img_t " + seconds(v.image_time) +
+                                  " is not after the line before's " + seconds(*previous_time));
+          previous_time = v.image_time;
+        }
+        check_box_time(context, path, n, v);
+        check_box(context, path, n, v);
+        eye.image_times.emplace(v.name, v.image_time);
+      });
 }
 
 // The frame names of partK's folder matching a crop folder; none if it cannot be listed.
@@ -178,7 +104,7 @@ std::optional<std::set<std::string>> full_frames(Context& context, const fs::pat
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     if (names.size() == kMaxEntries) return std::nullopt;
     const std::string name = it->path().filename().string();
-    if (is_frame_name(name, ".jpg")) names.insert(name);
+    if (is_jpeg_frame(name)) names.insert(name);
   }
   if (error) return std::nullopt;
   return names;
@@ -190,23 +116,11 @@ EyeFolder check_eye(Context& context, const fs::path& path, const DayFolder& day
   if (!entries) return eye;
   eye.listed = true;
   ++context.counts().frame_folders;
-  std::optional<fs::path> info;
-  for (const Entry& entry : *entries) {
-    if (entry.name == "img_info.txt" && entry.regular) {
-      info = entry.path;
-    } else if (!entry.regular) {
-      context.deviation(
-          entry.path, 0, "tree.unexpected_entry",
-          std::string(entry.directory ? "a folder" : "a special file") + " in a frame folder");
-    } else if (!is_frame_name(entry.name, ".jpg")) {
-      context.deviation(
-          entry.path, 0, "frame.name",
-          "'" + entry.name + "' is not a frame name (8 digits and .jpg, e.g. 00005481.jpg)");
-    } else {
-      eye.frames.insert(entry.name);
-      check_frame_file(context, entry, day.kind);
-    }
-  }
+  const std::optional<fs::path> info =
+      sort_frame_entries(context, *entries, kJpegFrames, "frame.name", [&](const Entry& entry) {
+        eye.frames.insert(entry.name);
+        check_frame_file(context, entry, day.kind);
+      });
   const std::size_t n = eye.frames.size();
   if (context.options().check_frame_count && (n < 100 || n > 499))
     context.deviation(path, 0, "frame.count",

@@ -1,7 +1,4 @@
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <vector>
 
 #include "release_check/image_headers.hpp"
@@ -11,12 +8,7 @@ namespace {
 
 using Result = JpegProbe::Result;
 
-JpegProbe failed(Result result, std::string detail) {
-  JpegProbe probe;
-  probe.result = result;
-  probe.detail = std::move(detail);
-  return probe;
-}
+constexpr auto failed = failed_probe<JpegProbe>;
 
 bool is_frame_header(int marker) {
   // SOF0..SOF15, without DHT (C4), JPG (C8) and DAC (CC), which share the range.
@@ -29,11 +21,10 @@ constexpr int kMaxSegments = 1024;
 }  // namespace
 
 JpegProbe probe_jpeg(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return failed(Result::unreadable, std::strerror(errno));
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) return failed(Result::unreadable, error.message());
+  ImageFile file = open_image(path);
+  if (!file.error.empty()) return failed(Result::unreadable, file.error);
+  std::ifstream& in = file.in;
+  const std::uintmax_t size = file.size;
 
   std::uintmax_t position = 0;
   const auto byte = [&]() -> int {
@@ -86,9 +77,7 @@ JpegProbe probe_jpeg(const std::filesystem::path& path) {
   // The end: the end-of-image marker, possibly followed by zero padding.
   const std::uintmax_t tail = std::min<std::uintmax_t>(size, 64);
   std::vector<char> last(tail);
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(size - tail));
-  if (!in.read(last.data(), static_cast<std::streamsize>(tail)))
+  if (!read_bytes(in, size - tail, last.data(), last.size()))
     return failed(Result::unreadable, "cannot read its end");
   std::size_t end = last.size();
   while (end > 0 && last[end - 1] == 0) --end;

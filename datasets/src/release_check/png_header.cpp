@@ -1,9 +1,7 @@
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 
 #include "release_check/image_headers.hpp"
 
@@ -12,12 +10,7 @@ namespace {
 
 using Result = PngProbe::Result;
 
-PngProbe failed(Result result, std::string detail) {
-  PngProbe probe;
-  probe.result = result;
-  probe.detail = std::move(detail);
-  return probe;
-}
+constexpr auto failed = failed_probe<PngProbe>;
 
 constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 // Length 0, "IEND" and its CRC: the last 12 bytes of every PNG.
@@ -57,15 +50,13 @@ int channels_of(int colour_type, int bit_depth) {
 }  // namespace
 
 PngProbe probe_png(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return failed(Result::unreadable, std::strerror(errno));
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) return failed(Result::unreadable, error.message());
+  ImageFile file = open_image(path);
+  if (!file.error.empty()) return failed(Result::unreadable, file.error);
+  const std::uintmax_t size = file.size;
 
   std::array<unsigned char, kHeaderBytes> header{};
   const std::uintmax_t head = std::min<std::uintmax_t>(size, kHeaderBytes);
-  if (!in.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(head)))
+  if (!read_bytes(file.in, 0, header.data(), head))
     return failed(Result::unreadable, "cannot read its header");
   if (size < kSignature.size() || !std::equal(kSignature.begin(), kSignature.end(), header.begin()))
     return failed(Result::not_png, "does not start with the PNG signature");
@@ -85,8 +76,7 @@ PngProbe probe_png(const std::filesystem::path& path) {
   if (size < kHeaderBytes + kEnd.size())
     return failed(Result::truncated, "ends before the IEND chunk (cut short?)");
   std::array<unsigned char, kEnd.size()> last{};
-  in.seekg(static_cast<std::streamoff>(size - kEnd.size()));
-  if (!in.read(reinterpret_cast<char*>(last.data()), static_cast<std::streamsize>(last.size())))
+  if (!read_bytes(file.in, size - kEnd.size(), last.data(), last.size()))
     return failed(Result::unreadable, "cannot read its end");
   if (last != kEnd)
     return failed(Result::truncated, "does not end with the IEND chunk (cut short?)");

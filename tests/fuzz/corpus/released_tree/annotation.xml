@@ -1,0 +1,25 @@
+<annotation>
+  <folder>mug/mug1/ROT2D/day5/left</folder>
+  <filename>00000001</filename>
+  <size>
+    <width>640</width>
+    <height>480</height>
+    <depth>3</depth>
+  </size>
+  <imgtstamp>1465201800.250000</imgtstamp>
+  <day>day5</day>
+  <camera>left</camera>
+  <object>
+    <name>mug1</name>
+    <category>mug</category>
+    <pose>ROT2D</pose>
+    <truncated>0</truncated>
+    <difficult>0</difficult>
+    <bndbox>
+      <xmin>100</xmin>
+      <ymin>60</ymin>
+      <xmax>140</xmax>
+      <ymax>90</ymax>
+    </bndbox>
+  </object>
+</annotation>

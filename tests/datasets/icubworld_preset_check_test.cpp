@@ -9,43 +9,18 @@
 #include <string>
 
 #include "datasets/icubworld_release_check.hpp"
+#include "support/icubworld_check_test.hpp"
 #include "support/icubworld_preset_tree.hpp"
 #include "support/icubworld_release_tree.hpp"
 
 namespace icub::datasets {
 namespace {
 namespace fs = std::filesystem;
+using icub::testing::has;
+using icub::testing::listing;
+using icub::testing::only;
 using icub::testing::PresetTree;
 using icub::testing::ReleaseTree;
-
-std::string listing(const ReleaseCheckReport& report) {
-  std::string text;
-  for (const ReleaseDeviation& d : report.deviations)
-    text += d.path + ":" + std::to_string(d.line) + ": [" + d.rule + "] " + d.message + "\n";
-  return text.empty() ? "(no deviations)\n" : text;
-}
-
-// A deviation of `rule` at `path` (and at `line` when it is not -1).
-::testing::AssertionResult has(const ReleaseCheckReport& report, const std::string& rule,
-                               const std::string& path, int line = -1) {
-  for (const ReleaseDeviation& d : report.deviations)
-    if (d.rule == rule && d.path == path && (line < 0 || d.line == line))
-      return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "no [" << rule << "] at " << path << ":" << line << " among\n"
-         << listing(report);
-}
-
-// That deviation, and no deviation of another rule.
-::testing::AssertionResult only(const ReleaseCheckReport& report, const std::string& rule,
-                                const std::string& path, int line = -1) {
-  ::testing::AssertionResult found = has(report, rule, path, line);
-  if (!found) return found;
-  for (const ReleaseDeviation& d : report.deviations)
-    if (d.rule != rule)
-      return ::testing::AssertionFailure() << "[" << rule << "] and others:\n" << listing(report);
-  return ::testing::AssertionSuccess();
-}
 
 // The message of the first deviation, which the test expects to contain `part`.
 ::testing::AssertionResult says(const ReleaseCheckReport& report, const std::string& part) {
@@ -55,35 +30,14 @@ std::string listing(const ReleaseCheckReport& report) {
   return ::testing::AssertionFailure() << "no '" << part << "' in\n" << listing(report);
 }
 
-fs::path test_root() {
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  return fs::temp_directory_path() / ("icub-preset-check-" + std::to_string(::getpid()) + "-" +
-                                      test->test_suite_name() + "-" + test->name());
-}
-
-class PresetCheckTest : public ::testing::Test {
+class PresetCheckTest : public icub::testing::TreeCheckTest<PresetTree> {
  protected:
-  explicit PresetCheckTest(PresetTree::Kind kind) : tree_(root_, kind) {}
-  void SetUp() override {
-    fs::remove_all(root_);
-    tree_.write();
-  }
-  void TearDown() override {
-    std::error_code error;
-    fs::remove_all(root_, error);
-    fs::remove_all(root_.string() + "-outside", error);
-  }
+  explicit PresetCheckTest(PresetTree::Kind kind) : TreeCheckTest("preset-check", kind) {}
   ReleaseCheckReport check(ReleaseFormat format = ReleaseFormat::automatic) const {
     ReleaseCheckOptions options;
     options.format = format;
     return check_icubworld_release(root_, options);
   }
-  std::string rel(const fs::path& path) const {
-    return path.lexically_relative(root_).generic_string();
-  }
-
-  const fs::path root_ = test_root();
-  const PresetTree tree_;
 };
 
 class HelloCheck : public PresetCheckTest {

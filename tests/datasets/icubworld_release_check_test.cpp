@@ -17,61 +17,20 @@
 #include <tuple>
 
 #include "common/error.hpp"
+#include "support/icubworld_check_test.hpp"
 #include "support/icubworld_release_tree.hpp"
 
 namespace icub::datasets {
 namespace {
 namespace fs = std::filesystem;
+using icub::testing::has;
+using icub::testing::listing;
+using icub::testing::only;
 using icub::testing::ReleaseTree;
 
-std::string listing(const ReleaseCheckReport& report) {
-  std::string text;
-  for (const ReleaseDeviation& d : report.deviations)
-    text += d.path + ":" + std::to_string(d.line) + ": [" + d.rule + "] " + d.message + "\n";
-  return text.empty() ? "(no deviations)\n" : text;
-}
-
-// A deviation of `rule` at `path` (and at `line` when it is not -1).
-::testing::AssertionResult has(const ReleaseCheckReport& report, const std::string& rule,
-                               const std::string& path, int line = -1) {
-  for (const ReleaseDeviation& d : report.deviations)
-    if (d.rule == rule && d.path == path && (line < 0 || d.line == line))
-      return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "no [" << rule << "] at " << path << ":" << line << " among\n"
-         << listing(report);
-}
-
-// That deviation, and no deviation of another rule.
-::testing::AssertionResult only(const ReleaseCheckReport& report, const std::string& rule,
-                                const std::string& path, int line = -1) {
-  ::testing::AssertionResult found = has(report, rule, path, line);
-  if (!found) return found;
-  for (const ReleaseDeviation& d : report.deviations)
-    if (d.rule != rule)
-      return ::testing::AssertionFailure() << "[" << rule << "] and others:\n" << listing(report);
-  return ::testing::AssertionSuccess();
-}
-
-// A folder of its own per test, under the temporary directory.
-fs::path test_root() {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return fs::temp_directory_path() /
-         ("icub-release-check-" + std::to_string(::getpid()) + "-" + name);
-}
-
-class ReleaseCheckTest : public ::testing::Test {
+class ReleaseCheckTest : public icub::testing::TreeCheckTest<ReleaseTree> {
  protected:
-  void SetUp() override {
-    fs::remove_all(root_);
-    tree_.write();
-  }
-  void TearDown() override {
-    std::error_code error;
-    for (const auto& entry : fs::recursive_directory_iterator(root_, error))
-      fs::permissions(entry.path(), fs::perms::owner_all, fs::perm_options::add, error);
-    fs::remove_all(root_, error);
-  }
+  ReleaseCheckTest() : TreeCheckTest("release-check") {}
   ReleaseCheckReport check(bool frame_count = false) const {
     ReleaseCheckOptions options;
     options.check_frame_count = frame_count;
@@ -80,12 +39,6 @@ class ReleaseCheckTest : public ::testing::Test {
   fs::path left(const std::string& set = "ROT2D", int day = 3) const {
     return tree_.eye(set, day, "left");
   }
-  std::string rel(const fs::path& path) const {
-    return path.lexically_relative(root_).generic_string();
-  }
-
-  const fs::path root_ = test_root();
-  const ReleaseTree tree_{root_};
   const std::string object_ = ReleaseTree::kObject;
   const int b_ = ReleaseTree::base("ROT2D", 3);  // ROT2D/day3: left b, b+1, b+3; right b, b+2, b+3
 };

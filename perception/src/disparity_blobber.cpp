@@ -145,6 +145,223 @@ cv::Point2d scaled_centroid(const cv::Matx33d& H, cv::Point2d c, double shift_x,
   return {std::round(q.x + 0.5) * s, std::round(q.y + 0.5) * s};
 }
 
+// The two eyes rectified at the working size: maps back into each eye, the rectified grey
+// images, the focal length and baseline, and where both eyes measure.
+struct RectifiedPair {
+  EyeRectification left_eye, right_eye;
+  cv::Mat left, right;  // CV_8U, working size
+  double f = 0.0, baseline = 0.0;
+  cv::Mat left_seen, right_seen;  // the rectified images' content, shrunk by the window
+};
+
+RectifiedPair rectify(const StereoPair& pair, const DisparityBlobberOptions& options, double s) {
+  const cv::Size work = options.working_size;
+  // x_right = R x_left + T, camera axes.
+  const Eigen::Isometry3d right_from_left = pair.world_from_right.inverse() * pair.world_from_left;
+  cv::Matx33d R;
+  cv::Vec3d T;
+  for (int r = 0; r < 3; ++r) {
+    T[r] = right_from_left.translation()(r);
+    for (int c = 0; c < 3; ++c) R(r, c) = right_from_left.linear()(r, c);
+  }
+  const cv::Matx33d K1 = opencv_intrinsics(pair.K_left, s), K2 = opencv_intrinsics(pair.K_right, s);
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(K1, cv::noArray(), K2, cv::noArray(), work, R, T, R1, R2, P1, P2, Q,
+                    cv::CALIB_ZERO_DISPARITY);
+  // The rectified cameras keep the left eye's focal length with a centred principal point:
+  // OpenCV's own choice shrinks the view to keep every source pixel, and degenerates when the
+  // eyes verge hard.
+  const double f = K1(0, 0), baseline = cv::norm(T);
+  if (!(R1.at<double>(0, 0) > 0.5 && R2.at<double>(0, 0) > 0.5 && baseline > 0.0))
+    throw usage_error(
+        "the eyes' relative pose cannot be rectified (the left eye must be left "
+        "of the right one, their axes within 60°)",
+        "StereoPair");
+  if (!(-P2.at<double>(0, 3) > 0.0))
+    throw usage_error("the left eye is not to the left of the right eye", "StereoPair");
+  const cv::Matx33d Kn(f, 0.0, (work.width - 1) / 2.0, 0.0, f, (work.height - 1) / 2.0, 0.0, 0.0,
+                       1.0);
+  P1 = cv::Mat(
+      cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), 0.0, 0.0, Kn(1, 1), Kn(1, 2), 0.0, 0.0, 0.0, 1.0, 0.0));
+  P2 = cv::Mat(cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), -f * baseline, 0.0, Kn(1, 1), Kn(1, 2), 0.0,
+                           0.0, 0.0, 1.0, 0.0));
+  RectifiedPair rectified;
+  rectified.left_eye = eye_rectification(K1, R1, P1, work);
+  rectified.right_eye = eye_rectification(K2, R2, P2, work);
+  rectified.f = f;
+  rectified.baseline = baseline;
+
+  cv::remap(grey(pair.left, work), rectified.left, rectified.left_eye.map1, rectified.left_eye.map2,
+            cv::INTER_LINEAR);
+  cv::remap(grey(pair.right, work), rectified.right, rectified.right_eye.map1,
+            rectified.right_eye.map2, cv::INTER_LINEAR);
+  rectified.left_seen = seen_region(rectified.left_eye, work, options.block_size);
+  rectified.right_seen = seen_region(rectified.right_eye, work, options.block_size);
+  return rectified;
+}
+
+// The disparity map (CV_32F working pixels, < 0 where nothing was measured).
+cv::Mat measure(const RectifiedPair& rectified, cv::StereoSGBM& matcher,
+                const DisparityBlobberOptions& options) {
+  const cv::Size work = options.working_size;
+  cv::Mat left_rect, right_rect;
+  // SGBM leaves the first num_disparities columns unmatched: the images are padded on the left
+  // so the whole view is measured (a match into the right eye's padding is dropped below).
+  const int pad = options.num_disparities;
+  cv::copyMakeBorder(rectified.left, left_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(rectified.right, right_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  cv::Mat padded;
+  matcher.compute(left_rect, right_rect, padded);
+  cv::Mat fixed = padded.colRange(pad, padded.cols).clone();
+  // Rectification turns the verging eyes' images, leaving blank corners: matches there, or into
+  // the right eye's blank corners, are not measurements; nor is a left pixel whose far matches
+  // (small disparities) fall outside the right eye's view, since its true match may be one.
+  // Nor is a match of a window without horizontal texture (a blank wall, the void above the
+  // room): any shift fits it equally well.
+  const cv::Mat textured = textured_region(left_rect.colRange(pad, left_rect.cols),
+                                           options.block_size, options.min_texture);
+  for (int r = 0; r < fixed.rows; ++r) {
+    short* row = fixed.ptr<short>(r);
+    const std::uint8_t* has_texture = textured.ptr<std::uint8_t>(r);
+    const std::uint8_t* in_left = rectified.left_seen.ptr<std::uint8_t>(r);
+    const std::uint8_t* in_right = rectified.right_seen.ptr<std::uint8_t>(r);
+    for (int c = 0; c < fixed.cols; ++c) {
+      if (row[c] <= 0) continue;
+      const int match = c - (row[c] + int(kDisparityScale) / 2) / int(kDisparityScale);
+      if (in_left[c] == 0 || has_texture[c] == 0 || in_right[c] == 0 || match < 0 ||
+          in_right[match] == 0)
+        row[c] = -1;
+    }
+  }
+  cv::Mat disparity;
+  fixed.convertTo(disparity, CV_32F, 1.0 / kDisparityScale);
+  // A median removes the specks and streaks that mismatches on repetitive texture leave.
+  cv::medianBlur(disparity, disparity, 5);
+  fill_untextured_runs(disparity, work.width / 4);
+  return disparity;
+}
+
+// The closest blob's pixels (CV_8U mask, working size), its centroid and pixel count; an empty
+// mask when there is none.
+struct BlobMask {
+  cv::Mat mask;
+  cv::Point2d centroid;
+  int pixels = 0;
+};
+
+BlobMask closest_blob(const cv::Mat& disparity, const RectifiedPair& rectified,
+                      const DisparityBlobberOptions& options) {
+  const cv::Size work = options.working_size;
+  // The nearest depth that holds a blob: from the near end of the disparity histogram, the
+  // depth with `near_count` pixels nearer; if no component of the foreground within the depth
+  // band is big enough (specks of mismatches), the count doubles and the depth moves back.
+  const int bins = options.num_disparities * int(kDisparityScale);
+  std::vector<int> histogram(std::size_t(bins), 0);
+  int valid = 0;
+  for (int r = 0; r < disparity.rows; ++r) {
+    const float* row = disparity.ptr<float>(r);
+    for (int c = 0; c < disparity.cols; ++c) {
+      if (row[c] <= 0.0f) continue;
+      ++histogram[std::size_t(std::min(int(row[c] * kDisparityScale), bins - 1))];
+      ++valid;
+    }
+  }
+  const int min_pixels =
+      std::max(1, int(std::ceil(options.min_blob_fraction * work.width * work.height)));
+  if (valid < min_pixels) return {};
+  const double far_disparity = rectified.f * rectified.baseline / options.max_depth_m;
+  // The foreground nearer than `threshold` (a disparity), opened, in connected components.
+  cv::Mat labels, stats, centroids;
+  const auto components = [&](double threshold) {
+    cv::Mat mask = disparity >= threshold;
+    if (options.open_radius > 0) {
+      const int k = 2 * options.open_radius + 1;
+      cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                       cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    }
+    return cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  };
+  const auto area = [&](int label) { return stats.at<int>(label, cv::CC_STAT_AREA); };
+  const auto band_threshold = [&](double disparity) {
+    return rectified.f * rectified.baseline /
+           (rectified.f * rectified.baseline / disparity + options.depth_band_m);
+  };
+  // Mismatches gather along the edge of the measured view (the matcher's paths start there with
+  // no context): a blob touching that edge is taken only when no other one is found.
+  const cv::Mat measured = rectified.left_seen & rectified.right_seen;
+  cv::Mat inner;
+  const int edge = 2 * options.block_size + 1;
+  cv::erode(measured, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(edge, edge)));
+  const cv::Mat edge_band = measured & ~inner;
+  const auto touching_edge = [&](int n) {
+    std::vector<char> touching(std::size_t(n), 0);
+    for (int r = 0; r < labels.rows; ++r) {
+      const int* row = labels.ptr<int>(r);
+      const std::uint8_t* band = edge_band.ptr<std::uint8_t>(r);
+      for (int c = 0; c < labels.cols; ++c)
+        if (band[c] != 0) touching[std::size_t(row[c])] = 1;
+    }
+    return touching;
+  };
+  // Candidates: the components found as Z_near moves back, up to two depth bands behind the
+  // first one found; the largest wins (a speck of mismatches in front of the object is smaller).
+  int best = 0;
+  cv::Mat best_mask;
+  for (int pass = 0; pass < 2 && best == 0; ++pass) {
+    double first_depth = 0.0;
+    int best_area = 0;
+    for (long near_count = min_pixels / 4; near_count <= valid; near_count *= 2) {
+      long seen = 0;
+      int near_bin = bins - 1;
+      for (; near_bin > 0; --near_bin) {
+        seen += histogram[std::size_t(near_bin)];
+        if (seen >= near_count) break;
+      }
+      const double near_disparity = near_bin / kDisparityScale;
+      if (near_disparity <= far_disparity) break;
+      const double near_depth = rectified.f * rectified.baseline / near_disparity;
+      if (best != 0 && near_depth > first_depth + 2.0 * options.depth_band_m) break;
+      const int n = components(band_threshold(near_disparity));
+      const std::vector<char> touching = touching_edge(n);
+      int found = 0;
+      for (int i = 1; i < n; ++i)
+        if (area(i) >= min_pixels && (pass == 1 || !touching[std::size_t(i)]) &&
+            (found == 0 || area(i) > area(found)))
+          found = i;
+      if (found == 0) continue;
+      if (best == 0) first_depth = near_depth;
+      if (area(found) > best_area) {
+        best = found;
+        best_area = area(found);
+        best_mask = labels == found;
+      }
+    }
+  }
+  if (best == 0) return {};
+  // Mismatched specks nearer than the object can set the band too near, cutting the object: the
+  // band is set again behind the blob's own median depth, and the blob is the component of that
+  // foreground that holds most of the first one.
+  const cv::Mat& first = best_mask;
+  const int n = components(band_threshold(median_disparity(disparity, first)));
+  std::vector<int> overlap(std::size_t(n), 0);
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const std::uint8_t* in_first = first.ptr<std::uint8_t>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (in_first[c] != 0) ++overlap[std::size_t(row[c])];
+  }
+  best = 0;
+  for (int i = 1; i < n; ++i)
+    if (overlap[std::size_t(i)] > overlap[std::size_t(best)]) best = i;
+  if (best == 0) return {};
+
+  BlobMask blob;
+  blob.mask = labels == best;
+  blob.centroid = cv::Point2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  blob.pixels = area(best);
+  return blob;
+}
+
 }  // namespace
 
 void DisparityBlobberOptions::check() const {
@@ -191,191 +408,23 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
                       "StereoPair.left");
   const double s = double(input.width) / work.width;
 
-  // x_right = R x_left + T, camera axes.
-  const Eigen::Isometry3d right_from_left = pair.world_from_right.inverse() * pair.world_from_left;
-  cv::Matx33d R;
-  cv::Vec3d T;
-  for (int r = 0; r < 3; ++r) {
-    T[r] = right_from_left.translation()(r);
-    for (int c = 0; c < 3; ++c) R(r, c) = right_from_left.linear()(r, c);
-  }
-  const cv::Matx33d K1 = opencv_intrinsics(pair.K_left, s), K2 = opencv_intrinsics(pair.K_right, s);
-  cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(K1, cv::noArray(), K2, cv::noArray(), work, R, T, R1, R2, P1, P2, Q,
-                    cv::CALIB_ZERO_DISPARITY);
-  // The rectified cameras keep the left eye's focal length with a centred principal point:
-  // OpenCV's own choice shrinks the view to keep every source pixel, and degenerates when the
-  // eyes verge hard.
-  const double f = K1(0, 0), baseline = cv::norm(T);
-  if (!(R1.at<double>(0, 0) > 0.5 && R2.at<double>(0, 0) > 0.5 && baseline > 0.0))
-    throw usage_error(
-        "the eyes' relative pose cannot be rectified (the left eye must be left "
-        "of the right one, their axes within 60°)",
-        "StereoPair");
-  if (!(-P2.at<double>(0, 3) > 0.0))
-    throw usage_error("the left eye is not to the left of the right eye", "StereoPair");
-  const cv::Matx33d Kn(f, 0.0, (work.width - 1) / 2.0, 0.0, f, (work.height - 1) / 2.0, 0.0, 0.0,
-                       1.0);
-  P1 = cv::Mat(
-      cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), 0.0, 0.0, Kn(1, 1), Kn(1, 2), 0.0, 0.0, 0.0, 1.0, 0.0));
-  P2 = cv::Mat(cv::Matx34d(Kn(0, 0), 0.0, Kn(0, 2), -f * baseline, 0.0, Kn(1, 1), Kn(1, 2), 0.0,
-                           0.0, 0.0, 1.0, 0.0));
-  const EyeRectification left_eye = eye_rectification(K1, R1, P1, work);
-  const EyeRectification right_eye = eye_rectification(K2, R2, P2, work);
-
-  cv::Mat left_rect, right_rect;
-  cv::remap(grey(pair.left, work), left_rect, left_eye.map1, left_eye.map2, cv::INTER_LINEAR);
-  cv::remap(grey(pair.right, work), right_rect, right_eye.map1, right_eye.map2, cv::INTER_LINEAR);
-  // SGBM leaves the first num_disparities columns unmatched: the images are padded on the left
-  // so the whole view is measured (a match into the right eye's padding is dropped below).
-  const int pad = options_.num_disparities;
-  cv::copyMakeBorder(left_rect, left_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
-  cv::copyMakeBorder(right_rect, right_rect, 0, 0, pad, 0, cv::BORDER_REPLICATE);
-  cv::Mat padded;
-  matcher_->compute(left_rect, right_rect, padded);
-  cv::Mat fixed = padded.colRange(pad, padded.cols).clone();
-  // Rectification turns the verging eyes' images, leaving blank corners: matches there, or into
-  // the right eye's blank corners, are not measurements; nor is a left pixel whose far matches
-  // (small disparities) fall outside the right eye's view, since its true match may be one.
-  const cv::Mat left_seen = seen_region(left_eye, work, options_.block_size);
-  const cv::Mat right_seen = seen_region(right_eye, work, options_.block_size);
-  // Nor is a match of a window without horizontal texture (a blank wall, the void above the
-  // room): any shift fits it equally well.
-  const cv::Mat textured = textured_region(left_rect.colRange(pad, left_rect.cols),
-                                           options_.block_size, options_.min_texture);
-  for (int r = 0; r < fixed.rows; ++r) {
-    short* row = fixed.ptr<short>(r);
-    const std::uint8_t* has_texture = textured.ptr<std::uint8_t>(r);
-    const std::uint8_t* in_left = left_seen.ptr<std::uint8_t>(r);
-    const std::uint8_t* in_right = right_seen.ptr<std::uint8_t>(r);
-    for (int c = 0; c < fixed.cols; ++c) {
-      if (row[c] <= 0) continue;
-      const int match = c - (row[c] + int(kDisparityScale) / 2) / int(kDisparityScale);
-      if (in_left[c] == 0 || has_texture[c] == 0 || in_right[c] == 0 || match < 0 ||
-          in_right[match] == 0)
-        row[c] = -1;
-    }
-  }
-  fixed.convertTo(last_disparity_, CV_32F, 1.0 / kDisparityScale);
-  // A median removes the specks and streaks that mismatches on repetitive texture leave.
-  cv::medianBlur(last_disparity_, last_disparity_, 5);
-  fill_untextured_runs(last_disparity_, work.width / 4);
-
-  // The nearest depth that holds a blob: from the near end of the disparity histogram, the
-  // depth with `near_count` pixels nearer; if no component of the foreground within the depth
-  // band is big enough (specks of mismatches), the count doubles and the depth moves back.
-  const int bins = options_.num_disparities * int(kDisparityScale);
-  std::vector<int> histogram(std::size_t(bins), 0);
-  int valid = 0;
-  for (int r = 0; r < last_disparity_.rows; ++r) {
-    const float* row = last_disparity_.ptr<float>(r);
-    for (int c = 0; c < last_disparity_.cols; ++c) {
-      if (row[c] <= 0.0f) continue;
-      ++histogram[std::size_t(std::min(int(row[c] * kDisparityScale), bins - 1))];
-      ++valid;
-    }
-  }
-  const int min_pixels =
-      std::max(1, int(std::ceil(options_.min_blob_fraction * work.width * work.height)));
-  if (valid < min_pixels) return std::nullopt;
-  const double far_disparity = f * baseline / options_.max_depth_m;
-  // The foreground nearer than `threshold` (a disparity), opened, in connected components.
-  cv::Mat labels, stats, centroids;
-  const auto components = [&](double threshold) {
-    cv::Mat mask = last_disparity_ >= threshold;
-    if (options_.open_radius > 0) {
-      const int k = 2 * options_.open_radius + 1;
-      cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                       cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
-    }
-    return cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  };
-  const auto area = [&](int label) { return stats.at<int>(label, cv::CC_STAT_AREA); };
-  const auto band_threshold = [&](double disparity) {
-    return f * baseline / (f * baseline / disparity + options_.depth_band_m);
-  };
-  // Mismatches gather along the edge of the measured view (the matcher's paths start there with
-  // no context): a blob touching that edge is taken only when no other one is found.
-  const cv::Mat measured = left_seen & right_seen;
-  cv::Mat inner;
-  const int edge = 2 * options_.block_size + 1;
-  cv::erode(measured, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(edge, edge)));
-  const cv::Mat edge_band = measured & ~inner;
-  const auto touching_edge = [&](int n) {
-    std::vector<char> touching(std::size_t(n), 0);
-    for (int r = 0; r < labels.rows; ++r) {
-      const int* row = labels.ptr<int>(r);
-      const std::uint8_t* band = edge_band.ptr<std::uint8_t>(r);
-      for (int c = 0; c < labels.cols; ++c)
-        if (band[c] != 0) touching[std::size_t(row[c])] = 1;
-    }
-    return touching;
-  };
-  // Candidates: the components found as Z_near moves back, up to two depth bands behind the
-  // first one found; the largest wins (a speck of mismatches in front of the object is smaller).
-  int best = 0;
-  cv::Mat best_mask;
-  for (int pass = 0; pass < 2 && best == 0; ++pass) {
-    double first_depth = 0.0;
-    int best_area = 0;
-    for (long near_count = min_pixels / 4; near_count <= valid; near_count *= 2) {
-      long seen = 0;
-      int near_bin = bins - 1;
-      for (; near_bin > 0; --near_bin) {
-        seen += histogram[std::size_t(near_bin)];
-        if (seen >= near_count) break;
-      }
-      const double near_disparity = near_bin / kDisparityScale;
-      if (near_disparity <= far_disparity) break;
-      const double near_depth = f * baseline / near_disparity;
-      if (best != 0 && near_depth > first_depth + 2.0 * options_.depth_band_m) break;
-      const int n = components(band_threshold(near_disparity));
-      const std::vector<char> touching = touching_edge(n);
-      int found = 0;
-      for (int i = 1; i < n; ++i)
-        if (area(i) >= min_pixels && (pass == 1 || !touching[std::size_t(i)]) &&
-            (found == 0 || area(i) > area(found)))
-          found = i;
-      if (found == 0) continue;
-      if (best == 0) first_depth = near_depth;
-      if (area(found) > best_area) {
-        best = found;
-        best_area = area(found);
-        best_mask = labels == found;
-      }
-    }
-  }
-  if (best == 0) return std::nullopt;
-  // Mismatched specks nearer than the object can set the band too near, cutting the object: the
-  // band is set again behind the blob's own median depth, and the blob is the component of that
-  // foreground that holds most of the first one.
-  const cv::Mat& first = best_mask;
-  const int n = components(band_threshold(median_disparity(last_disparity_, first)));
-  std::vector<int> overlap(std::size_t(n), 0);
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const std::uint8_t* in_first = first.ptr<std::uint8_t>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (in_first[c] != 0) ++overlap[std::size_t(row[c])];
-  }
-  best = 0;
-  for (int i = 1; i < n; ++i)
-    if (overlap[std::size_t(i)] > overlap[std::size_t(best)]) best = i;
-  if (best == 0) return std::nullopt;
-  const int best_area = area(best);
-
-  const cv::Mat component = labels == best;
+  const RectifiedPair rectified = rectify(pair, options_, s);
+  last_disparity_ = measure(rectified, *matcher_, options_);
+  const BlobMask found = closest_blob(last_disparity_, rectified, options_);
+  if (found.mask.empty()) return std::nullopt;
   std::vector<std::vector<cv::Point>> outlines;
-  cv::findContours(component, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::findContours(found.mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   std::vector<cv::Point> outline;
   for (const auto& o : outlines) outline.insert(outline.end(), o.begin(), o.end());
-  const double disparity = median_disparity(last_disparity_, component);
+  const double disparity = median_disparity(last_disparity_, found.mask);
 
   DisparityBlob blob;
   blob.disparity_px = disparity;
-  blob.depth_m = f * baseline / disparity;
-  blob.pixels = int(std::lround(best_area * s * s));
-  const cv::Point2d centre(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  blob.depth_m = rectified.f * rectified.baseline / disparity;
+  blob.pixels = int(std::lround(found.pixels * s * s));
+  const EyeRectification& left_eye = rectified.left_eye;
+  const EyeRectification& right_eye = rectified.right_eye;
+  const cv::Point2d centre = found.centroid;
   blob.box = scaled(mapped_box(outline, left_eye.rectified_to_eye, 0.0), s, input);
   blob.centroid = scaled_centroid(left_eye.rectified_to_eye, centre, 0.0, s);
   blob.right_box = scaled(mapped_box(outline, right_eye.rectified_to_eye, disparity), s, input);

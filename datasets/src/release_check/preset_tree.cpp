@@ -275,10 +275,12 @@ class PresetWalk {
             crops[instance].push_back({entry, entry.name.substr(underscore + 1)});
           }
         }
-    for (const auto& [instance, folder] : instances)
+    for (const auto& [name, folder] : instances) {
+      const std::string& instance = name;  // a structured binding cannot be captured (clang 14)
       check_preset_crops(
           context_, images_, folder.second, folder.first, crops[instance],
           [&](const std::string& frame) { return crop_folder / (instance + "_" + frame); }, robot);
+    }
   }
 
   void no_frames(const fs::path& crops, const fs::path& frames) {

@@ -1,6 +1,7 @@
 // The sequence plan of each generator preset (see dataset_generator.hpp), the
 // derived seeds and the disk estimate of --dry-run.
 #include <algorithm>
+#include <set>
 
 #include "common/error.hpp"
 #include "common/option_table.hpp"
@@ -102,6 +103,7 @@ class PlanBuilder {
     return sequences_.back();
   }
   double frame_rate() const { return defaults_.frame_rate; }
+  int frames() const { return frames_; }
 
   std::vector<PlannedSequence> take() { return std::move(sequences_); }
 
@@ -204,6 +206,25 @@ std::vector<std::string> selected_categories(const std::string& list) {
   return ordered;
 }
 
+// Which of the five sets a run asks for ("" → all); usage errors name the valid ones.
+std::set<sim::Transformation> selected_sets(const std::string& list) {
+  if (list.empty())
+    return {std::begin(sim::all_transformations), std::end(sim::all_transformations)};
+  std::set<sim::Transformation> sets;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    try {
+      if (!sets.insert(sim::parse_transformation(name)).second)
+        throw usage_error("'" + name + "' is listed twice", "sets");
+    } catch (Error& e) {
+      throw e.field("sets");
+    }
+    start = comma + 1;
+  }
+  return sets;
+}
+
 // The first image stamp of the plan's day 1 (a Monday in 2016, when the real set was recorded);
 // each later day starts a day later, each object's acquisition on a day kObjectSlotS after the
 // previous object's, with kSetPauseS between its sets.
@@ -213,6 +234,7 @@ constexpr double kObjectSlotS = 900.0, kSetPauseS = 20.0;
 void plan_transformations(const sim::ObjectCatalogue& catalogue, const GeneratorOptions& options,
                           PlanBuilder& plan) {
   const int instances = options.instances > 0 ? options.instances : 10;
+  const std::set<sim::Transformation> sets = selected_sets(options.sets);
   int slot = 0;
   for (const std::string& category : selected_categories(options.categories)) {
     for (int n = 1; n <= instances; ++n, ++slot) {
@@ -232,11 +254,13 @@ void plan_transformations(const sim::ObjectCatalogue& catalogue, const Generator
               make_key(sim::ExplorationMode::human, day == 2 * pair + 1 ? "train" : "test",
                        std::string(transformation_name(t)), o, instance_name(o), day);
           key.first_frame_number = counter;
-          PlannedSequence& s =
-              plan.add(std::move(key), o, t, t == sim::Transformation::mix ? 2 : 1);
-          s.start_time = time;
-          counter += s.frames;
-          time += s.frames / plan.frame_rate() + kSetPauseS;
+          // A set left out keeps its place on the day: the others' names and stamps do not
+          // depend on the selection.
+          const int frames = plan.frames() * (t == sim::Transformation::mix ? 2 : 1);
+          if (sets.count(t) != 0)
+            plan.add(std::move(key), o, t, t == sim::Transformation::mix ? 2 : 1).start_time = time;
+          counter += frames;
+          time += frames / plan.frame_rate() + kSetPauseS;
         }
       }
     }
@@ -314,6 +338,9 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
           .add("instances", &O::instances,
                "Transformations: instances per category (0: the release's 10)",
                checks::in_range(0, 10))
+          .add("sets", &O::sets,
+               "Transformations: comma-separated sets of ROT2D, ROT3D, SCALE, TRANSL, MIX "
+               "(default: all five)")
           .add("cue", &O::cue,
                "Human mode's tracking cue: motion | depth (default: depth for transformations, "
                "motion otherwise)")
@@ -339,6 +366,9 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
             if (o.preset != DatasetPreset::transformations && !o.categories.empty())
               throw usage_error("only the transformations preset takes iCWT categories",
                                 "categories");
+            if (o.preset != DatasetPreset::transformations && !o.sets.empty())
+              throw usage_error("only the transformations preset takes sets", "sets");
+            selected_sets(o.sets);
             if (o.preset != DatasetPreset::transformations && o.instances != 0)
               throw usage_error("only the transformations preset takes a number of instances",
                                 "instances");

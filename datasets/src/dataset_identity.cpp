@@ -18,9 +18,9 @@ constexpr int kFormatVersion = 3;
 
 // The inputs are compared in this order; the first that differs is the one reported.
 constexpr const char* kIdentityKeys[] = {
-    "preset",       "seed",      "frames",           "resolution", "scene", "png_compression",
-    "jpeg_quality", "format",    "categories",       "instances",  "cue",   "masks",
-    "depth",        "sequences", "generator_version"};
+    "preset",       "seed",   "frames",     "resolution",       "scene", "png_compression",
+    "jpeg_quality", "format", "categories", "instances",        "sets",  "cue",
+    "masks",        "depth",  "sequences",  "generator_version"};
 
 nlohmann::json scene_identity(const fs::path& scene) {
   if (scene.empty()) return "none";
@@ -61,6 +61,7 @@ nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPl
           {"jpeg_quality", options.images.jpeg_quality},
           {"categories", options.categories},
           {"instances", options.instances},
+          {"sets", options.sets},
           {"cue", options.cue},
           {"masks", options.masks},
           {"depth", options.depth},
@@ -113,6 +114,7 @@ GeneratorOptions options_from_identity(const nlohmann::json& identity, const std
     if (identity.contains("categories"))
       options.categories = identity.at("categories").get<std::string>();
     if (identity.contains("instances")) options.instances = identity.at("instances").get<int>();
+    if (identity.contains("sets")) options.sets = identity.at("sets").get<std::string>();
     if (identity.contains("cue")) options.cue = identity.at("cue").get<std::string>();
     if (identity.contains("masks")) options.masks = identity.at("masks").get<bool>();
     if (identity.contains("depth")) options.depth = identity.at("depth").get<bool>();

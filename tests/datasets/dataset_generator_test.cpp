@@ -147,6 +147,21 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
   EXPECT_EQ(first_five.sequences.back().object, "ringbinder1");
   o.categories = "21";
   EXPECT_THROW(plan_dataset(o), Error);
+  // A selection of sets keeps the others' frame numbers and stamps.
+  o.categories = "mug";
+  o.sets = "MIX,ROT2D";
+  DatasetPlan two_sets = plan_dataset(o);
+  ASSERT_EQ(two_sets.sequences.size(), 1u * 2 * 2);
+  o.sets.clear();
+  DatasetPlan all_sets = plan_dataset(o);
+  for (const PlannedSequence& s : two_sets.sequences) {
+    const auto same =
+        std::find_if(all_sets.sequences.begin(), all_sets.sequences.end(),
+                     [&](const PlannedSequence& a) { return a.key.id() == s.key.id(); });
+    ASSERT_NE(same, all_sets.sequences.end());
+    EXPECT_EQ(same->key.first_frame_number, s.key.first_frame_number);
+    EXPECT_EQ(same->start_time, s.start_time);
+  }
   o.categories.clear();
   o.instances = 0;
 
@@ -491,8 +506,8 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   std::vector<std::string> names;
   for (const auto& field : table.fields()) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
-                                             "shard", "categories", "instances", "cue", "masks",
-                                             "depth", "jobs", "resume", "verify"}));
+                                             "shard", "categories", "instances", "sets", "cue",
+                                             "masks", "depth", "jobs", "resume", "verify"}));
   GeneratorOptions o;
   table.set(o, "preset", "categorization");
   table.set(o, "out", "data");
@@ -541,6 +556,12 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   EXPECT_EQ(error_of(bad), "cue: unknown tracking cue 'smell' (expected motion or depth)");
   bad.cue = "motion";
   EXPECT_EQ(error_of(bad), "no error");
+  bad.sets = "ROT2D,ROT4D";
+  EXPECT_EQ(error_of(bad),
+            "sets: unknown transformation 'ROT4D' (expected ROT2D, ROT3D, SCALE, TRANSL or MIX)");
+  bad.sets = "MIX,MIX";
+  EXPECT_EQ(error_of(bad), "sets: 'MIX' is listed twice");
+  bad.sets.clear();
   bad = o;
   bad.instances = 3;
   EXPECT_EQ(error_of(bad),

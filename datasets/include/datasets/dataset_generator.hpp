@@ -80,7 +80,8 @@ struct GeneratorOptions {
   // instances per category (0 → the release's 10).
   std::string categories;
   int instances = 0;
-  std::string cue;  // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
+  std::string sets;  // transformations: comma-separated sets ("" → all five)
+  std::string cue;   // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
   bool masks = false, depth = false;  // also write each frame's object mask / depth image
   // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
   // docs/tuning.md#png-setting).

@@ -27,9 +27,9 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset",    "out",    "seed",  "frames", "categories",
-                                       "instances", "cue",    "masks", "depth",  "shard",
-                                       "jobs",      "resume", "verify"};
+const std::vector<std::string> kFields{"preset",    "out",  "seed",   "frames", "categories",
+                                       "instances", "sets", "cue",    "masks",  "depth",
+                                       "shard",     "jobs", "resume", "verify"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -183,9 +183,10 @@ Presets (the layouts of the released iCubWorld sets):
                      DIR/frames/<set>/<category>/<instance>/NNNNN.png
                      DIR/crops/<set>/<category>/<instance>_NNNNN.png
   transformations  iCubWorld Transformations, as released: the 20 iCWT categories (--categories
-                   mug,book selects) x 10 instances (--instances N) x {ROT2D, ROT3D, SCALE,
-                   TRANSL, MIX} x each object's own pair of days; 200 frames at ~10 frames/s
-                   (MIX 400), left and right eye, 640x480, tracked by depth (--cue depth):
+                   mug,book or --categories 5 selects) x 10 instances (--instances N) x {ROT2D,
+                   ROT3D, SCALE, TRANSL, MIX} (--sets) x each object's own pair of days; 200
+                   frames at ~10 frames/s (MIX 400), left and right eye, 640x480, tracked by
+                   depth (--cue depth):
                      DIR/part<K>/<category>/<category><N>/<set>/day<D>/{left,right}/<8 digits>.jpg
                        with img_info.txt in each eye folder and img_info_LR.txt per day folder
                      DIR/part<K>_cropped/... (256x256 crops), DIR/Annotations/... (VOC XML),

@@ -11,7 +11,7 @@ mode: human
 seed: 3
 world:
   day: {index: 1, seed: 31}
-  objects: {mug: mug_2, car: toy_car_1, ball: ball_3, bottle: bottle_1, box: box_2}
+  objects: {mug: mug_2, car: car_1, ball: ball_3, bottle: bottle_1, box: box_2}
 pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 128, classifier.type: rls}
 defaults: {train_seconds: 6, what_seconds: 2}
 script:

@@ -79,17 +79,17 @@ objects:
   - {name: ball_4, id: 54, set: categorization, category: ball, instance: 4, shape: ball,
      size: [0.12, 0.12, 0.12], mass: 0.20, friction: 1.0,
      texture: {pattern: dots, base: "#3060e0", secondary: "#f0f020", accent: "#f02020", scale: 8, seed: 54}}
-  # --- toy_car: extruded body with windows, four wheels
-  - {name: toy_car_1, id: 61, set: categorization, category: toy_car, instance: 1, shape: toy_car,
+  # --- car (toy cars; category names have no "_", which scripts split on): extruded body with windows, four wheels
+  - {name: car_1, id: 61, set: categorization, category: car, instance: 1, shape: toy_car,
      size: [0.14, 0.07, 0.06], mass: 0.12, friction: 0.8,
      texture: {pattern: label, base: "#d02020", secondary: "#f8f8f8", accent: "#101010", text: "07", seed: 61}}
-  - {name: toy_car_2, id: 62, set: categorization, category: toy_car, instance: 2, shape: toy_car,
+  - {name: car_2, id: 62, set: categorization, category: car, instance: 2, shape: toy_car,
      size: [0.12, 0.06, 0.05], mass: 0.10, friction: 0.8,
      texture: {pattern: stripes, base: "#2050d0", secondary: "#f0f0f0", scale: 3, seed: 62}}
-  - {name: toy_car_3, id: 63, set: categorization, category: toy_car, instance: 3, shape: toy_car,
+  - {name: car_3, id: 63, set: categorization, category: car, instance: 3, shape: toy_car,
      size: [0.16, 0.075, 0.065], mass: 0.15, friction: 0.8,
      texture: {pattern: checks, base: "#f0c000", secondary: "#202020", scale: 8, seed: 63}}
-  - {name: toy_car_4, id: 64, set: categorization, category: toy_car, instance: 4, shape: toy_car,
+  - {name: car_4, id: 64, set: categorization, category: car, instance: 4, shape: toy_car,
      size: [0.10, 0.05, 0.045], mass: 0.08, friction: 0.8,
      texture: {pattern: gradient, base: "#20a040", secondary: "#a0f0a0", seed: 64}}
   # --- banana: tapered bent tube lying on its side (size: length, curve height, thickness)

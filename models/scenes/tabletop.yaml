@@ -25,7 +25,7 @@ lights:
 objects:                     # pose [x, y] stands the object on the table; [x, y, z, qw, qx, qy, qz]
   - {name: mug, catalogue: mug_2, pose: [0.38, 0.13]}
   - {name: bottle, catalogue: bottle_1, pose: [0.50, -0.14]}
-  - {name: car, catalogue: toy_car_1, pose: [0.36, -0.08, 0.551, 0.9239, 0, 0, 0.3827]}
+  - {name: car, catalogue: car_1, pose: [0.36, -0.08, 0.551, 0.9239, 0, 0, 0.3827]}
   - {name: ball, catalogue: ball_3, pose: [0.46, 0.0]}
   - {name: box, catalogue: box_2, pose: [0.56, 0.17]}
 

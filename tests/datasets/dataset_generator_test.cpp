@@ -543,9 +543,10 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   bad.categories = "mug";
   EXPECT_EQ(error_of(bad), "categories: only the transformations preset takes iCWT categories");
   bad.preset = DatasetPreset::transformations;
-  bad.categories = "mug,toy_car";
-  EXPECT_EQ(error_of(bad).substr(0, 74),
-            "categories: 'toy_car' is not an iCubWorld Transformations category (book, ");
+  bad.categories = "mug,car";
+  EXPECT_TRUE(error_of(bad).starts_with(
+      "categories: 'car' is not an iCubWorld Transformations category (book, "))
+      << error_of(bad);
   bad.categories = "mug,mug";
   EXPECT_EQ(error_of(bad), "categories: 'mug' is listed twice");
   bad.categories = "mug";

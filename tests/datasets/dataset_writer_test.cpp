@@ -134,7 +134,7 @@ TEST(DatasetLayout, PathsFollowTheICubWorldLayouts) {
   EXPECT_TRUE(p.released_tree());
   EXPECT_FALSE(c.released_tree());
   SequenceKey not_icwt = t;
-  not_icwt.category = "toy_car";  // the twin's own category, not one of the release's 20
+  not_icwt.category = "car";  // the twin's own category, not one of the release's 20
   EXPECT_THROW(sequence_paths("out", not_icwt), Error);
   EXPECT_EQ(icwt_part_of("sprayer"), 4);
   EXPECT_EQ(icwt_part_of("bottle"), 0);

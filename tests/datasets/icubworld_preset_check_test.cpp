@@ -342,7 +342,7 @@ TEST_F(CategorizationCheck, TheSmallValidTreeHasNoDeviation) {
   EXPECT_TRUE(report.ok()) << listing(report);
   EXPECT_EQ(report.format, ReleaseFormat::categorization);
   const ReleaseCheckCounts& c = report.counts;
-  EXPECT_EQ(c.objects, 6u);  // mug1..3, toy_car1..3
+  EXPECT_EQ(c.objects, 6u);  // mug1..3, car1..3
   EXPECT_EQ(c.frame_folders, 18u);
   EXPECT_EQ(c.frames, 36u);
   EXPECT_EQ(c.lines, 36u);
@@ -365,11 +365,11 @@ TEST_F(CategorizationCheck, ASetFolderOtherThanTheFive) {
 }
 
 TEST_F(CategorizationCheck, CategoriesThatDifferBetweenSets) {
-  fs::remove_all(root_ / "frames/robot/toy_car");
-  fs::remove_all(root_ / "crops/robot/toy_car");
+  fs::remove_all(root_ / "frames/robot/car");
+  fs::remove_all(root_ / "crops/robot/car");
   const ReleaseCheckReport report = check();
   EXPECT_TRUE(only(report, "categories.mismatch", "frames/robot"));
-  EXPECT_TRUE(says(report, "no folder for toy_car"));
+  EXPECT_TRUE(says(report, "no folder for car"));
 }
 
 TEST_F(CategorizationCheck, AnInstanceNameThatIsNotCategoryAndNumber) {
@@ -380,7 +380,7 @@ TEST_F(CategorizationCheck, AnInstanceNameThatIsNotCategoryAndNumber) {
 }
 
 TEST_F(CategorizationCheck, RobotSetLinesAreRobotMode) {
-  const fs::path info = tree_.instance("robot", "toy_car", "toy_car2") / "img_info.txt";
+  const fs::path info = tree_.instance("robot", "car", "car2") / "img_info.txt";
   ReleaseTree::replace_line(info, 1, PresetTree::human_line(0));
   const ReleaseCheckReport report = check();
   EXPECT_TRUE(has(report, "img_info.robot_box", rel(info), 1));
@@ -411,16 +411,16 @@ TEST_F(CategorizationCheck, CropsWithoutAFrameOrOfNoInstance) {
 }
 
 TEST_F(CategorizationCheck, ACropOfAFrameWithoutABoxAndACropName) {
-  const fs::path folder = tree_.category_crops("background", "toy_car");
-  PresetTree::write_png(folder / "toy_car1_00001.png", 16, 16, 1);
-  EXPECT_TRUE(only(check(), "crop.no_box", rel(folder / "toy_car1_00001.png")));
-  fs::remove(folder / "toy_car1_00001.png");
-  PresetTree::write_png(folder / "toy_car1.png", 16, 16, 1);
-  EXPECT_TRUE(only(check(), "crop.name", rel(folder / "toy_car1.png")));
+  const fs::path folder = tree_.category_crops("background", "car");
+  PresetTree::write_png(folder / "car1_00001.png", 16, 16, 1);
+  EXPECT_TRUE(only(check(), "crop.no_box", rel(folder / "car1_00001.png")));
+  fs::remove(folder / "car1_00001.png");
+  PresetTree::write_png(folder / "car1.png", 16, 16, 1);
+  EXPECT_TRUE(only(check(), "crop.name", rel(folder / "car1.png")));
 }
 
 TEST_F(CategorizationCheck, AFrameWithABoxButNoCrop) {
-  const fs::path crop = tree_.category_crops("categorization", "toy_car") / "toy_car3_00000.png";
+  const fs::path crop = tree_.category_crops("categorization", "car") / "car3_00000.png";
   fs::remove(crop);
   EXPECT_TRUE(only(check(), "crop.missing", rel(crop)));
 }

@@ -92,7 +92,7 @@ for line in sys.stdin:
 mode: human
 seed: 3
 world:
-  objects: {mug: mug_2, car: toy_car_1}
+  objects: {mug: mug_2, car: car_1}
 defaults: {train_seconds: 1.5, what_seconds: 2}
 script:
   - train mug

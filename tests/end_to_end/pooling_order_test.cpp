@@ -69,7 +69,7 @@ double accuracy(recognition::PoolingType pooling, const Crops& train, const Crop
 }
 
 TEST(PoolingOrderScenario, MlcwAtLeastMaxPoolingOnTwinCrops) {
-  const std::vector<std::string> objects{"mug_2", "toy_car_1", "ball_3", "bottle_1"};
+  const std::vector<std::string> objects{"mug_2", "car_1", "ball_3", "bottle_1"};
   Crops train, test;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const int label = static_cast<int>(i);

@@ -18,7 +18,7 @@ std::string write_scenario(const std::string& name, const std::string& criteria)
 mode: human
 seed: 3
 world:
-  objects: {mug: mug_2, car: toy_car_1}
+  objects: {mug: mug_2, car: car_1}
 pipeline: {coder: bce, dictionary_size: 32, dictionary_samples: 10000}
 defaults: {train_seconds: 1.5, what_seconds: 1.5}
 script:

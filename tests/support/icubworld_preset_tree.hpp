@@ -5,7 +5,7 @@
 // hello-icubworld: frames/{human,robot}/{train,test}/{bottle,pig}/0000{0,1,2}.png; frames 0 and 1
 // with a box (human: 20×16 at (10, 8), 250 blob pixels; robot: the 32×32 square at (16, 8) with
 // bbpxN -1), frame 2 the no-box line; crops/<same>/0000{0,1}.png.
-// categorization: frames/<set>/{mug,toy_car}/<instance>/0000{0,1}.png for the five sets, instances
+// categorization: frames/<set>/{mug,car}/<instance>/0000{0,1}.png for the five sets, instances
 // 1 and 2 (instance 3 in the categorization set); frame 0 with a box, frame 1 without;
 // crops/<set>/<category>/<instance>_00000.png.
 #pragma once
@@ -37,7 +37,7 @@ class PresetTree {
   static std::vector<std::string> sets() {
     return {"train", "demonstrator", "categorization", "robot", "background"};
   }
-  static std::vector<std::string> categories() { return {"mug", "toy_car"}; }
+  static std::vector<std::string> categories() { return {"mug", "car"}; }
   static std::vector<std::string> instances(const std::string& set, const std::string& category) {
     if (set == "categorization") return {category + "3"};
     return {category + "1", category + "2"};

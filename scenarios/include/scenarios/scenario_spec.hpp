@@ -24,7 +24,7 @@
 //   defaults: {train_seconds: 8, what_seconds: 4}
 //   script:
 //     - train mug                            # shows world.objects[mug] for train_seconds
-//     - train: {label: car, object: toy_car_1, seconds: 6}
+//     - train: {label: car, object: car_1, seconds: 6}
 //     - what: {object: mug_2, expect: mug, seconds: 3}
 //     - forget mug                           # or `forget all`
 //     - name: {label: mug, object: mug}      # table-top: the teacher names a scene object

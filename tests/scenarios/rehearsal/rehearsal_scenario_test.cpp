@@ -156,7 +156,7 @@ TEST(Rehearsal, HumanModeShowTrainWhatReplays) {
   EXPECT_NE(joined(rehearsal.execute("step 5")).find("is a table-top command"), std::string::npos);
   run("show mug_2");                                  // nothing learned yet: no answer
   EXPECT_TRUE(says(run("train cup"), "learn: cup"));  // the object shown last
-  run("show toy_car_1");
+  run("show car_1");
   EXPECT_TRUE(says(run("train car"), "learn: car"));
   run("what cup");  // the object taught as cup
   const std::vector<std::string> rehearsed = said(teacher.replies);
@@ -167,7 +167,7 @@ TEST(Rehearsal, HumanModeShowTrainWhatReplays) {
   const ScenarioSpec saved = load_scenario_spec(file);
   ASSERT_EQ(saved.script.size(), 5u);
   EXPECT_EQ(saved.script[1].object, "mug_2");
-  EXPECT_EQ(saved.script[3].object, "toy_car_1");
+  EXPECT_EQ(saved.script[3].object, "car_1");
   EXPECT_EQ(saved.script[4].object, "mug_2");
   EXPECT_EQ(saved.script[4].expect, "cup");
   const ScenarioResult replayed = run_scenario(saved);

@@ -134,7 +134,7 @@ TEST(RobotSession, WeldCatchesAnObjectTheFingersCannotHold) {
 }
 
 TEST(RobotSession, SameOptionsSamePixelsAndTheCalibrationErrorIsOneOffset) {
-  RobotSessionOptions options = short_session("toy_car_1", 0.4);
+  RobotSessionOptions options = short_session("car_1", 0.4);
   const SessionRun a = run(options), b = run(options);
   options.calibration_error_px = 8.0;
   const SessionRun c = run(options);

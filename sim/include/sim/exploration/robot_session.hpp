@@ -23,7 +23,7 @@
 // Frame 0 is captured at session time 0 (right after the hand-over); each next_frame advances
 // 1/frame_rate.
 //
-//   RobotSessionOptions options;  options.object = "toy_car_1";  options.seed = 4;
+//   RobotSessionOptions options;  options.object = "car_1";  options.seed = 4;
 //   RobotSession session(options);
 //   while (!session.done()) { Frame f = session.next_frame(); use(f.crop, f.box_detected); }
 //   if (session.grasp_report().weld_engaged) ...   // the fingers alone did not keep it

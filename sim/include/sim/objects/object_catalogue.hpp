@@ -3,9 +3,9 @@
 //
 // Three sets live in `models/objects/catalogue.yaml` (parsed with yaml-cpp; errors name the file,
 // line and field):
-//   - "categorization": 10 categories that differ in SHAPE (bottle, mug, box, can, ball, toy_car,
+//   - "categorization": 10 categories that differ in SHAPE (bottle, mug, box, can, ball, car,
 //     banana, book, duck, hammer), 4 instances each that differ in size, colour and texture,
-//     named "<category>_<instance>" (e.g. "mug_3") — the iCubWorld Categorization layout
+//     named "<shape>_<instance>" (e.g. "mug_3", "car_2") — the iCubWorld Categorization layout
 //     (3 training instances + new instances for the categorization test, docs/datasets.md);
 //   - "icubworld1": the 7 objects of iCubWorld 1.0 ("Hello iCubWorld"): bananas, bottle, box,
 //     octopus, pig, sponge, turtle, approximated from primitives and generated meshes; each is its

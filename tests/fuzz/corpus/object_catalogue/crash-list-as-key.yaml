@@ -2,7 +2,7 @@ objects:
   - {name: ball_1, id: 51, set: categorization, category: ball, instance: 1, shape: ball,
      size: [0.07, 0.07, 0.07], mass: 0.058, friction: 1.0,
      texture: {pattern: noise, base: "#c8e030", secondary: "#e8f880", scale: 16, seed: 51}}
-  - {name: toy_car_1, id: 61, set: categorization, category: toy_car, instance: 1, shape: toy_car,
+  - {name: car_1, id: 61, set: categorization, category: toy_car, instance: 1, shape: toy_car,
     [0.14, 0.07, 0.06], mass: 0.12, friction: 0.8,
      texture: {pattern: label, base: "#d02020", secondary: "#f8f8f8", accent: "#101010", text: "07", seed: 61}}
   - {name: banana_1, id: 71, set: categorization, category: banana, instance: 1, shape: banana,

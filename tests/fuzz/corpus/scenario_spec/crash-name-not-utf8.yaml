@@ -12,7 +12,7 @@ pipeline: {coder.type: bce, dictionary.size: 128}
 stability:
   coders: [vq, sc, llc, bce]
   shift: 2
-  objects: [mug_2, toy_car_1, ball_3]
+  objects: [mug_2, car_1, ball_3]
   seconds: 2
   frame_stride: 2
 criteria:

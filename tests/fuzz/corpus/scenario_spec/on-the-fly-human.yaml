@@ -12,7 +12,7 @@ mode: human
 seed: 1
 world:
   day: {index: 1, seed: 11}
-  objects: {mug: mug_2, car: toy_car_1, ball: ball_3, bottle: bottle_1}
+  objects: {mug: mug_2, car: car_1, ball: ball_3, bottle: bottle_1}
 pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 128, classifier.type: rls}
 voting: {buffer: 15, share: 0.75}
 defaults: {train_seconds: 6, what_seconds: 4}

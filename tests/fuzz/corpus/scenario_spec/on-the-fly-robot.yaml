@@ -7,7 +7,7 @@ mode: robot
 seed: 2
 world:
   day: {index: 1, seed: 21}
-  objects: {mug: mug_1, car: toy_car_2, box: box_2}
+  objects: {mug: mug_1, car: car_2, box: box_2}
 pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 128, classifier.type: rls}
 defaults: {train_seconds: 8, what_seconds: 4}
 script:

@@ -1,9 +1,10 @@
 // Catalogue contact sheet — every catalogue object rendered once, alone, through the off-screen
 // GL context: a model holds the objects (64 at most; long lists take several models) far apart on
 // a dark floor, and a free MuJoCo camera looks at each from the front-left at 0.3–0.6 m (the
-// object's distance from the eyes in the iCubWorld sets). Each view also gets the object's mask from MuJoCo's segmentation render, its
-// coverage (fraction of the view) and its contrast against the floor, so a test can check that
-// every object is visible and `icub-twin objects --sheet` can show the catalogue at a glance.
+// object's distance from the eyes in the iCubWorld sets). Each view also gets the object's mask
+// from MuJoCo's segmentation render, its coverage (fraction of the view) and its contrast against
+// the floor, so a test can check that every object is visible and `icub-twin objects --sheet` can
+// show the catalogue at a glance.
 //
 //   CatalogueSheet sheet = render_catalogue_sheet(ObjectCatalogue::builtin().in_set("icubworld1"));
 //   cv::imwrite("catalogue.png", sheet.image);

@@ -3,36 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/xml_escape.hpp"
+
 namespace icub::datasets {
 namespace {
 
-// The names written here are folder and file names of the tree: no markup characters, but
-// escape anyway so a file stays well-formed whatever a catalogue calls an object.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string element(const std::string& indent, const std::string& name, const std::string& value) {
-  return indent + "<" + name + ">" + escaped(value) + "</" + name + ">\n";
+  return indent + "<" + name + ">" + xml_escape(value) + "</" + name + ">\n";
 }
 
 std::string fixed6(double value) {

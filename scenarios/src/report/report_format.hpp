@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/xml_escape.hpp"
+
 namespace icub::scenarios::detail {
 
 // Up to 4 significant digits after the decimal point for small values, integers without a
@@ -74,35 +76,7 @@ inline std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
-// Escapes the five XML specials (for JUnit XML and report.html); drops the control characters
-// XML 1.0 forbids (all below 0x20 except tab, newline and carriage return). UTF-8 bytes ≥ 0x80 pass
-// through unchanged.
-inline std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
-        out += c;
-    }
-  }
-  return out;
-}
+// The five XML specials escaped, forbidden control characters dropped (common/xml_escape.hpp).
+using icub::xml_escape;
 
 }  // namespace icub::scenarios::detail

@@ -94,13 +94,14 @@ std::string manifest_line(const ManifestRecord& r) {
   json j = json::object();
   j["image"] = r.image.empty() ? json(nullptr) : json(r.image);
   j["crop"] = r.crop.empty() ? json(nullptr) : json(r.crop);
-  // The released tree's two eyes, and why a frame is not in it (transformations only).
+  // --masks / --depth: the extra images, K and the object's pose (absent otherwise).
   if (r.K || r.object_pose || !r.mask.empty() || !r.depth.empty()) {
     j["mask"] = r.mask.empty() ? json(nullptr) : json(r.mask);
     j["depth"] = r.depth.empty() ? json(nullptr) : json(r.depth);
     if (r.K) j["K"] = *r.K;
     if (r.object_pose) j["object_pose"] = *r.object_pose;
   }
+  // The released tree's two eyes, and why a frame is not in it (transformations only).
   if (!r.right_image.empty() || !r.not_written.empty()) {
     j["right_image"] = r.right_image.empty() ? json(nullptr) : json(r.right_image);
     j["not_written"] = r.not_written.empty() ? json(nullptr) : json(r.not_written);

@@ -3,8 +3,9 @@
 // scenario runner (`icub-twin run`):
 //  - human mode: a demonstrator's hand and forearm hold a catalogue object and move it along a
 //    smooth random trajectory in front of the robot; the robot's gaze tracks the *motion
-//    detector's* box (perception/motion_detector.hpp), never the ground truth; the crop is taken
-//    around the detected box (80×80 at 320×240);
+//    detector's* box (perception/motion_detector.hpp), or with TrackingCue::depth the closest
+//    blob of the two eyes (perception/disparity_blobber.hpp), never the ground truth; the crop
+//    is taken around the detected box (80×80 at 320×240);
 //  - robot mode: the object is held in the robot's hand; the arm explores random waypoints
 //    (sim/control/trajectory.hpp) while the gaze tracks the hand; the box comes from projecting the
 //    held object through the forward kinematics (optionally with a calibration error); the hand may

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +93,17 @@ struct RobotSpec {
   std::optional<Eigen::Vector3d> look_at;
 };
 
+// A person standing or walking in the room behind the table (not the demonstrator of human
+// mode): built by add_people (sim/model/person_fragment.hpp), read from the scene's `people:`.
+struct PersonSpec {
+  std::string name;                        // unique among the scene's people (body prefix)
+  Eigen::Vector2d position{2.5, 0.5};      // where the feet stand on the floor (x, y), m
+  double facing = 3.14159265358979;        // yaw of the body about +z, rad (π: facing the robot)
+  std::optional<Eigen::Vector2d> walk_to;  // if set, walks back and forth to this point (x, y)
+  double speed = 0.8;                      // walking speed, m/s (> 0)
+  std::uint64_t look_seed = 1;             // clothes, skin, hair and build
+};
+
 // Small random perturbations of the scene's look, reproducible from `seed`.
 struct VariationSpec {
   unsigned seed = 0;             // 0 together with zero amplitudes: no variation
@@ -116,6 +128,7 @@ struct SceneSpec {
   std::vector<LightSpec> lights = {LightSpec{}};
   std::vector<SceneObjectSpec> objects;
   ClutterSpec clutter;
+  std::vector<PersonSpec> people;
   RobotSpec robot;
   VariationSpec variation;
 

@@ -1,10 +1,12 @@
 #include "sim/model/demonstrator_fragment.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "common/error.hpp"
+#include "model/demonstrator_state.hpp"
 #include "model/scene_surfaces.hpp"
 #include "sim/objects/object_fragment.hpp"
 #include "sim/runtime/world.hpp"
@@ -12,64 +14,11 @@
 namespace icub::sim {
 namespace {
 
-// Where the hand is parked while hidden: behind the robot, below the floor.
-const Eigen::Vector3d kParkedHand(-10.0, 0.0, -5.0);
+using detail::DemonstratorState;
+using detail::FingerChain;
 
-// The hand frame in the world for an object at `object` shown to `viewer`: z the palm normal,
-// pointing from behind the object towards the viewer; x "up" (the fingers' direction), the
-// world's up made perpendicular to z; y = z × x.
-Eigen::Matrix3d hand_rotation(const Eigen::Vector3d& viewer, const Eigen::Vector3d& object) {
-  Eigen::Vector3d z = viewer - object;
-  if (z.norm() < 1e-6) z = -Eigen::Vector3d::UnitX();
-  z.normalize();
-  Eigen::Vector3d x = Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(z) * z;
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  Eigen::Matrix3d r;
-  r.col(0) = x;
-  r.col(1) = z.cross(x);
-  r.col(2) = z;
-  return r;
-}
-
-// Hand and forearm geoms in the hand frame: the palm's front face at z = 0 behind the object,
-// four fingers and the thumb wrapping round its sides (±y) towards the viewer, the forearm
-// going back (along the line of sight) and a little down from the wrist. The hand is an adult's
-// (palm 8 × 7 cm) scaled down to hide behind a small object (at most to 0.6×, as fingertips
-// hold small things), so that seen from the viewer the object hides most of it.
-std::string hand_geoms(const std::string& prefix, const Eigen::Vector3d& object_size) {
-  const double scale = std::clamp(object_size.minCoeff() / 0.085, 0.6, 1.0);
-  auto at = [scale](std::initializer_list<double> values) {
-    std::vector<double> scaled;
-    for (double v : values) scaled.push_back(v * scale);
-    std::ostringstream out;
-    out.precision(9);
-    for (size_t i = 0; i < scaled.size(); ++i) out << (i ? " " : "") << scaled[i];
-    return out.str();
-  };
-  std::ostringstream g;
-  const std::string common = "\" contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"";
-  g << "      <geom name=\"" << prefix << "_palm\" type=\"box\" size=\"" << at({0.04, 0.035, 0.01})
-    << "\" pos=\"" << at({0.0, 0.0, -0.01}) << common << prefix << "_skin\"/>\n";
-  const double finger_x[] = {-0.025, -0.008, 0.009, 0.026};
-  for (int k = 0; k < 4; ++k) {
-    g << "      <geom name=\"" << prefix << "_finger_" << k << "\" type=\"capsule\" size=\""
-      << at({0.007}) << "\" fromto=\""
-      << at({finger_x[k], -0.033, -0.004, finger_x[k], -0.038, 0.03}) << common << prefix
-      << "_skin\"/>\n";
-  }
-  g << "      <geom name=\"" << prefix << "_thumb\" type=\"capsule\" size=\"" << at({0.008})
-    << "\" fromto=\"" << at({-0.005, 0.033, -0.004, 0.0, 0.038, 0.03}) << common << prefix
-    << "_skin\"/>\n";
-  g << "      <geom name=\"" << prefix << "_forearm\" type=\"capsule\" size=\"" << at({0.026})
-    << "\" fromto=\"" << at({-0.01, 0.0, -0.035, -0.06, 0.0, -0.30}) << common << prefix
-    << "_sleeve\"/>\n";
-  return g.str();
-}
-
-std::string rgba(const Eigen::Vector3d& c) {
-  return detail::mjcf_numbers({c.x(), c.y(), c.z(), 1.0});
-}
+// How far behind the object's first pose the person stands when Demonstrator::stand_at is unset.
+constexpr double kStandBehindM = 0.4;
 
 // Every geom of a fragment's bodies made contact-free (the object is carried kinematically).
 std::string without_contacts(std::string worldbody) {
@@ -82,32 +31,61 @@ std::string without_contacts(std::string worldbody) {
   return worldbody;
 }
 
-int mocap_index(const World& world, const std::string& body) {
-  const int id = world.body_id(body);
-  const int mocap = world.model().body_mocapid[id];
-  if (mocap < 0) throw Error("body '" + body + "' is not a mocap body").field("demonstrator");
-  return mocap;
+std::string numbers(const Eigen::Vector3d& v) {
+  return detail::mjcf_numbers({v.x(), v.y(), v.z()});
 }
 
-void write_mocap(World& world, int mocap, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  mjData& d = world.data();
-  for (int i = 0; i < 3; ++i) d.mocap_pos[3 * mocap + i] = p[i];
-  const Eigen::Quaterniond n = q.normalized();
-  d.mocap_quat[4 * mocap + 0] = n.w();
-  d.mocap_quat[4 * mocap + 1] = n.x();
-  d.mocap_quat[4 * mocap + 2] = n.y();
-  d.mocap_quat[4 * mocap + 3] = n.z();
+// The hand frame's fingers (see hand_geoms): knuckles on the palm's edge at the person's left,
+// index to little finger bottom to top, the thumb from the wrist's side, low.
+std::array<FingerChain, 5> hand_fingers(double s) {
+  std::array<FingerChain, 5> fingers;
+  const double height[4] = {-0.0285, -0.0095, 0.0095, 0.0285};
+  const std::array<double, 3> lengths[5] = {{0.043, 0.025, 0.021},
+                                            {0.047, 0.029, 0.022},
+                                            {0.044, 0.027, 0.021},
+                                            {0.035, 0.020, 0.018},
+                                            {0.040, 0.032, 0.026}};
+  const double thickness[5] = {1.0, 1.0, 0.96, 0.88, 1.2};
+  for (size_t f = 0; f < 5; ++f) {
+    FingerChain& c = fingers[f];
+    for (size_t j = 0; j < 3; ++j) {
+      c.length[j] = s * lengths[f][j];
+      c.radius[j] = s * thickness[f] * (0.0088 - 0.0005 * double(j));
+    }
+    c.closing = Eigen::Vector3d::UnitZ();
+    if (f < 4) {
+      c.knuckle =
+          s * Eigen::Vector3d(height[f], -0.0475, 0.0) - c.radius[0] * Eigen::Vector3d::UnitZ();
+      c.open = -Eigen::Vector3d::UnitY();
+    } else {
+      c.knuckle = s * Eigen::Vector3d(-0.03, 0.0475, 0.0) - c.radius[0] * Eigen::Vector3d::UnitZ();
+      c.open = Eigen::Vector3d::UnitY();
+    }
+  }
+  return fingers;
 }
 
-// The hand's pose for an object centred at `pose`: the palm touches the back of the object's
-// rotated bounding box (its support along the palm normal).
-Pose hand_pose(const Demonstrator& demonstrator, const Pose& pose) {
-  const Eigen::Matrix3d hand = hand_rotation(demonstrator.viewer, pose.position);
-  const Eigen::Vector3d normal = hand.col(2);
-  const Eigen::Vector3d in_object = pose.rotation.conjugate() * normal;
-  const Eigen::Vector3d half = demonstrator.object_size / 2.0;
-  const double support = half.cwiseProduct(in_object.cwiseAbs()).sum();
-  return Pose{pose.position - support * normal, Eigen::Quaterniond(hand)};
+// The palm in the hand frame: z the palm normal towards the viewer (front face at z = 0), x up,
+// y towards the wrist (the person's right); and the ball of the thumb.
+std::string hand_geoms(const std::string& prefix, double s) {
+  std::ostringstream g;
+  const std::string common = "\" contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"" + prefix;
+  g << "    <geom type=\"box\" size=\"" << numbers(s * Eigen::Vector3d(0.04, 0.0475, 0.0125))
+    << "\" pos=\"" << numbers(s * Eigen::Vector3d(0, 0, -0.0125)) << common << "_skin\"/>\n"
+    << "    <geom type=\"ellipsoid\" size=\"" << numbers(s * Eigen::Vector3d(0.022, 0.026, 0.014))
+    << "\" pos=\"" << numbers(s * Eigen::Vector3d(-0.022, 0.026, -0.01)) << common << "_skin\"/>\n";
+  return g.str();
+}
+
+std::string phalanx_geoms(const std::string& prefix, double length, double radius) {
+  std::ostringstream g;
+  g << "    <geom type=\"capsule\" size=\"" << radius << "\" fromto=\"0 0 0 0 0 " << -length
+    << "\" contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"" << prefix << "_skin\"/>\n";
+  return g.str();
+}
+
+std::string mocap_body(const std::string& name, const std::string& geoms) {
+  return "  <body name=\"" + name + "\" mocap=\"true\" pos=\"0 0 -20\">\n" + geoms + "  </body>\n";
 }
 
 }  // namespace
@@ -119,10 +97,13 @@ void DemonstratorOptions::check() const {
   if (name.empty() || name.find_first_of("\"<>&' ") != std::string::npos)
     throw bad("must be a non-empty XML-safe name", "name");
   if (object_scene_name.empty()) throw bad("must not be empty", "object_scene_name");
-  if (skin_colour.minCoeff() < 0 || skin_colour.maxCoeff() > 1)
-    throw bad("colour channels must lie in [0, 1]", "skin_colour");
-  if (sleeve_colour.minCoeff() < 0 || sleeve_colour.maxCoeff() > 1)
-    throw bad("colour channels must lie in [0, 1]", "sleeve_colour");
+  if (look) {
+    if (!(look->height >= 1.2 && look->height <= 2.2))
+      throw bad("must lie within 1.2..2.2 m", "look.height");
+    if (!(look->shoulder_width >= 0.25 && look->shoulder_width <= 0.6))
+      throw bad("must lie within 0.25..0.6 m", "look.shoulder_width");
+    look->shirt.check();
+  }
 }
 
 Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
@@ -134,12 +115,25 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
   demo.object_body = "obj_" + options.object_scene_name;
   demo.object_scene_name = options.object_scene_name;
   demo.object_size = object.size;
+  demo.look = options.look ? *options.look : person_look(options.look_seed);
+  demo.bodies = person_bodies(options.name);
   for (const PlacedObject& placed : scene.objects) {
     if (placed.name == demo.object_scene_name || placed.body_name == demo.object_body) {
       throw usage_error("the scene already has an object named '" + placed.name + "'",
                         "DemonstratorOptions.object_scene_name");
     }
   }
+  auto state = std::make_shared<DemonstratorState>();
+  state->build = person_build(demo.look);
+  // An adult's hand, a little smaller behind a small object (people hold small things in their
+  // fingertips), so that seen from the viewer the object hides most of the palm.
+  state->hand_scale = state->build.scale * std::clamp(object.size.minCoeff() / 0.085, 0.7, 1.0);
+  state->fingers = hand_fingers(state->hand_scale);
+  for (size_t f = 0; f < 5; ++f)
+    for (size_t j = 0; j < 3; ++j)
+      state->phalanx_bodies[f][j] =
+          options.name + "_finger_" + std::to_string(f) + "_" + std::to_string(j);
+  demo.state = state;
 
   // The held object, its bounding-box centre at the mocap origin.
   ObjectPlacement placement;
@@ -151,23 +145,22 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
   object_options.segments = options.object_mesh_segments;
   MjcfFragment held = object_fragment(object, placement, object_options);
 
-  MjcfFragment f;
-  f.assets = held.assets + "  <material name=\"" + options.name + "_skin\" rgba=\"" +
-             rgba(options.skin_colour) + "\" specular=\"0.1\"/>\n  <material name=\"" +
-             options.name + "_sleeve\" rgba=\"" + rgba(options.sleeve_colour) +
-             "\" specular=\"0.05\"/>\n";
-  f.files = held.files;
-  std::ostringstream body;
-  body << "  <body name=\"" << demo.object_mocap_body << "\" mocap=\"true\" pos=\""
-       << detail::mjcf_numbers({0.4, 0.0, 1.0}) << "\">\n"
-       << without_contacts(held.worldbody) << "  </body>\n";
-  body << "  <body name=\"" << demo.hand_mocap_body << "\" mocap=\"true\" pos=\""
-       << detail::mjcf_numbers({kParkedHand.x(), kParkedHand.y(), kParkedHand.z()}) << "\">\n"
-       << hand_geoms(options.name, object.size) << "  </body>\n";
-  f.worldbody = body.str();
+  MjcfFragment f = person_fragment(options.name, demo.look, /*right_hand=*/false);
+  f.assets += held.assets;
+  f.files.insert(f.files.end(), held.files.begin(), held.files.end());
+  std::string body = "  <body name=\"" + demo.object_mocap_body +
+                     "\" mocap=\"true\" pos=\"0.4 0 1\">\n" + without_contacts(held.worldbody) +
+                     "  </body>\n";
+  body += mocap_body(demo.hand_mocap_body, hand_geoms(options.name, state->hand_scale));
+  for (size_t fi = 0; fi < 5; ++fi)
+    for (size_t j = 0; j < 3; ++j)
+      body += mocap_body(
+          state->phalanx_bodies[fi][j],
+          phalanx_geoms(options.name, state->fingers[fi].length[j], state->fingers[fi].radius[j]));
+  f.worldbody += body;
   scene.fragment.append(f);
 
-  // Segmentation: the hand is the demonstrator; the held object keeps its catalogue id, which
+  // Segmentation: the person is the demonstrator; the held object keeps its catalogue id, which
   // no other body may carry.
   for (PlacedObject& placed : scene.objects) {
     if (placed.segmentation_id != object.id) continue;
@@ -175,7 +168,8 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
     for (SegmentationLabel& label : scene.labels)
       if (label.root_body == placed.body_name) label.id = segmentation_id::room;
   }
-  scene.labels.push_back({demo.hand_mocap_body, segmentation_id::demonstrator});
+  for (const std::string& b : detail::demonstrator_body_names(demo))
+    scene.labels.push_back({b, segmentation_id::demonstrator});
   scene.labels.push_back({demo.object_body, object.id});
   scene.objects.push_back(
       {demo.object_scene_name, object.name, demo.object_body, object.id, /*free=*/false});
@@ -184,27 +178,30 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
 
 void set_demonstrator_pose(World& world, const Demonstrator& demonstrator,
                            const Pose& object_centre) {
-  write_mocap(world, mocap_index(world, demonstrator.object_mocap_body), object_centre.position,
-              object_centre.rotation);
-  const Pose hand = hand_pose(demonstrator, object_centre);
-  write_mocap(world, mocap_index(world, demonstrator.hand_mocap_body), hand.position,
-              hand.rotation);
+  if (!demonstrator.state) throw usage_error("not made by add_demonstrator", "demonstrator");
+  DemonstratorState& s = *demonstrator.state;
+  detail::write_mocap(world, demonstrator.object_mocap_body, object_centre);
+  if (!s.stand) {
+    Eigen::Vector3d behind = object_centre.position - demonstrator.viewer;
+    behind.z() = 0.0;
+    if (behind.norm() < 1e-6) behind = Eigen::Vector3d::UnitX();
+    s.stand = demonstrator.stand_at
+                  ? *demonstrator.stand_at
+                  : Eigen::Vector3d(object_centre.position + kStandBehindM * behind.normalized());
+    s.stand->z() = 0.0;
+  }
+  detail::pose_demonstrator(world, demonstrator, object_centre);
+  detail::write_demonstrator(world, demonstrator, false);
 }
 
 void hide_demonstrator_hand(World& world, const Demonstrator& demonstrator, bool hidden) {
-  const int hand = mocap_index(world, demonstrator.hand_mocap_body);
-  if (hidden) {
-    write_mocap(world, hand, kParkedHand, Eigen::Quaterniond::Identity());
-    return;
-  }
-  const int object = mocap_index(world, demonstrator.object_mocap_body);
-  const mjData& d = world.data();
-  Pose pose;
-  pose.position = Eigen::Vector3d(d.mocap_pos + 3 * object);
-  pose.rotation = Eigen::Quaterniond(d.mocap_quat[4 * object], d.mocap_quat[4 * object + 1],
-                                     d.mocap_quat[4 * object + 2], d.mocap_quat[4 * object + 3]);
-  const Pose palm = hand_pose(demonstrator, pose);
-  write_mocap(world, hand, palm.position, palm.rotation);
+  if (!demonstrator.state) throw usage_error("not made by add_demonstrator", "demonstrator");
+  detail::write_demonstrator(world, demonstrator, hidden);
+}
+
+DemonstratorHand demonstrator_hand(const Demonstrator& demonstrator) {
+  if (!demonstrator.state) throw usage_error("not made by add_demonstrator", "demonstrator");
+  return demonstrator.state->hand;
 }
 
 }  // namespace icub::sim

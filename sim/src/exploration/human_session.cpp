@@ -115,24 +115,6 @@ std::uint64_t demonstrator_look_seed(std::uint64_t day_seed) {
   return 1 + mix_seed(day_seed, 0x9e0) % kPeople;
 }
 
-// Where the demonstrator stands: 0.35 m behind the demonstration volume's middle as seen from
-// the robot (the torso about 0.3 m behind the object), and past the table's far edge when there
-// is a table (the person leans over it to reach the nearer part of the volume).
-Eigen::Vector3d stand_point(const SceneSpec& spec, const Eigen::Vector3d& viewer,
-                            const Eigen::Vector3d& middle) {
-  Eigen::Vector3d away = middle - viewer;
-  away.z() = 0.0;
-  away = away.norm() > 1e-6 ? away.normalized() : Eigen::Vector3d::UnitX();
-  double behind = 0.35;
-  if (spec.table.enabled && away.x() > 0.1) {
-    const double far_edge = spec.table.position.x() + spec.table.size.x() / 2.0 + 0.12;
-    behind = std::max(behind, (far_edge - middle.x()) / away.x());
-  }
-  Eigen::Vector3d stand = middle + behind * away;
-  stand.z() = 0.0;
-  return stand;
-}
-
 SceneSpec session_scene(const HumanSessionOptions& options) {
   SceneSpec spec = load_scene_spec(options.common.scene_path.empty() ? default_scene_path()
                                                                      : options.common.scene_path);
@@ -201,7 +183,7 @@ class HumanSession final : public ExplorationSession {
     const int right = world_->robot()->eye_camera(Side::right);
     demonstrator_.viewer =
         0.5 * (eye.position + Eigen::Vector3d(world_->data().cam_xpos + 3 * right));
-    demonstrator_.stand_at = stand_point(world_->spec(), demonstrator_.viewer, middle);
+    demonstrator_.stand_at = demonstrator_stand_point(world_->spec(), demonstrator_.viewer, middle);
     if (options_.transformation) {
       TransformationOptions t;
       t.duration_s = options_.common.duration_s;

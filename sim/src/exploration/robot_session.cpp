@@ -13,6 +13,7 @@
 #include "sim/control/hand_controller.hpp"
 #include "sim/exploration/frame_capture.hpp"
 #include "sim/exploration/held_object_box.hpp"
+#include "sim/model/person_fragment.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/runtime/camera_renderer.hpp"
 
@@ -221,6 +222,8 @@ struct RobotSession::State {
       if (k % gaze_steps == 0) gaze->update(world->model(), d, d.time);
       world->step(1);
     }
+    // Bystanders walk on behind the table (sim/model/person_fragment.hpp).
+    if (!world->spec().people.empty()) update_people(*world, world->spec().people, world->time());
   }
 
   // The left-eye segmentation without the robot: the object as it would be seen unoccluded.

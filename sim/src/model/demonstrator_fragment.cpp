@@ -19,6 +19,8 @@ using detail::FingerChain;
 
 // How far behind the object's first pose the person stands when Demonstrator::stand_at is unset.
 constexpr double kStandBehindM = 0.4;
+// The right shoulder's distance from a person's midline, about (person_build).
+constexpr double kRightShoulderOffsetM = 0.2;
 
 // Every geom of a fragment's bodies made contact-free (the object is carried kinematically).
 std::string without_contacts(std::string worldbody) {
@@ -127,7 +129,7 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
   state->build = person_build(demo.look);
   // An adult's hand, a little smaller behind a small object (people hold small things in their
   // fingertips), so that seen from the viewer the object hides most of the palm.
-  state->hand_scale = state->build.scale * std::clamp(object.size.minCoeff() / 0.085, 0.7, 1.0);
+  state->hand_scale = state->build.scale * std::clamp(object.size.minCoeff() / 0.085, 0.6, 1.0);
   state->fingers = hand_fingers(state->hand_scale);
   for (size_t f = 0; f < 5; ++f)
     for (size_t j = 0; j < 3; ++j)
@@ -197,6 +199,22 @@ void set_demonstrator_pose(World& world, const Demonstrator& demonstrator,
 void hide_demonstrator_hand(World& world, const Demonstrator& demonstrator, bool hidden) {
   if (!demonstrator.state) throw usage_error("not made by add_demonstrator", "demonstrator");
   detail::write_demonstrator(world, demonstrator, hidden);
+}
+
+Eigen::Vector3d demonstrator_stand_point(const SceneSpec& spec, const Eigen::Vector3d& viewer,
+                                         const Eigen::Vector3d& middle) {
+  Eigen::Vector3d away = middle - viewer;
+  away.z() = 0.0;
+  away = away.norm() > 1e-6 ? away.normalized() : Eigen::Vector3d::UnitX();
+  double behind = 0.35;
+  if (spec.table.enabled && away.x() > 0.1) {
+    const double far_edge = spec.table.position.x() + spec.table.size.x() / 2.0 + 0.12;
+    behind = std::max(behind, (far_edge - middle.x()) / away.x());
+  }
+  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(-away);
+  Eigen::Vector3d stand = middle + behind * away + kRightShoulderOffsetM * left;
+  stand.z() = 0.0;
+  return stand;
 }
 
 DemonstratorHand demonstrator_hand(const Demonstrator& demonstrator) {

@@ -13,10 +13,11 @@ namespace {
 
 const Pose kParked{Eigen::Vector3d(0.0, 0.0, -20.0), Eigen::Quaterniond::Identity()};
 // The grip is recomputed when the object turns or shifts in the hand by more than this.
-constexpr double kGripAngleRad = 10.0, kGripShiftM = 10.0;
-// The torso leans forward from the hips (rad) until the shoulder is this share of the arm's
-// reach from the wrist.
-constexpr double kMinLean = 0.04, kMaxLean = 0.85, kComfortableReach = 0.9;
+constexpr double kGripAngleRad = 0.05, kGripShiftM = 0.0025;
+// The torso leans forward from the hips (rad) to keep the wrist between these shares of the
+// arm's reach from the shoulder; at first, the elbow bent about square.
+constexpr double kMinLean = 0.04, kMaxLean = 0.85, kFarReach = 0.95, kCloseReach = 0.45,
+                 kBentReach = 0.72;
 
 Eigen::Matrix3d hand_rotation(const Eigen::Vector3d& viewer, const Eigen::Vector3d& object) {
   Eigen::Vector3d z = viewer - object;
@@ -141,30 +142,28 @@ void pose_body(const Demonstrator& demonstrator, DemonstratorState& s, const Pos
   StandingPose stand;
   stand.feet = *s.stand;
   stand.yaw = std::atan2(forward.y(), forward.x());
-  // The torso turns a little towards where the wrist is, seen from the right shoulder.
-  const Eigen::Vector3d hips = *s.stand + b.hip_height * up;
-  const double lateral = (wrist - hips).dot(left) + b.shoulder_half_width;
-  const double ahead = std::max(0.1, (wrist - hips).dot(forward));
-  stand.twist = std::clamp(0.35 * std::atan2(lateral, ahead), -0.3, 0.3);
-  // Lean: the least lean that brings the shoulder within comfortable reach of the wrist.
-  const double reach = kComfortableReach * (b.upper_arm + b.forearm);
+  // Lean: the torso stays still while the wrist is within a comfortable band of the shoulder's
+  // reach, and leans forward (back) just enough when the wrist leaves it further (nearer), as a
+  // person moves the arm first and the body only when the arm cannot follow.
+  const double reach = b.upper_arm + b.forearm;
   auto distance = [&](double lean) {
     stand.lean = lean;
     return (standing_pose(b, stand).upper_arm[0].position - wrist).norm();
   };
-  double lean = kMinLean;
-  if (distance(kMinLean) > reach) {
-    double lo = kMinLean, hi = kMaxLean;
-    if (distance(hi) > reach) {
-      lo = hi;
-    } else {
-      for (int k = 0; k < 20; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (distance(mid) > reach ? lo : hi) = mid;
-      }
+  auto solve = [&](double target) {  // the lean at which the wrist is `target` away
+    double near_lean = kMinLean, far_lean = kMaxLean;  // distance falls as the lean grows
+    if (distance(far_lean) > target) return far_lean;
+    if (distance(near_lean) < target) return near_lean;
+    for (int k = 0; k < 24; ++k) {
+      const double mid = 0.5 * (near_lean + far_lean);
+      (distance(mid) > target ? near_lean : far_lean) = mid;
     }
-    lean = hi;
-  }
+    return far_lean;
+  };
+  double lean = s.lean ? *s.lean : solve(kBentReach * reach);
+  if (distance(lean) > kFarReach * reach) lean = solve(kFarReach * reach);
+  if (distance(lean) < kCloseReach * reach) lean = solve(kCloseReach * reach);
+  s.lean = lean;
   stand.lean = lean;
   // The head turns half-way towards the object.
   const Eigen::Vector3d head = standing_pose(b, stand).head.position + 0.12 * b.scale * up;
@@ -177,7 +176,7 @@ void pose_body(const Demonstrator& demonstrator, DemonstratorState& s, const Pos
   // The right arm: shoulder fixed on the torso, the elbow down and out (to the person's right).
   const Eigen::Vector3d shoulder = s.person.upper_arm[0].position;
   const ArmIk arm =
-      solve_arm_ik(shoulder, wrist, b.upper_arm, b.forearm, -up - 0.3 * left - 0.25 * forward);
+      solve_arm_ik(shoulder, wrist, b.upper_arm, b.forearm, -up - 0.2 * left - 0.4 * forward);
   s.person.upper_arm[0] = limb_pose(shoulder, arm.elbow, forward);
   s.person.forearm[0] = limb_pose(arm.elbow, arm.wrist, forward);
   s.hand.shoulder = shoulder;

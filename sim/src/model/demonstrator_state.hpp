@@ -21,6 +21,7 @@ struct DemonstratorState {
   std::array<FingerChain, 5> fingers;  // in the hand frame
   std::array<std::array<std::string, 3>, 5> phalanx_bodies;
   std::optional<Eigen::Vector3d> stand;  // the floor point, fixed at the first pose
+  std::optional<double> lean;            // the torso's lean, kept while the arm can follow
 
   // The held object's visual geoms and their poses in the object mocap frame (first pose).
   const mjModel* model = nullptr;

@@ -165,7 +165,7 @@ MjcfFragment person_fragment(const std::string& prefix, const PersonLook& look, 
   std::ostringstream a;
   a << "  <texture name=\"" << prefix << "_shirt\" type=\"2d\" file=\"" << texture << "\"/>\n"
     << "  <material name=\"" << prefix << "_shirt\" texture=\"" << prefix
-    << "_shirt\" texrepeat=\"3 3\" rgba=\"1 1 1 1\" specular=\"0.05\"/>\n";
+    << "_shirt\" texrepeat=\"1.5 1.5\" rgba=\"1 1 1 1\" specular=\"0.05\"/>\n";
   const std::pair<const char*, Colour> plain[] = {
       {"skin", look.skin},         {"skin_shade", shade}, {"lips", lips},
       {"hair", look.hair},         {"iris", look.iris},   {"eye_white", {0.93, 0.93, 0.9}},
@@ -201,12 +201,8 @@ void add_people(BuiltScene& scene, const std::vector<PersonSpec>& people) {
     if (!(person.speed > 0.0)) throw usage_error("must be positive", field + ".speed");
     const std::string prefix = "person_" + person.name;
     const PersonLook look = person_look(person.look_seed);
-    StandingPose stand;
-    stand.feet = Eigen::Vector3d(person.position.x(), person.position.y(), 0.0);
-    stand.yaw = person.facing;
     try {
-      scene.fragment.append(
-          person_fragment(prefix, look, true, standing_pose(person_build(look), stand)));
+      scene.fragment.append(person_fragment(prefix, look, true, bystander_pose(person, 0.0)));
     } catch (Error& e) {
       throw e.field(field + ".name");
     }

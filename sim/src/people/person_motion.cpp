@@ -85,8 +85,8 @@ void write_person_pose(World& world, const PersonBodies& bodies, const PersonPos
   }
 }
 
-void update_people(World& world, const std::vector<PersonSpec>& people, double time_s) {
-  for (const PersonSpec& person : people) {
+PersonPose bystander_pose(const PersonSpec& person, double time_s) {
+  {
     const PersonBuild build = person_build(person_look(person.look_seed));
     StandingPose stand;
     stand.yaw = person.facing;
@@ -108,8 +108,14 @@ void update_people(World& world, const std::vector<PersonSpec>& people, double t
       stand.lean = 0.05;
     }
     stand.feet = Eigen::Vector3d(at.x(), at.y(), 0.0);
-    write_person_pose(world, person_bodies("person_" + person.name), standing_pose(build, stand));
+    return standing_pose(build, stand);
   }
+}
+
+void update_people(World& world, const std::vector<PersonSpec>& people, double time_s) {
+  for (const PersonSpec& person : people)
+    write_person_pose(world, person_bodies("person_" + person.name),
+                      bystander_pose(person, time_s));
 }
 
 }  // namespace icub::sim

@@ -7,9 +7,9 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "sim/control/trajectory.hpp"
 #include "sim/model/arm_ik.hpp"
@@ -52,10 +52,7 @@ Stage make_stage(const std::string& object, std::uint64_t look_seed = 1) {
   const int l = world.robot()->eye_camera(Side::left), r = world.robot()->eye_camera(Side::right);
   stage.demo.viewer =
       0.5 * (Eigen::Vector3d(d.cam_xpos + 3 * l) + Eigen::Vector3d(d.cam_xpos + 3 * r));
-  // As in human mode: behind the volume's middle, beyond the table's far edge.
-  Eigen::Vector3d stand = stage.volume.center() + Eigen::Vector3d(0.35, 0.0, 0.0);
-  stand.x() = std::max(stand.x(), spec.table.position.x() + spec.table.size.x() / 2 + 0.12);
-  stage.demo.stand_at = stand;
+  stage.demo.stand_at = demonstrator_stand_point(spec, stage.demo.viewer, stage.volume.center());
   return stage;
 }
 
@@ -79,7 +76,7 @@ bool elbow_below_line(const Eigen::Vector3d& s, const Eigen::Vector3d& e,
 
 TEST(ArmIk, ReachesEveryReachableTargetWithTheElbowDownAndTheSegmentsKept) {
   // The demonstrator's swivel: down, a little out (−y) and back (forward is −x).
-  const Eigen::Vector3d shoulder(0.0, -0.2, 1.4), hint(0.25, -0.3, -1.0);
+  const Eigen::Vector3d shoulder(0.0, -0.2, 1.4), hint(0.4, -0.2, -1.0);
   int reached = 0, targets = 0;
   for (double x = -0.6; x <= -0.15; x += 0.05)  // in front of the shoulder
     for (double y = -0.5; y <= 0.3; y += 0.1)

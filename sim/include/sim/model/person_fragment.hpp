@@ -113,5 +113,8 @@ void add_people(BuiltScene& scene, const std::vector<PersonSpec>& people);
 // back at `speed` (turning at each end), legs and arms swinging; the others stand. The motion is
 // periodic: time t and t + 2·|walk_to − position| / speed give the same pose.
 void update_people(World& world, const std::vector<PersonSpec>& people, double time_s);
+// The pose update_people gives one bystander at `time_s` (add_people builds them in the pose
+// of time 0).
+PersonPose bystander_pose(const PersonSpec& person, double time_s);
 
 }  // namespace icub::sim

@@ -68,14 +68,12 @@ std::array<FingerChain, 5> hand_fingers(double s) {
 }
 
 // The palm in the hand frame: z the palm normal towards the viewer (front face at z = 0), x up,
-// y towards the wrist (the person's right); and the ball of the thumb.
+// y towards the wrist (the person's right).
 std::string hand_geoms(const std::string& prefix, double s) {
   std::ostringstream g;
   const std::string common = "\" contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"" + prefix;
   g << "    <geom type=\"box\" size=\"" << numbers(s * Eigen::Vector3d(0.04, 0.0475, 0.0125))
-    << "\" pos=\"" << numbers(s * Eigen::Vector3d(0, 0, -0.0125)) << common << "_skin\"/>\n"
-    << "    <geom type=\"ellipsoid\" size=\"" << numbers(s * Eigen::Vector3d(0.022, 0.026, 0.014))
-    << "\" pos=\"" << numbers(s * Eigen::Vector3d(-0.022, 0.026, -0.01)) << common << "_skin\"/>\n";
+    << "\" pos=\"" << numbers(s * Eigen::Vector3d(0, 0, -0.0125)) << common << "_skin\"/>\n";
   return g.str();
 }
 

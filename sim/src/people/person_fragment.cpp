@@ -89,7 +89,7 @@ std::string torso_geoms(const std::string& p, const PersonBuild& b) {
   return g.str();
 }
 
-// Head (origin at the top of the neck): skull, face, ears and hair.
+// Head (origin at the top of the neck): skull, face and hair.
 std::string head_geoms(const std::string& p, const PersonLook& look, const PersonBuild& b) {
   Geoms g(p, b.scale);
   g.ellipsoid("skin", {0.095, 0.078, 0.115}, {0.01, 0, 0.125});
@@ -97,7 +97,6 @@ std::string head_geoms(const std::string& p, const PersonLook& look, const Perso
     g.ellipsoid("eye_white", {0.012, 0.014, 0.009}, {0.085, side * 0.032, 0.135});
     g.sphere("iris", 0.0068, {0.092, side * 0.032, 0.135});
     g.capsule("hair", 0.0045, {0.094, side * 0.017, 0.156}, {0.088, side * 0.052, 0.154});
-    g.ellipsoid("skin", {0.014, 0.009, 0.027}, {0.0, side * 0.08, 0.125});
   }
   g.ellipsoid("skin_shade", {0.016, 0.011, 0.024}, {0.1, 0, 0.11});
   g.capsule("lips", 0.0055, {0.092, -0.02, 0.073}, {0.092, 0.02, 0.073});
@@ -121,7 +120,6 @@ std::string arm_geoms(const std::string& p, const PersonLook& look, double lengt
   g.capsule(bare ? "skin" : "shirt", radius, {0, 0, 0}, {0, 0, -l});
   if (forearm && hand) {
     g.ellipsoid("skin", {0.028, 0.02, 0.05}, {0.005, 0, -l - 0.055});
-    g.capsule("skin", 0.01, {0.025, 0.012, -l - 0.02}, {0.035, 0.005, -l - 0.06});
   }
   return g.str();
 }
@@ -129,8 +127,7 @@ std::string arm_geoms(const std::string& p, const PersonLook& look, double lengt
 std::string leg_geoms(const std::string& p, const PersonBuild& b) {
   Geoms g(p, b.scale);
   const double l = b.leg / b.scale;
-  g.capsule("trousers", 0.07, {0, 0, 0}, {0, 0, -0.5 * l});
-  g.capsule("trousers", 0.052, {0, 0, -0.5 * l}, {0, 0, -l + 0.03});
+  g.capsule("trousers", 0.062, {0, 0, -0.02}, {0, 0, -l + 0.03});
   g.box("shoes", {0.125, 0.048, 0.035}, {0.045, 0, -l - 0.025});
   return g.str();
 }

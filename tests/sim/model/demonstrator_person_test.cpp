@@ -212,7 +212,7 @@ TEST(Demonstrator, RenderedFrameShowsThePersonBehindTheObject) {
       world, stage.demo,
       Pose{at, Eigen::Quaterniond(Eigen::AngleAxisd(2.4, Eigen::Vector3d::UnitZ()))});
   world.forward();
-  world.set_eyes_fixating(at + Eigen::Vector3d(0.1, 0.0, 0.12));
+  world.set_eyes_fixating(at + Eigen::Vector3d(0.1, 0.0, 0.16));
   world.forward();
   CameraRenderer renderer(world);
   RenderRequest request;

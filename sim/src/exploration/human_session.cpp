@@ -1,7 +1,7 @@
-// Human-mode exploration session (sim/exploration/exploration_session.hpp): the demonstrator
-// (sim/model/demonstrator_fragment.hpp) moves the object along a smooth random trajectory (or an
-// iCubWorld Transformations sequence) in front of the robot; the robot's gaze follows the motion
-// detector's box, back-projected at the depth the robot assumes for a demonstration (the
+// Human-mode exploration session (sim/exploration/exploration_session.hpp): the demonstrator, a
+// person (sim/model/demonstrator_fragment.hpp), moves the object along a smooth random trajectory
+// (or an iCubWorld Transformations sequence) in front of the robot; the robot's gaze follows the
+// motion detector's box, back-projected at the depth the robot assumes for a demonstration (the
 // distance from its eyes to the middle of the demonstration volume), never at the true position.
 #include <algorithm>
 #include <cmath>
@@ -234,6 +234,8 @@ class HumanSession final : public ExplorationSession {
       if (!keep_right_eye_) frame.right_rgb.release();
       return frame;
     }
+    // The box is the moving blob's, as the robot's detector reports it: the object together with
+    // the hand, fingers and the part of the arm that move with it (docs/exploration.md).
     const std::optional<perception::MotionDetection> detection =
         detector_.update(frame.rgb, frame.K, frame.world_from_camera.linear());
     set_detected_box(frame,
@@ -292,7 +294,7 @@ class HumanSession final : public ExplorationSession {
     last_look_ = t;
   }
 
-  // The left-eye segmentation with the hand and forearm out of the way (occlusion pass).
+  // The left-eye segmentation with the arm and hand out of the way (occlusion pass).
   cv::Mat segmentation_without_hand() {
     hide_demonstrator_hand(*world_, demonstrator_, true);
     mj_kinematics(&world_->model(), &world_->data());

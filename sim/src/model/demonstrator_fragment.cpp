@@ -21,6 +21,9 @@ using detail::FingerChain;
 constexpr double kStandBehindM = 0.4;
 // The right shoulder's distance from a person's midline, about (person_build).
 constexpr double kRightShoulderOffsetM = 0.2;
+// How far behind the middle of the demonstration the person stands: the torso then keeps more
+// than the depth cue's two 0.12 m bands (perception/disparity_blobber.hpp) behind the object.
+constexpr double kStandBehindMiddleM = 0.45;
 
 // Every geom of a fragment's bodies made contact-free (the object is carried kinematically).
 std::string without_contacts(std::string worldbody) {
@@ -204,7 +207,7 @@ Eigen::Vector3d demonstrator_stand_point(const SceneSpec& spec, const Eigen::Vec
   Eigen::Vector3d away = middle - viewer;
   away.z() = 0.0;
   away = away.norm() > 1e-6 ? away.normalized() : Eigen::Vector3d::UnitX();
-  double behind = 0.35;
+  double behind = kStandBehindMiddleM;
   if (spec.table.enabled && away.x() > 0.1) {
     const double far_edge = spec.table.position.x() + spec.table.size.x() / 2.0 + 0.12;
     behind = std::max(behind, (far_edge - middle.x()) / away.x());

@@ -11,7 +11,7 @@
 namespace icub::sim::detail {
 namespace {
 
-const Pose kParked{Eigen::Vector3d(0.0, 0.0, -20.0), Eigen::Quaterniond::Identity()};
+const Pose kParked = parked();
 // The grip is recomputed when the object turns or shifts in the hand by more than this.
 constexpr double kGripAngleRad = 0.05, kGripShiftM = 0.0025;
 // The torso leans forward from the hips (rad) to keep the wrist between these shares of the

@@ -15,6 +15,21 @@
 
 namespace icub::sim::detail {
 
+inline Pose parked() {
+  return Pose{Eigen::Vector3d(0.0, 0.0, -20.0), Eigen::Quaterniond::Identity()};
+}
+inline PersonPose parked_person() {
+  PersonPose p;
+  p.torso = p.head = parked();
+  p.upper_arm = p.forearm = p.leg = {parked(), parked()};
+  return p;
+}
+inline std::array<std::array<Pose, 3>, 5> parked_fingers() {
+  std::array<std::array<Pose, 3>, 5> f;
+  for (auto& finger : f) finger = {parked(), parked(), parked()};
+  return f;
+}
+
 struct DemonstratorState {
   PersonBuild build;
   double hand_scale = 1.0;
@@ -35,10 +50,10 @@ struct DemonstratorState {
   Eigen::Vector3d grip_offset = Eigen::Vector3d::Zero();
   std::array<std::array<double, 3>, 5> angles{};
 
-  // The last pose set.
-  PersonPose person;
-  Pose palm;
-  std::array<std::array<Pose, 3>, 5> phalanges;
+  // The last pose set (until the first: far below the floor, where the MJCF puts the bodies).
+  PersonPose person = parked_person();
+  Pose palm = parked();
+  std::array<std::array<Pose, 3>, 5> phalanges = parked_fingers();
   DemonstratorHand hand;
 };
 

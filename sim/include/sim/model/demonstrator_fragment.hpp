@@ -90,11 +90,11 @@ void set_demonstrator_pose(World& world, const Demonstrator& demonstrator,
 void hide_demonstrator_hand(World& world, const Demonstrator& demonstrator, bool hidden);
 
 // Where a demonstrator stands to show objects around `middle` to `viewer` (a floor point, for
-// Demonstrator::stand_at): 0.35 m behind `middle` as seen from the viewer (the torso about 0.3 m
-// behind the object), past the far edge of the scene's table when there is one (the person
-// leans over it to reach the nearer part), and a shoulder's width to their left, so that they
-// hold the object in front of their right shoulder: the forearm then points at the viewer,
-// mostly behind the object, as people show things.
+// Demonstrator::stand_at): 0.45 m behind `middle` as seen from the viewer (the chest about
+// 0.35 m behind the object, beyond the depth cue's two 0.12 m bands of the nearest blob), past the
+// far edge of the scene's table when there is one (the person leans over it to reach the nearer
+// part), and a shoulder's width to their left, so that they hold the object in front of their right
+// shoulder: the forearm then points at the viewer, mostly behind the object, as people show things.
 Eigen::Vector3d demonstrator_stand_point(const SceneSpec& spec, const Eigen::Vector3d& viewer,
                                          const Eigen::Vector3d& middle);
 

@@ -77,6 +77,8 @@ void MotionDetectorOptions::check() const {
   if (max_missed_frames < 0) throw bad_option("must be ≥ 0", "max_missed_frames");
   if (hold_lookback_frames < 0) throw bad_option("must be ≥ 0", "hold_lookback_frames");
   if (!(smoothing > 0.0 && smoothing <= 1.0)) throw bad_option("must be in (0, 1]", "smoothing");
+  if (!(thin_part_fraction >= 0.0 && thin_part_fraction <= 1.0))
+    throw bad_option("must be in [0, 1]", "thin_part_fraction");
   if (!(background_threshold > 0.0 && background_threshold < 255.0))
     throw bad_option("must be in (0, 255)", "background_threshold");
   if (downsample != 1 && downsample != 2 && downsample != 4)
@@ -203,11 +205,54 @@ std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
   }
   const double min_area = options_.min_blob_fraction * size.area();
   if (best == 0 || best_area < min_area) return std::nullopt;
+  cv::Rect rect(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+                stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  int area = best_area;
+  if (options_.thin_part_fraction > 0.0) trim_thin_parts(labels == best, rect, area);
   const double f = options_.downsample;  // back to the input image's pixels
-  return Blob{
-      {f * stats.at<int>(best, cv::CC_STAT_LEFT), f * stats.at<int>(best, cv::CC_STAT_TOP),
-       f * stats.at<int>(best, cv::CC_STAT_WIDTH), f * stats.at<int>(best, cv::CC_STAT_HEIGHT)},
-      int(f * f * best_area)};
+  return Blob{{f * rect.x, f * rect.y, f * rect.width, f * rect.height}, int(f * f * area)};
+}
+
+namespace {
+
+// The run of rows (or columns) around the fullest one that hold at least `fraction` of its pixels.
+cv::Range full_run(const cv::Mat& blob, bool rows, double fraction) {
+  cv::Mat counts;
+  cv::reduce(blob, counts, rows ? 1 : 0, cv::REDUCE_SUM, CV_32S);
+  counts = counts.reshape(1, 1);
+  double fullest = 0.0;
+  cv::Point at;
+  cv::minMaxLoc(counts, nullptr, &fullest, nullptr, &at);
+  const double least = fraction * fullest;
+  int begin = at.x, end = at.x + 1;
+  while (begin > 0 && counts.at<int>(begin - 1) >= least) --begin;
+  while (end < counts.cols && counts.at<int>(end) >= least) ++end;
+  return {begin, end};
+}
+
+}  // namespace
+
+void MotionDetector::trim_thin_parts(const cv::Mat& component, cv::Rect& rect, int& area) const {
+  // Holes (parts of a plain object that look like the background) filled: thickness is the
+  // outline's.
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(component.clone(), outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::Mat blob = cv::Mat::zeros(component.size(), CV_8U);
+  cv::drawContours(blob, outlines, -1, cv::Scalar(255), cv::FILLED);
+  // Along the blob's longer side first: an arm that reaches into the box from the side makes it
+  // long, and its rows (or columns) are thinner than the object's.
+  bool rows = rect.height >= rect.width;
+  for (int pass = 0; pass < 4; ++pass, rows = !rows) {
+    const cv::Range run = full_run(blob(rect), rows, options_.thin_part_fraction);
+    if (rows) {
+      rect.y += run.start;
+      rect.height = run.size();
+    } else {
+      rect.x += run.start;
+      rect.width = run.size();
+    }
+  }
+  area = cv::countNonZero(blob(rect));
 }
 
 bool MotionDetector::matches(const ImageBox& track, const ImageBox& blob) const {

@@ -24,7 +24,8 @@
 //     `background.absorb_after_frames` is learnt (a still object fades, and so does the "ghost" of
 //     where it stood when the background first saw it).
 //  3. Threshold, morphological opening (specks) and closing with a square (joins the blob),
-//     connected components, the largest component above a minimum area.
+//     connected components, the largest component above a minimum area; optionally
+//     (`thin_part_fraction`) its box trimmed of thin parts such as a demonstrator's forearm.
 //  4. Tracking: a blob must be matched (IoU or centre gating) on `min_persistence_frames`
 //     consecutive frames before a box is reported; the reported box is exponentially smoothed;
 //     a confirmed track survives `max_missed_frames` frames without a blob (the object paused),
@@ -69,6 +70,11 @@ struct MotionDetectorOptions {
   // that stops fades into the background model over a few frames, its blob shrinking first.
   int hold_lookback_frames = 0;
   double smoothing = 0.6;  // weight of the new blob in the reported box (1 = none)
+  // Thin parts trimmed from the box: around the blob's fullest row (column), rows (columns) are
+  // kept while they hold at least this fraction of its pixels (holes filled), alternately along
+  // both axes, the longer first. A held object with the hand is fuller than the forearm that
+  // moves with it, so the box stops near the wrist. 0 = the whole blob's box.
+  double thin_part_fraction = 0.0;
   // Background subtraction against a rotation-compensated running average of past frames
   // (perception/rotation_compensated_background.hpp): the whole of a plain object differs from it,
   // not only its edges. Where the background is not known yet, frame differencing decides.
@@ -125,6 +131,8 @@ class MotionDetector {
 
   std::optional<Blob> largest_blob(const cv::Mat& grey, const Eigen::Matrix3d& K,
                                    const Eigen::Matrix3d& world_from_camera);
+  // Shrinks the blob's box and area to its thick part (thin_part_fraction).
+  void trim_thin_parts(const cv::Mat& blob, cv::Rect& rect, int& area) const;
   int scaled(int pixels) const;  // input pixels → processing pixels (≥ 1 unless 0)
   bool matches(const ImageBox& track, const ImageBox& blob) const;
   std::optional<MotionDetection> advance_track(const std::optional<Blob>& blob);

@@ -62,6 +62,9 @@ perception::MotionDetectorOptions detector_options() {
   // A paused object fades into the background in those 4 frames, its blob shrinking: the held
   // box is the one from before (docs/tuning.md#human-mode-detector).
   options.hold_lookback_frames = 4;
+  // The forearm that moves with the object is trimmed where the blob's rows (columns) hold under
+  // a tenth of the fullest one's pixels (docs/exploration.md#the-motion-cues-box).
+  options.thin_part_fraction = 0.1;
   return options;
 }
 

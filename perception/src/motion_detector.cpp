@@ -218,7 +218,7 @@ namespace {
 // The run of rows (or columns) around the fullest one that hold at least `fraction` of its pixels.
 cv::Range full_run(const cv::Mat& blob, bool rows, double fraction) {
   cv::Mat counts;
-  cv::reduce(blob, counts, rows ? 1 : 0, cv::REDUCE_SUM, CV_32S);
+  cv::reduce(blob / 255, counts, rows ? 1 : 0, cv::REDUCE_SUM, CV_32S);
   counts = counts.reshape(1, 1);
   double fullest = 0.0;
   cv::Point at;
@@ -233,7 +233,7 @@ cv::Range full_run(const cv::Mat& blob, bool rows, double fraction) {
 }  // namespace
 
 void MotionDetector::trim_thin_parts(const cv::Mat& component, cv::Rect& rect, int& area) const {
-  // Holes (parts of a plain object that look like the background) filled: thickness is the
+  // Holes (parts of a plain object that look like the background) filled: fullness is the
   // outline's.
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(component.clone(), outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
@@ -262,6 +262,11 @@ bool MotionDetector::matches(const ImageBox& track, const ImageBox& blob) const 
   return std::hypot(d.x, d.y) <= gate;
 }
 
+void MotionDetector::hold(Track& track) const {
+  // The box from before the blob started to fade (hold_lookback_frames).
+  if (++track.missed == 1 && !track.recent.empty()) track.box = track.recent.front();
+}
+
 std::optional<MotionDetection> MotionDetector::advance_track(const std::optional<Blob>& blob) {
   const int confirmed_age = options_.min_persistence_frames;
   if (blob && track_ && matches(track_->box, blob->box)) {
@@ -273,7 +278,7 @@ std::optional<MotionDetection> MotionDetector::advance_track(const std::optional
     candidate_.reset();
   } else if (blob && track_ && track_->age >= confirmed_age) {
     // A blob elsewhere: the confirmed track is held, the blob grows as a challenger.
-    ++track_->missed;
+    hold(*track_);
     if (candidate_ && matches(candidate_->box, blob->box)) {
       candidate_->box = blend(candidate_->box, blob->box, options_.smoothing);
       ++candidate_->age;
@@ -288,12 +293,8 @@ std::optional<MotionDetection> MotionDetector::advance_track(const std::optional
     track_ = Track{
         blob->box, 1, 0, {blob->box}};  // no track, or an unconfirmed one that did not continue
   } else if (track_) {
-    ++track_->missed;
-    if (track_->age < confirmed_age || track_->missed > options_.max_missed_frames) {
-      track_.reset();
-    } else if (track_->missed == 1 && !track_->recent.empty()) {
-      track_->box = track_->recent.front();
-    }
+    hold(*track_);
+    if (track_->age < confirmed_age || track_->missed > options_.max_missed_frames) track_.reset();
   }
   if (!track_ || track_->age < confirmed_age) return std::nullopt;
 

@@ -243,6 +243,9 @@ TEST(MotionDetector, BadOptionsAndImagesAreErrorsNamingTheField) {
   options.downsample = 3;
   EXPECT_THROW(options.check(), Error);
   options = {};
+  options.thin_part_fraction = 1.5;
+  EXPECT_THROW(options.check(), Error);
+  options = {};
   options.background.learning_rate = 0.0;
   try {
     options.check();

@@ -136,6 +136,7 @@ class MotionDetector {
   int scaled(int pixels) const;  // input pixels → processing pixels (≥ 1 unless 0)
   bool matches(const ImageBox& track, const ImageBox& blob) const;
   std::optional<MotionDetection> advance_track(const std::optional<Blob>& blob);
+  void hold(Track& track) const;  // one more frame without the track's blob
 
   MotionDetectorOptions options_;
   RotationCompensatedBackground background_;

@@ -29,6 +29,7 @@ struct FidelityArguments {
   int frames = 0;
   int jobs = 1;
   int dict_size = 1024;
+  int dict_samples = 1'000'000;
   int threads = 0;
   double tolerance = 5.0;
   std::string scene;
@@ -84,7 +85,7 @@ void run_fidelity(const FidelityArguments& a) {
   const datasets::DatasetPreset preset = datasets::parse_preset(a.preset);
   recognition::ComparisonOptions options;
   options.dictionary.size = a.dict_size;
-  options.dictionary.max_samples = std::max(options.dictionary.max_samples, a.dict_size);
+  options.dictionary.max_samples = std::max(a.dict_samples, a.dict_size);
   options.threads = a.threads;
   options.check();
 
@@ -155,6 +156,11 @@ void register_fidelity_command(CLI::App& app) {
   command->add_option("--dict-size", a->dict_size, "Dictionary size K (the paper's: 1024)")
       ->capture_default_str()
       ->check(CLI::Range(2, 65536));
+  command
+      ->add_option("--dict-samples", a->dict_samples,
+                   "Descriptors sampled for k-means (the paper's: 1 M; fewer is quicker)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100'000'000));
   command->add_option("--threads", a->threads, "Recognition threads (0: one per core)")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));

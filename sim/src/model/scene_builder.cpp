@@ -75,8 +75,9 @@ std::vector<SceneObjectSpec> place_clutter(const SceneSpec& spec,
   std::vector<const ObjectSpec*> pool;
   for (const ObjectSpec& object : catalogue.objects()) {
     // Without named categories clutter is drawn from the sets that predate the 200 icwt objects:
-    // a seed keeps its scene, and clutter does not turn into the transformations' own objects.
-    if (clutter.categories.empty() && object.set == "icwt") continue;
+    // a seed keeps its scene, and clutter does not turn into the transformations' own objects
+    // (nor into user objects).
+    if (clutter.categories.empty() && (object.set == "icwt" || object.set == "user")) continue;
     if (clutter.categories.empty() ||
         std::find(clutter.categories.begin(), clutter.categories.end(), object.category) !=
             clutter.categories.end()) {

@@ -3,8 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
+#include <list>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -148,14 +151,19 @@ void ObjectSpec::check() const {
     throw Error("id must be at least " + std::to_string(segmentation_id::first_object) +
                 " (lower ids are reserved for background, robot, table, room, demonstrator)")
         .field("id");
-  if (set != "categorization" && set != "icubworld1" && set != "icwt")
+  const bool user = set == "user";  // user_objects.hpp
+  if (set != "categorization" && set != "icubworld1" && set != "icwt" && !user)
     throw Error("set must be 'categorization', 'icubworld1' or 'icwt', not '" + set + "'")
         .field("set");
   if (category.empty()) throw Error("category must not be empty").field("category");
   if (instance < 1) throw Error("instance must be at least 1").field("instance");
-  const std::map<std::string, double>* defaults = nullptr;
+  if (user != (shape == "user_mesh") || user != (user_mesh != nullptr))
+    throw Error("user objects (set 'user') and only they have shape 'user_mesh' and a mesh")
+        .field("shape");
+  static const std::map<std::string, double> no_parameters;
+  const std::map<std::string, double>* defaults = &no_parameters;
   try {
-    defaults = &shape_defaults(shape);
+    if (!user) defaults = &shape_defaults(shape);
   } catch (const Error& e) {
     throw Error(e.message()).field("shape");
   }
@@ -207,9 +215,23 @@ std::string ObjectCatalogue::builtin_path() {
   return std::string(ICUB_TWIN_MODELS_DIR) + "/objects/catalogue.yaml";
 }
 
+namespace {
+std::atomic<const ObjectCatalogue*> installed_catalogue{nullptr};
+}
+
 const ObjectCatalogue& ObjectCatalogue::builtin() {
+  if (const ObjectCatalogue* installed = installed_catalogue.load()) return *installed;
   static const ObjectCatalogue catalogue = load(builtin_path());
   return catalogue;
+}
+
+void ObjectCatalogue::install(ObjectCatalogue catalogue) {
+  // Kept for the process's lifetime: references into earlier catalogues stay valid.
+  static std::mutex mutex;
+  static std::list<ObjectCatalogue> kept;
+  const std::lock_guard lock(mutex);
+  kept.push_back(std::move(catalogue));
+  installed_catalogue.store(&kept.back());
 }
 
 bool ObjectCatalogue::contains(const std::string& name) const {

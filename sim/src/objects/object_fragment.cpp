@@ -11,6 +11,7 @@
 #include "sim/objects/object_shapes.hpp"
 #include "sim/objects/procedural_mesh.hpp"
 #include "sim/objects/procedural_texture.hpp"
+#include "sim/objects/user_objects.hpp"
 
 namespace icub::sim {
 namespace {
@@ -129,7 +130,9 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
   catalogue_spec.check();
   const ObjectSpec spec = vary_object(catalogue_spec, placement.variation_seed, options);
   const std::string& b = placement.body_name;
-  const std::vector<ObjectPart> parts = build_parts(spec, options.segments);
+  const bool user = spec.user_mesh != nullptr;  // a user object: its own mesh and texture
+  const std::vector<ObjectPart> parts =
+      user ? user_mesh_parts(spec) : build_parts(spec, options.segments);
 
   double total_volume = 0;
   for (const ObjectPart& p : parts) total_volume += volume(p.mesh);
@@ -139,7 +142,9 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
   TextureSpec texture = spec.texture;
   texture.height = options.texture_size;
   texture.width = wraps(spec.shape) ? 2 * options.texture_size : options.texture_size;
-  f.files.emplace_back(b + "_texture.png", encode_png(make_texture(texture)));
+  f.files.emplace_back(b + "_texture.png", user && !spec.user_mesh->texture_png.empty()
+                                               ? spec.user_mesh->texture_png
+                                               : encode_png(make_texture(texture)));
 
   std::ostringstream assets;
   assets << "  <texture name=\"" << b << "_texture\" type=\"2d\" file=\"" << b

@@ -20,8 +20,8 @@
 // the centre of the bottom face of the bounding box, so an object rests at z = table top.
 //
 // Segmentation ids (what CameraRenderer writes for each geom's body): 0 background, 1 robot,
-// 2 table, 3 room and clutter, 4 human demonstrator, catalogue objects ≥ 10 (their `id`, fixed in
-// the YAML so adding objects never renumbers old ones).
+// 2 table, 3 room and clutter, 4 human demonstrator, catalogue objects 10..999 (their `id`, fixed
+// in the YAML so adding objects never renumbers old ones), user objects 1000..9999.
 //
 //   const ObjectCatalogue& cat = ObjectCatalogue::builtin();
 //   const ObjectSpec& mug = cat.get("mug_2");                 // unknown → Error with close names
@@ -31,12 +31,15 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "sim/objects/procedural_texture.hpp"
 
 namespace icub::sim {
+
+struct UserMesh;  // user_objects.hpp
 
 namespace segmentation_id {
 inline constexpr int background = 0;
@@ -60,6 +63,8 @@ struct ObjectSpec {
   std::map<std::string, double> shape_params;  // shape-specific overrides (defaults per shape)
   TextureSpec texture;                         // main surface: pattern, colours, text, seed
   Colour detail{0.2, 0.2, 0.2};  // caps, wheels, beaks, handles, pages (untextured parts)
+  // User objects (set "user", shape "user_mesh", user_objects.hpp): the mesh read once.
+  std::shared_ptr<const UserMesh> user_mesh;
 
   // Throws icub::Error naming the field (size 0.01..0.5 m, mass 0.005..2 kg, friction 0.05..3,
   // id ≥ 10, known shape and parameters).
@@ -71,9 +76,16 @@ class ObjectCatalogue {
   // Parses a catalogue file; errors carry the file, the line and the field ("objects[3].mass").
   static ObjectCatalogue load(const std::string& path);
   static ObjectCatalogue parse(const std::string& yaml_text, const std::string& source_name);
-  // The built-in catalogue (models/objects/catalogue.yaml of the source tree, loaded once).
+  // The built-in catalogue (models/objects/catalogue.yaml of the source tree, loaded once), or
+  // what install() put in its place.
   static const ObjectCatalogue& builtin();
   static std::string builtin_path();
+  // This catalogue plus the objects of a user-object folder (user_objects.hpp); a name or id
+  // that repeats one of this catalogue's is an error naming the object's YAML file.
+  ObjectCatalogue with_user_objects(const std::string& directory) const;
+  // From now on builtin() returns `catalogue` (the built-in objects plus user objects), for the
+  // whole process; call before other threads read the catalogue. Earlier references stay valid.
+  static void install(ObjectCatalogue catalogue);
 
   // Lookup by name; an unknown name throws icub::Error listing the closest names.
   const ObjectSpec& get(const std::string& name) const;

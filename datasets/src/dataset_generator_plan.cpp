@@ -8,6 +8,7 @@
 #include "datasets/dataset_generator.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/objects/object_catalogue.hpp"
+#include "sim/objects/user_objects.hpp"
 
 namespace icub::datasets {
 namespace {
@@ -131,9 +132,39 @@ std::string instance_name(const sim::ObjectSpec& o) {
   return o.category + std::to_string(o.instance);
 }
 
-void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
-  const auto objects = catalogue.in_set("icubworld1");
-  if (objects.size() != 7)
+// The user objects of comma-separated user categories, category by category in the order given;
+// usage errors name the user categories there are.
+std::vector<const sim::ObjectSpec*> user_category_objects(const std::string& list) {
+  const sim::ObjectCatalogue& catalogue = sim::ObjectCatalogue::builtin();
+  std::vector<std::string> seen;
+  std::vector<const sim::ObjectSpec*> objects;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    const auto in_category = catalogue.in_category(name, sim::kUserObjectSet);
+    if (in_category.empty()) {
+      std::string valid;
+      for (const std::string& c : catalogue.categories(sim::kUserObjectSet))
+        valid += (valid.empty() ? "" : ", ") + c;
+      throw usage_error("'" + name + "' is not a category of the user objects (" +
+                            (valid.empty() ? "no user objects given" : valid) + ")",
+                        "categories");
+    }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      throw usage_error("'" + name + "' is listed twice", "categories");
+    seen.push_back(name);
+    objects.insert(objects.end(), in_category.begin(), in_category.end());
+    start = comma + 1;
+  }
+  return objects;
+}
+
+// iCubWorld 1.0's 7 objects, or with `categories` the user objects of those categories.
+void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, const GeneratorOptions& options,
+                          PlanBuilder& plan) {
+  const auto objects = options.categories.empty() ? catalogue.in_set("icubworld1")
+                                                  : user_category_objects(options.categories);
+  if (options.categories.empty() && objects.size() != 7)
     throw Error("the catalogue's icubworld1 set has " + std::to_string(objects.size()) +
                 " objects, iCubWorld 1.0 has 7")
         .file(sim::ObjectCatalogue::builtin_path());
@@ -332,9 +363,14 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "Generate only shard I of N (I/N, 0-based; auto or auto/N: from the Slurm array "
                "task or Kubernetes Indexed Job)",
                {}, shard_codec())
+          .add("objects", &O::objects,
+               "A folder of your own objects (docs/objects.md#your-own-objects), added to the "
+               "catalogue",
+               {}, path_codec())
           .add("categories", &O::categories,
                "Transformations: comma-separated iCWT categories, e.g. mug,book, or a number N "
-               "for the release's first N (default: all 20)")
+               "for the release's first N (default: all 20); hello-icubworld with objects: user "
+               "categories whose objects the dataset shows")
           .add("instances", &O::instances,
                "Transformations: instances per category (0: the release's 10)",
                checks::in_range(0, 10))
@@ -363,9 +399,16 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
               throw usage_error("must lie within 48 .. 1440 (with width 64 .. 1920)", "height");
             if (o.shard.count < 1 || o.shard.index < 0 || o.shard.index >= o.shard.count)
               throw usage_error("I/N needs 0 <= I < N", "shard");
-            if (o.preset != DatasetPreset::transformations && !o.categories.empty())
+            if (!o.objects.empty()) sim::use_user_objects(o.objects.string());
+            if (o.preset == DatasetPreset::hello_icubworld && !o.categories.empty()) {
+              if (o.objects.empty())
+                throw usage_error("hello-icubworld takes categories of user objects only",
+                                  "categories");
+              user_category_objects(o.categories);
+            } else if (o.preset != DatasetPreset::transformations && !o.categories.empty()) {
               throw usage_error("only the transformations preset takes iCWT categories",
                                 "categories");
+            }
             if (o.preset != DatasetPreset::transformations && !o.sets.empty())
               throw usage_error("only the transformations preset takes sets", "sets");
             selected_sets(o.sets);
@@ -373,7 +416,8 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
               throw usage_error("only the transformations preset takes a number of instances",
                                 "instances");
             if (!o.cue.empty()) parse_cue(o.cue);
-            selected_categories(o.categories);  // names the valid ones
+            if (o.preset == DatasetPreset::transformations)
+              selected_categories(o.categories);  // names the valid ones
           });
   return table;
 }
@@ -417,7 +461,7 @@ DatasetPlan plan_dataset(const GeneratorOptions& options) {
   PlanBuilder builder(options);
   switch (options.preset) {
     case DatasetPreset::hello_icubworld:
-      plan_hello_icubworld(catalogue, builder);
+      plan_hello_icubworld(catalogue, options, builder);
       break;
     case DatasetPreset::categorization:
       plan_categorization(catalogue, builder);

@@ -1,7 +1,10 @@
 #include "datasets/dataset_identity.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <span>
 #include <sstream>
+#include <vector>
 
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
@@ -18,9 +21,9 @@ constexpr int kFormatVersion = 3;
 
 // The inputs are compared in this order; the first that differs is the one reported.
 constexpr const char* kIdentityKeys[] = {
-    "preset",       "seed",   "frames",     "resolution",       "scene", "png_compression",
-    "jpeg_quality", "format", "categories", "instances",        "sets",  "cue",
-    "masks",        "depth",  "sequences",  "generator_version"};
+    "preset",       "seed",   "frames",     "resolution",        "scene",  "png_compression",
+    "jpeg_quality", "format", "categories", "instances",         "sets",   "cue",
+    "masks",        "depth",  "sequences",  "generator_version", "objects"};
 
 nlohmann::json scene_identity(const fs::path& scene) {
   if (scene.empty()) return "none";
@@ -31,8 +34,35 @@ nlohmann::json scene_identity(const fs::path& scene) {
   return {{"path", scene.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(content.str()))}};
 }
 
+// A user-object folder by its content: every file below it (sorted relative path and bytes).
+nlohmann::json objects_identity(const fs::path& folder) {
+  if (folder.empty()) return "none";
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end;
+       it.increment(error)) {
+    if (it->is_regular_file()) files.push_back(fs::relative(it->path(), folder));
+    if (files.size() > 100000) throw Error("too many files").file(folder.string()).field("objects");
+  }
+  if (error) throw Error("cannot list: " + error.message()).file(folder.string()).field("objects");
+  std::sort(files.begin(), files.end());
+  std::uint64_t hash = kFnv1a64OffsetBasis;
+  std::vector<char> chunk(1 << 16);
+  for (const fs::path& file : files) {
+    const std::string name = file.generic_string();
+    hash = fnv1a64(std::span(reinterpret_cast<const unsigned char*>(name.c_str()), name.size() + 1),
+                   hash);
+    std::ifstream in(folder / file, std::ios::binary);
+    while (in.read(chunk.data(), std::streamsize(chunk.size())) || in.gcount() > 0)
+      hash = fnv1a64(
+          std::span(reinterpret_cast<const unsigned char*>(chunk.data()), std::size_t(in.gcount())),
+          hash);
+  }
+  return {{"path", folder.string()}, {"fnv1a64", fnv1a64_hex(hash)}};
+}
+
 std::string describe(const std::string& key, const nlohmann::json& value) {
-  if (key == "scene" && value.is_object())
+  if ((key == "scene" || key == "objects") && value.is_object())
     return value.value("path", "?") + " (hash " + value.value("fnv1a64", "?") + ")";
   if (key == "resolution" && value.is_array() && value.size() == 2)
     return value[0].dump() + "x" + value[1].dump();
@@ -41,7 +71,7 @@ std::string describe(const std::string& key, const nlohmann::json& value) {
 
 bool same_input(const std::string& key, const nlohmann::json& existing,
                 const nlohmann::json& wanted) {
-  if (key == "scene" && existing.is_object() && wanted.is_object())
+  if ((key == "scene" || key == "objects") && existing.is_object() && wanted.is_object())
     return existing.value("fnv1a64", "") == wanted.value("fnv1a64", "");
   return existing == wanted;
 }
@@ -57,6 +87,7 @@ nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPl
           {"frames", first.frames},
           {"resolution", {first.outputs.width, first.outputs.height}},
           {"scene", scene_identity(options.scene)},
+          {"objects", objects_identity(options.objects)},
           {"png_compression", options.images.png_compression},
           {"jpeg_quality", options.images.jpeg_quality},
           {"categories", options.categories},
@@ -118,6 +149,8 @@ GeneratorOptions options_from_identity(const nlohmann::json& identity, const std
     if (identity.contains("cue")) options.cue = identity.at("cue").get<std::string>();
     if (identity.contains("masks")) options.masks = identity.at("masks").get<bool>();
     if (identity.contains("depth")) options.depth = identity.at("depth").get<bool>();
+    if (identity.contains("objects") && identity.at("objects").is_object())
+      options.objects = identity.at("objects").at("path").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw Error("generator.json: " + describe_json_error(e)).file(source);
   } catch (Error& e) {

@@ -76,6 +76,9 @@ struct GeneratorOptions {
   bool resume = false;          // skip complete sequences (partial and damaged ones are redone)
   bool verify = false;          // with resume: check the checksum of every file, not only its size
   std::filesystem::path scene;  // the scene file the factory loads ("" → the built-in scene)
+  // A folder of user objects (sim/objects/user_objects.hpp) added to the catalogue; with it,
+  // hello-icubworld's `categories` may name user categories to show their objects instead.
+  std::filesystem::path objects;
   // Transformations only: comma-separated iCWT categories ("" → all 20, in release order) and
   // instances per category (0 → the release's 10).
   std::string categories;

@@ -2,7 +2,8 @@
 // by the first run into DIR and compared by every later one, by `dataset merge` across shard
 // directories and by `dataset verify` to know the plan:
 //   {"format": 3, "generator_version": "0.1.0", "preset", "seed", "frames", "resolution": [w, h],
-//    "scene": {"path", "fnv1a64"} or "none", "png_compression", "jpeg_quality", "categories",
+//    "scene": {"path", "fnv1a64"} or "none", "objects": the same for a user-object folder (its
+//    files' names and bytes), "png_compression", "jpeg_quality", "categories",
 //    "instances", "cue", "sequences"}
 #pragma once
 

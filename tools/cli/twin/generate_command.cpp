@@ -29,7 +29,7 @@ struct GenerateArguments {
 // The generator's options that are flags ("width" and "height" come from --resolution).
 const std::vector<std::string> kFields{"preset",    "out",  "seed",   "frames", "categories",
                                        "instances", "sets", "cue",    "masks",  "depth",
-                                       "shard",     "jobs", "resume", "verify"};
+                                       "shard",     "jobs", "resume", "verify", "objects"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -225,6 +225,7 @@ Examples:
   icub-twin generate --preset hello-icubworld --out hello --frames 50 --jobs 2
   icub-twin generate --preset categorization --out cat --shard 0/4 --resume
   icub-twin generate --preset transformations --out icwt --categories mug,book --instances 2
+  icub-twin generate --preset hello-icubworld --out mine --objects my_objects --categories cup
   icub-twin dataset check icwt
   icub-twin evaluate --train hello/crops/human/train --test hello/crops/human/test
 )";

@@ -1,7 +1,8 @@
-// `icub-twin objects`: the object catalogue (models/objects/catalogue.yaml) — a table of the
-// objects (name, segmentation id, set, category, instance, shape, size, mass, friction), or JSON
-// lines with --json, optionally filtered by set or category, and a rendered contact sheet with
-// --sheet (every listed object alone, from 0.3–0.6 m, as the eyes see it).
+// `icub-twin objects`: the object catalogue (models/objects/catalogue.yaml, plus a user-object
+// folder with --objects) — a table of the objects (name, segmentation id, set, category,
+// instance, shape, size, mass, friction), or JSON lines with --json, optionally filtered by set
+// or category, and a rendered contact sheet with --sheet (every listed object alone, from
+// 0.3–0.6 m, as the eyes see it).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@ namespace {
 
 struct ObjectsArguments {
   std::string catalogue = sim::ObjectCatalogue::builtin_path();
+  std::string objects;  // a user-object folder added to the catalogue
   std::string set;
   std::string category;
   bool json = false;
@@ -41,7 +43,10 @@ void write_png(const std::string& path, const cv::Mat& image) {
 }
 
 void run_objects(const ObjectsArguments& args) {
-  const sim::ObjectCatalogue catalogue = sim::ObjectCatalogue::load(args.catalogue);
+  const sim::ObjectCatalogue catalogue =
+      args.objects.empty()
+          ? sim::ObjectCatalogue::load(args.catalogue)
+          : sim::ObjectCatalogue::load(args.catalogue).with_user_objects(args.objects);
   if (!args.set.empty() && catalogue.in_set(args.set).empty()) {
     std::vector<std::string> sets;
     for (const sim::ObjectSpec& o : catalogue.objects()) {
@@ -104,7 +109,10 @@ void register_objects_command(CLI::App& app) {
   command->add_option("--catalogue", args->catalogue, "Catalogue file (YAML)")
       ->capture_default_str()
       ->check(input_file());
-  command->add_option("--set", args->set, "Only this set: categorization, icubworld1 or icwt");
+  command->add_option("--objects", args->objects,
+                      "Also a folder of your own objects (docs/objects.md#your-own-objects)");
+  command->add_option("--set", args->set,
+                      "Only this set: categorization, icubworld1, icwt or user (--objects)");
   command->add_option("--category", args->category, "Only this category (e.g. mug)");
   command->add_flag("--json", args->json, "One JSON object per line instead of a table");
   command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG")

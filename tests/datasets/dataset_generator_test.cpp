@@ -506,8 +506,8 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   std::vector<std::string> names;
   for (const auto& field : table.fields()) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
-                                             "shard", "categories", "instances", "sets", "cue",
-                                             "masks", "depth", "jobs", "resume", "verify"}));
+                                             "shard", "objects", "categories", "instances", "sets",
+                                             "cue", "masks", "depth", "jobs", "resume", "verify"}));
   GeneratorOptions o;
   table.set(o, "preset", "categorization");
   table.set(o, "out", "data");

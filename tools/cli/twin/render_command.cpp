@@ -25,6 +25,7 @@
 #include "common/error.hpp"
 #include "sim/model/scene_spec.hpp"
 #include "sim/objects/object_catalogue.hpp"
+#include "sim/objects/user_objects.hpp"
 #include "sim/runtime/camera_renderer.hpp"
 #include "sim/runtime/world.hpp"
 
@@ -42,6 +43,7 @@ struct RenderArguments {
   std::string look_at;  // "X,Y,Z": the robot fixates this point before the frame
   bool quality = false;
   double settle = 0.5;  // seconds of physics before the frame (objects come to rest)
+  std::string objects;  // a user-object folder whose objects the scene may name
 };
 
 Eigen::Vector3d parse_point(const std::string& text, const std::string& flag) {
@@ -85,6 +87,7 @@ void run_render(const RenderArguments& args) {
   }
   if (args.settle < 0.0 || args.settle > 60.0)
     throw usage_error("must lie in [0, 60] s", "--settle");
+  if (!args.objects.empty()) sim::use_user_objects(args.objects);
   sim::SceneSpec spec = sim::load_scene_spec(args.scene);
   if (!args.look_at.empty()) spec.robot.look_at = parse_point(args.look_at, "--look-at");
   const int width = args.width > 0 ? args.width : spec.robot.camera_width;
@@ -168,6 +171,8 @@ void register_render_command(CLI::App& app) {
   command->add_option("--scene", args->scene, "Scene file (YAML, models/scenes/)")
       ->capture_default_str()
       ->check(input_file());
+  command->add_option("--objects", args->objects,
+                      "A folder of your own objects the scene may name (docs/objects.md)");
   command->add_option("--camera", args->camera, "left, right or a model camera name")
       ->capture_default_str();
   command->add_option("--out", args->out, "Colour image to write (PNG)")

@@ -59,7 +59,7 @@ def vase_obj(segments=48):
             a, b = i * row + j + 1, i * row + j + 2          # this ring (1-based)
             c, d = a + row, b + row                          # the next ring up
             if i == 0:                                       # bottom pole: one triangle
-                lines.append(f"f {a}/{a} {c}/{c} {d}/{d}")
+                lines.append(f"f {a}/{a} {d}/{d} {c}/{c}")
             elif i == len(profile) - 2:                      # top pole
                 lines.append(f"f {a}/{a} {b}/{b} {c}/{c}")
             else:                                            # a quad, split by the reader

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,31 @@ void normalise(Mesh& mesh, const Eigen::Vector3d& up, const Eigen::Vector3d& for
   mesh.translate(-Eigen::Vector3d(0.5 * (low.x() + high.x()), 0.5 * (low.y() + high.y()), low.z()));
 }
 
+// MuJoCo welds equal positions and refuses a mesh in which an edge runs twice in one direction
+// (faces wound against their neighbours); say so naming the file, before MuJoCo names a body.
+void check_orientation(const Mesh& mesh, const std::string& mesh_file) {
+  std::map<std::array<double, 3>, int> welded;
+  std::vector<int> id(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Eigen::Vector3d& p = mesh.positions[i];
+    id[i] = welded.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, int(welded.size()))
+                .first->second;
+  }
+  std::set<std::pair<int, int>> edges;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = id[std::size_t(mesh.triangles[t][std::size_t(k)])];
+      const int b = id[std::size_t(mesh.triangles[t][std::size_t((k + 1) % 3)])];
+      if (a != b && !edges.insert({a, b}).second)
+        throw Error("triangle " + std::to_string(t + 1) +
+                    " is wound against a neighbour (an edge runs twice in one direction); "
+                    "MuJoCo refuses such meshes")
+            .file(mesh_file)
+            .field("mesh");
+    }
+  }
+}
+
 // `default_instance` maps the object's category to its instance when the YAML gives none.
 ObjectSpec read_object(const std::string& yaml_path, int default_id,
                        const std::function<int(const std::string&)>& default_instance,
@@ -176,6 +202,7 @@ ObjectSpec read_object(const std::string& yaml_path, int default_id,
 
   user->mesh = read_mesh_file(user->mesh_file, limits.mesh);
   normalise(user->mesh, up, forward, scale);
+  check_orientation(user->mesh, user->mesh_file);
   if (!(volume(user->mesh) > 1e-9))
     throw Error("the mesh encloses no volume (it must be a closed surface)")
         .file(user->mesh_file)

@@ -183,6 +183,14 @@ TEST_F(UserObjects, EveryBadInputNamesTheFileAndTheField) {
             std::string::npos);
   EXPECT_NE(object_error(good + "mass: 0.1\ntexture: none.png\n").find("none.png: texture:"),
             std::string::npos);
+  std::string flipped = millimetre_box();
+  const std::size_t last_face = flipped.rfind("f ");
+  flipped = flipped.substr(0, last_face) +
+            "f -2/-1/-1 -1/-2/-1 -3/-3/-1 -4/-4/-1\n";  // the top, reversed
+  write_text(dir_ / "flipped.obj", flipped);
+  EXPECT_NE(object_error("mesh: flipped.obj\ncategory: thing\nmass: 0.1\nscale: 0.001\n")
+                .find("flipped.obj: mesh: triangle 11 is wound against a neighbour"),
+            std::string::npos);
   write_text(dir_ / "open.obj", "v 0 0 0\nv 0.1 0 0\nv 0.1 0.1 0\nv 0 0.1 0\nf 1 2 3 4\n");
   EXPECT_NE(object_error("mesh: open.obj\ncategory: thing\nmass: 0.1\n")
                 .find("open.obj: mesh: the mesh encloses no volume"),

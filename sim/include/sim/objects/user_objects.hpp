@@ -18,7 +18,8 @@
 // The mesh is rotated (up → +z, forward → +x), scaled and moved so that the centre of its
 // bounding box's bottom face is the origin (the catalogue's object frame); its bounding box
 // becomes the spec's `size` (each extent 0.01..0.5 m). A clockwise-wound mesh is turned
-// outward; it must be closed (it must enclose volume). Collision uses the mesh's convex hull
+// outward; it must enclose volume and wind all its triangles alike (MuJoCo refuses a mesh with
+// an edge that runs twice in one direction). Collision uses the mesh's convex hull
 // (MuJoCo's rule for mesh geoms), so a cup's cavity is filled for contacts.
 // Segmentation ids of user objects lie in 1000..9999 (built-ins use 10..999); names or ids that
 // repeat, in the folder or with the built-in catalogue, are errors naming the YAML file.

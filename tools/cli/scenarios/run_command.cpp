@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "scenarios/scenario_report.hpp"
 #include "scenarios/scenario_runner.hpp"
+#include "sim/objects/user_objects.hpp"
 
 namespace icub::cli {
 namespace {
@@ -28,9 +29,11 @@ struct RunArguments {
   bool realtime = false;
   RecognizerFlags recognizer;
   std::optional<std::uint64_t> seed;
+  std::string objects;  // a user-object folder the scenario's scene may name
 };
 
 void run(const RunArguments& arguments) {
+  if (!arguments.objects.empty()) sim::use_user_objects(arguments.objects);
   scenarios::ScenarioSpec spec = scenarios::load_scenario_spec(arguments.scenario);
   arguments.recognizer.apply(spec);
   // Read before the run, so that a malformed baseline is refused before the work starts.
@@ -102,6 +105,8 @@ void register_run_command(CLI::App& app) {
   command->add_option("--video", arguments->video, "MP4 of the eye stream with overlays")
       ->check(output_file());
   command->add_option("--seed", arguments->seed, "Replaces the scenario's seed");
+  command->add_option("--objects", arguments->objects,
+                      "A folder of your own objects the scenario may name (docs/objects.md)");
   arguments->recognizer.add_to(*command);
   command->callback([arguments] { naming_flags(kReportFlags, [&] { run(*arguments); }); });
 }

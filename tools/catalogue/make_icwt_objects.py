@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Writes the `icwt` section of models/objects/catalogue.yaml: the 20 object categories of
-iCubWorld Transformations, 10 instances each (200 objects), built from the catalogue's existing
-shape builders (sim/include/sim/objects/object_shapes.hpp) as stand-ins for the real products.
+iCubWorld Transformations, 10 instances each (200 objects), each category with its own product
+shape builder (sim/include/sim/objects/object_shapes.hpp).
 
-Each category picks the closest existing shape and a range of realistic product sizes (metres,
-bounding box x, y, z of the object upright with x forward), masses and friction; each instance
-draws its size, shape parameters, texture (pattern, colours, printed word) and detail colour from
-a generator seeded per category, so the output is the same on every run.
+Each category has a range of realistic product sizes (metres, bounding box x, y, z of the object
+upright with x forward), masses, friction and shape parameters; each instance draws its size,
+shape parameters, texture (pattern, colours, brand word; the `product` label pattern prints a
+glyph, the word, small print and a barcode from the instance's seed), detail colour and the
+finish of its materials from a generator seeded per category, so the output is the same on
+every run.
 
     /usr/bin/python3 tools/catalogue/make_icwt_objects.py           # rewrite the section
     /usr/bin/python3 tools/catalogue/make_icwt_objects.py --check   # exit 1 if it is stale
@@ -56,173 +58,218 @@ FLOOR = "#4d525c"
 
 # Per category: shape, size ranges [(lo, hi)] * 3 (m), mass range (kg; `density`: from the volume,
 # kg/m^3, within the range), friction, shape parameter ranges (or functions of the size giving
-# one), texture patterns to cycle through, colour pools, printed words, and how the sizes relate
-# (`square`: x = y for round shapes; `handle`: size x is y plus the handle's reach).
+# one; integer counts are rounded by the builders), texture patterns to cycle through, colour
+# pools, printed words, the finishes of the textured and the detail parts to cycle through, and
+# how the sizes relate (`square`: x = y for round shapes; `handle`: size x is y plus the reach of
+# a handle, spout or trigger head).
 CATEGORIES = {
     "book": dict(
         shape="book", size=[(0.15, 0.27), (0.11, 0.20), (0.012, 0.045)], mass=(0.15, 1.1),
         friction=0.6, params={"cover": lambda x, y, z: (0.0012, 0.002) if z < 0.025 else
                               (0.002, 0.003)},  # paperbacks and hardcovers
-        patterns=["label", "label", "stripes", "gradient", "noise"], base=VIVID, secondary=PASTEL,
-        detail=PAGES, density=650,
+        patterns=["product", "product", "stripes", "product", "gradient"], base=VIVID,
+        secondary=PASTEL, detail=PAGES, density=650, finishes=["matte", "glossy", "plastic"],
+        detail_finishes=["matte"],
         words=["ATLAS", "POEMS", "NOVEL", "TALES", "CHESS", "ROBOTS", "MYTHS", "GARDEN", "OCEANS",
                "RECIPES"]),
     "cellphone": dict(
-        shape="box", size=[(0.125, 0.165), (0.060, 0.080), (0.010, 0.013)], mass=(0.11, 0.21),
-        friction=0.5, patterns=["gradient", "label", "solid", "label", "noise"],
+        shape="cellphone", size=[(0.125, 0.165), (0.060, 0.080), (0.010, 0.013)],
+        mass=(0.11, 0.21), friction=0.5, params={"corner": (0.06, 0.2), "bezel": (0.02, 0.08)},
+        patterns=["product", "gradient", "product", "solid", "noise"],
         base=DARK + METAL, secondary=["#303848", "#101010", "#405070", "#606060", "#202020"],
+        detail=METAL + DARK, finishes=["glossy", "metal", "plastic", "glossy"],
         words=["NOVA", "PIXO", "ORBI", "LUMA", "VOLT", "KITE", "AXON", "ZENO", "FLUX", "MOTI"]),
     "mouse": dict(
-        shape="ball", size=[(0.095, 0.125), (0.055, 0.070), (0.032, 0.042)], mass=(0.06, 0.13),
-        friction=0.7, patterns=["solid", "gradient", "noise", "stripes", "solid"],
+        shape="mouse", size=[(0.095, 0.125), (0.055, 0.070), (0.032, 0.042)], mass=(0.06, 0.13),
+        friction=0.7, params={"button_length": (0.32, 0.46), "wheel_radius": (0.14, 0.26)},
+        patterns=["solid", "gradient", "noise", "stripes", "product"],
         base=["#181818", "#f0f0f0", "#c8c8cc", "#c82828", "#2050c0", "#202830", "#e8e8ec",
               "#20a040", "#8040a0", "#f07020"],
         secondary=["#303030", "#a0a0a8", "#f0f0f0", "#101010", "#606878"],
+        detail=VIVID + DARK, finishes=["plastic", "glossy", "matte"],
+        detail_finishes=["glossy", "plastic"],
         words=["CLIK", "GLIDE", "TRAK", "ROLO", "SWIFT", "POINT", "MIKO", "DOT", "ZOOM", "TAP"]),
     "pencilcase": dict(
-        shape="box", size=[(0.19, 0.24), (0.06, 0.10), (0.035, 0.07)], mass=(0.05, 0.25),
-        friction=0.9, patterns=["checks", "dots", "label", "stripes", "noise"], base=VIVID,
-        secondary=PASTEL + ["#181818"],
+        shape="pencilcase", size=[(0.19, 0.24), (0.06, 0.10), (0.035, 0.07)], mass=(0.05, 0.25),
+        friction=0.9, params={"roundness": (0.2, 0.5), "pull_at": (0.1, 0.9)},
+        patterns=["checks", "dots", "product", "stripes", "noise"], base=VIVID,
+        secondary=PASTEL + ["#181818"], finishes=["matte", "matte", "plastic"],
         words=["ART", "DOODLE", "PENS", "SKETCH", "CLASS", "COLOR", "SCRIBE", "INKY", "MEMO",
                "DRAW"]),
     "ringbinder": dict(
-        shape="book", size=[(0.29, 0.32), (0.25, 0.29), (0.035, 0.08)], mass=(0.35, 0.95),
-        friction=0.6, params={"cover": (0.003, 0.004)},
-        patterns=["solid", "label", "gradient", "label", "stripes"], base=VIVID, secondary=PASTEL,
-        detail=["#fafaf4", "#f4f4f4", "#f8f4e8"], density=120,
+        shape="ringbinder", size=[(0.29, 0.32), (0.25, 0.29), (0.035, 0.08)], mass=(0.35, 0.95),
+        friction=0.6, params={"cover": (0.003, 0.004), "rings": (2, 4), "label_width": (0.5, 0.9)},
+        patterns=["solid", "product", "gradient", "product", "stripes"], base=VIVID,
+        secondary=PASTEL, detail=["#fafaf4", "#f4f4f4", "#f8f4e8"], density=120,
+        finishes=["glossy", "plastic", "matte"], detail_finishes=["matte"],
         words=["FILES", "NOTES", "LAB", "ARCHIVE", "2016", "INVOICES", "THESIS", "MINUTES",
                "REPORTS", "DRAFTS"]),
     "hairbrush": dict(
-        shape="hammer", size=[(0.18, 0.25), (0.045, 0.08), (0.025, 0.04)], mass=(0.05, 0.14),
-        friction=0.8, params={"handle_radius": (0.45, 0.75)},
-        patterns=["solid", "gradient", "stripes", "noise", "solid"], base=VIVID + METAL,
-        secondary=PASTEL + DARK, detail=VIVID + DARK,
+        shape="hairbrush", size=[(0.18, 0.25), (0.05, 0.08), (0.03, 0.045)], mass=(0.05, 0.14),
+        friction=0.8, params={"head_length": (0.36, 0.5), "handle_width": (0.32, 0.55),
+                              "bristle_rows": (4, 8)},
+        patterns=["solid", "gradient", "stripes", "noise", "product"], base=VIVID + METAL,
+        secondary=PASTEL + DARK, detail=DARK + ["#f0f0f0", "#c8c8cc"],
+        finishes=["glossy", "plastic", "metal"],
         words=["SILK", "GLOSS", "CURL", "WAVE", "SHINE"]),
     "hairclip": dict(
-        shape="banana", size=[(0.105, 0.13), (0.032, 0.04), (0.018, 0.024)], mass=(0.01, 0.035),
-        friction=0.8, patterns=["solid", "noise", "dots", "gradient", "solid"],
+        shape="hairclip", size=[(0.08, 0.12), (0.035, 0.05), (0.025, 0.04)], mass=(0.01, 0.035),
+        friction=0.8, params={"teeth": (4, 8), "arch": (0.6, 0.95)},
+        patterns=["solid", "noise", "dots", "gradient", "solid"],
         base=["#181818", "#a06030", "#e05090", "#f0c020", "#2050c0", "#c82828", "#8040a0",
               "#f0f0f0", "#20a0b0", "#d8b070"],
-        secondary=PASTEL + DARK, words=[]),
+        secondary=PASTEL + DARK, detail=VIVID + DARK, finishes=["glossy", "plastic"], words=[]),
     "perfume": dict(
-        shape="bottle", size=[(0.035, 0.05), (0.05, 0.075), (0.09, 0.14)], mass=(0.10, 0.28),
-        friction=0.5, params={"neck_radius": (0.20, 0.30), "shoulder": (0.68, 0.78),
-                              "neck": (0.80, 0.86), "cap_height": (0.14, 0.24)},
-        patterns=["gradient", "label", "gradient", "solid", "label"],
+        shape="perfume", size=[(0.03, 0.045), (0.05, 0.075), (0.09, 0.14)], mass=(0.10, 0.28),
+        friction=0.5, params={"cap_height": (0.16, 0.3), "cap_style": (0, 2),
+                              "corner": (0.05, 0.35)},
+        patterns=["product", "gradient", "product", "solid", "product"],
         base=GLASS[:4] + ["#f0c8d8", "#f8e0a0", "#e0c0f0", "#f0d0b0", "#c0e0f0", "#f0b0b0"],
         secondary=["#d8b070", "#c0a080", "#f0f0f0", "#e0a0c0", "#a0c0e0"], detail=METAL + DARK,
+        finishes=["glass"], glass_alpha=(0.55, 0.8), detail_finishes=["metal", "glossy"],
         words=["EAU", "AMBRE", "FLEUR", "NOIR", "MUSC", "AZUR", "IRIS", "SOLEIL", "VELOURS",
                "BRISE"]),
     "sunglasses": dict(
-        shape="box", size=[(0.045, 0.06), (0.13, 0.15), (0.035, 0.05)], mass=(0.022, 0.045),
-        friction=0.7, patterns=["gradient", "solid", "noise", "gradient", "solid"],
+        shape="sunglasses", size=[(0.04, 0.06), (0.13, 0.15), (0.035, 0.05)], mass=(0.022, 0.045),
+        friction=0.7, params={"bridge": (0.08, 0.16), "lens_round": (0.0, 1.0)},
+        patterns=["gradient", "solid", "noise", "gradient", "solid"],
         base=DARK + ["#a06030", "#c82828"],
-        secondary=["#404040", "#603018", "#304060", "#101010", "#505020"], words=[]),
+        secondary=["#404040", "#603018", "#304060", "#101010", "#505020"],
+        finishes=["glossy", "metal", "plastic"], words=[]),
     "wallet": dict(
-        shape="box", size=[(0.09, 0.12), (0.075, 0.10), (0.012, 0.025)], mass=(0.05, 0.16),
-        friction=0.8, patterns=["noise", "solid", "stripes", "noise", "label"], base=LEATHER,
-        secondary=["#201810", "#c09060", "#804020", "#101010", "#e0c090"],
+        shape="wallet", size=[(0.09, 0.12), (0.075, 0.10), (0.012, 0.025)], mass=(0.05, 0.16),
+        friction=0.8, params={"flap": lambda x, y, z: (0.0, 0.6), "corner": (0.04, 0.2)},
+        patterns=["noise", "solid", "stripes", "noise", "product"], base=LEATHER,
+        secondary=["#201810", "#c09060", "#804020", "#101010", "#e0c090"], detail=LEATHER,
+        finishes=["matte", "plastic"], detail_finishes=["matte", "plastic"],
         words=["CUIR", "NAPA", "VERA", "MILO", "OXEN", "TAN", "BRAVO", "NOMAD", "ROSSO", "SOHO"]),
     "flower": dict(
-        shape="octopus", size=[(0.11, 0.18), None, (0.06, 0.10)], square=True, mass=(0.015, 0.06),
-        friction=1.0, patterns=["noise", "gradient", "solid", "dots", "noise"], base=FLOWER,
-        secondary=["#f8f0a0", "#c01830", "#f0f0f0", "#f8d0e0", "#e0a020"], words=[]),
+        shape="flower", size=[(0.12, 0.2), (0.07, 0.11), (0.06, 0.10)], mass=(0.015, 0.06),
+        friction=1.0, params={"petals": (5, 10), "petal_length": (0.35, 0.55), "leaves": (1, 3)},
+        patterns=["noise", "gradient", "solid", "dots", "noise"], base=FLOWER,
+        secondary=["#f8f0a0", "#c01830", "#f0f0f0", "#f8d0e0", "#e0a020"],
+        detail=["#307030", "#40802a", "#285a28", "#509040", "#2c6a3c"],
+        finishes=["matte", "plastic"], detail_finishes=["matte"], words=[]),
     "glass": dict(
-        shape="can", size=[(0.06, 0.085), None, (0.085, 0.15)], square=True, mass=(0.15, 0.38),
-        friction=0.5, patterns=["gradient", "gradient", "stripes", "solid", "noise"], base=GLASS,
-        secondary=["#f8fcff", "#c0d8e4", "#e8f4f0", "#b8d0dc", "#ffffff"], words=[]),
+        shape="glass", size=[(0.06, 0.085), None, (0.085, 0.15)], square=True, mass=(0.15, 0.38),
+        friction=0.5, params={"taper": (0.0, 0.25), "wall": (0.002, 0.004), "base": (0.05, 0.15)},
+        patterns=["gradient", "gradient", "stripes", "solid", "noise"], base=GLASS,
+        secondary=["#f8fcff", "#c0d8e4", "#e8f4f0", "#b8d0dc", "#ffffff"],
+        finishes=["glass"], glass_alpha=(0.25, 0.45), words=[]),
     "mug": dict(
         shape="mug", size=[(0.025, 0.035), (0.075, 0.09), (0.085, 0.11)], handle=True,
         mass=(0.25, 0.42), friction=0.8, params={"wall": (0.004, 0.006),
-                                                 "handle_radius": (0.005, 0.007)},
-        patterns=["solid", "label", "dots", "stripes", "label"], base=VIVID, secondary=PASTEL,
-        detail=VIVID,
+                                                 "handle_radius": (0.005, 0.007),
+                                                 "taper": (0.0, 0.15)},
+        patterns=["solid", "product", "dots", "stripes", "product"], base=VIVID, secondary=PASTEL,
+        detail=VIVID, finishes=["glossy", "glossy", "matte"], detail_finishes=["glossy"],
         words=["CAFE", "TEA", "MOKA", "JAVA", "CHAI", "ROAST", "LATTE", "BREW", "CUPPA",
                "MONDAY"]),
     "remote": dict(
-        shape="box", size=[(0.14, 0.22), (0.04, 0.055), (0.018, 0.028)], mass=(0.08, 0.17),
-        friction=0.7, patterns=["dots", "gradient", "dots", "solid", "label"],
+        shape="remote", size=[(0.14, 0.22), (0.04, 0.055), (0.018, 0.028)], mass=(0.08, 0.17),
+        friction=0.7, params={"button_rows": (3, 7), "button_columns": (2, 3),
+                              "corner": (0.1, 0.45)},
+        patterns=["product", "gradient", "solid", "solid", "product"],
         base=DARK + ["#c8c8cc", "#f0f0f0"],
         secondary=["#c82828", "#606060", "#c0c0c0", "#2050c0", "#20a040"],
+        detail=["#c82828", "#2050c0", "#20a040", "#c8c8cc", "#f0c020"],
+        finishes=["plastic", "matte", "glossy"],
         words=["TV", "HIFI", "AUX", "SAT", "BOX", "DVD", "AMP", "HDMI", "MENU", "EPG"]),
     "soapdispenser": dict(
-        shape="bottle", size=[(0.06, 0.08), None, (0.15, 0.20)], square=True, mass=(0.22, 0.50),
-        friction=0.6, params={"neck_radius": (0.25, 0.35), "shoulder": (0.74, 0.82),
-                              "neck": (0.82, 0.88), "cap_height": (0.10, 0.15)},
-        patterns=["label", "gradient", "label", "solid", "label"], base=PASTEL + GLASS[:2],
+        shape="soapdispenser", size=[(0.02, 0.04), (0.06, 0.08), (0.15, 0.20)], handle=True,
+        mass=(0.22, 0.50), friction=0.6,
+        params={"neck_radius": (0.25, 0.35), "shoulder": (0.7, 0.85), "pump": (0.09, 0.14)},
+        patterns=["product", "gradient", "product", "solid", "product"], base=PASTEL + GLASS[:2],
         secondary=VIVID[:8], detail=["#f0f0f0", "#181818", "#c8c8cc", "#20a040", "#2050c0"],
+        finishes=["glossy", "plastic", "glass"], glass_alpha=(0.6, 0.8),
+        detail_finishes=["glossy", "metal"],
         words=["SOAP", "ALOE", "MILD", "PURE", "HANDS", "LIME", "OLIVA", "CLEAN", "FRESH",
                "MINT"]),
     "bodylotion": dict(
-        shape="bottle", size=[(0.045, 0.06), (0.065, 0.085), (0.16, 0.22)], mass=(0.20, 0.45),
-        friction=0.6, params={"neck_radius": (0.35, 0.45), "shoulder": (0.78, 0.84),
-                              "neck": (0.86, 0.90), "cap_height": (0.06, 0.09)},
-        patterns=["label", "gradient", "label", "solid", "label"], base=PASTEL,
+        shape="bodylotion", size=[(0.035, 0.05), (0.06, 0.085), (0.16, 0.22)], mass=(0.20, 0.45),
+        friction=0.6, params={"neck_radius": (0.35, 0.5), "shoulder": (0.7, 0.85),
+                              "cap_height": (0.07, 0.13)},
+        patterns=["product", "gradient", "product", "solid", "product"], base=PASTEL,
         secondary=VIVID[:9], detail=["#f0f0f0", "#2050c0", "#c8c8cc", "#f0c020", "#181818"],
+        finishes=["glossy", "plastic", "matte"], detail_finishes=["glossy", "plastic"],
         words=["SOFT", "CREMA", "SILKY", "SHEA", "NIVO", "DERMA", "VELVET", "CALM", "BODY",
                "COCO"]),
     "ovenglove": dict(
-        shape="sponge", size=[(0.24, 0.32), (0.14, 0.19), (0.025, 0.045)], mass=(0.06, 0.16),
-        friction=1.2, params={"scourer": (0.15, 0.30)},
+        shape="ovenglove", size=[(0.24, 0.32), (0.15, 0.2), (0.025, 0.045)], mass=(0.06, 0.16),
+        friction=1.2, params={"cuff": (0.12, 0.28), "thumb_length": (0.35, 0.55),
+                              "thumb_angle": (0.35, 0.8)},
         patterns=["checks", "stripes", "dots", "noise", "checks"], base=VIVID[:9] + ["#f0e0a0"],
         secondary=PASTEL + ["#181818"], detail=VIVID, distinct_detail=True,
-        words=[]),  # the top layer (detail colour) is the quilted face: one colour per glove
+        finishes=["matte"], detail_finishes=["matte"], words=[]),
     "sodabottle": dict(
-        shape="bottle", size=[(0.065, 0.09), None, (0.20, 0.32)], square=True, mass=(0.04, 0.55),
-        friction=0.7, params={"neck_radius": (0.25, 0.32), "shoulder": (0.55, 0.70),
-                              "neck": (0.80, 0.86), "cap_height": (0.035, 0.055)},
-        patterns=["label", "label", "gradient", "label", "stripes"],
+        shape="sodabottle", size=[(0.065, 0.09), None, (0.20, 0.32)], square=True,
+        mass=(0.04, 0.55), friction=0.7,
+        params={"cap_height": (0.035, 0.055), "shoulder": (0.55, 0.72), "ribs": (0, 5),
+                "waist": (0.0, 0.08), "label_height": (0.25, 0.45)},
+        patterns=["product", "product", "stripes", "product", "product"],
         base=["#d01818", "#20a040", "#f07020", "#f0f0f0", "#2050c0", "#e0f0ff", "#f0c020",
               "#181818", "#c0d030", "#8040a0"],
-        secondary=["#f8f8f8", "#181818", "#f0c020", "#d01818", "#2050c0"],
+        secondary=["#f8f8f8", "#181818", "#f0c020", "#d01818", "#2050c0", "#a0d8a0",
+                   "#c08040"],
         detail=["#d01818", "#f0f0f0", "#20a040", "#2050c0", "#181818", "#f0c020"],
+        finishes=["glossy", "plastic"], detail_finishes=["plastic", "glossy"],
         words=["COLA", "FIZZ", "LIMO", "ORANJ", "TONIC", "SPRITZ", "GINGER", "BUBL", "ZEST",
                "POP"]),
     "sprayer": dict(
-        shape="bottle", size=[(0.075, 0.10), None, (0.22, 0.30)], square=True, mass=(0.12, 0.60),
-        friction=0.7, params={"neck_radius": (0.28, 0.36), "shoulder": (0.58, 0.68),
-                              "neck": (0.70, 0.76), "cap_height": (0.17, 0.24)},
-        patterns=["label", "gradient", "label", "solid", "label"],
+        shape="sprayer", size=[(0.03, 0.06), (0.075, 0.10), (0.22, 0.30)], handle=True,
+        mass=(0.12, 0.60), friction=0.7,
+        params={"neck_radius": (0.26, 0.36), "shoulder": (0.55, 0.7), "head": (0.17, 0.25),
+                "trigger": (0.4, 0.7)},
+        patterns=["product", "gradient", "product", "solid", "product"],
         base=["#20a0b0", "#f0f0f0", "#c0d030", "#3070e0", "#f07020", "#e05090", "#20a040",
               "#f0c020", "#c8e8f8", "#d04060"],
         secondary=["#f8f8f8", "#2050c0", "#c82828", "#181818", "#f0c020"],
         detail=["#f0f0f0", "#181818", "#c82828", "#2050c0", "#f0c020", "#20a040"],
+        finishes=["plastic", "glossy", "glass"], glass_alpha=(0.6, 0.8),
+        detail_finishes=["plastic", "glossy"],
         words=["CLEAN", "GLASS", "SHINE", "BRILL", "KLAR", "SPARK", "WIPE", "FRESH", "OXI",
                "MAGIC"]),
     "squeezer": dict(
-        shape="bottle", size=[(0.11, 0.16), None, (0.07, 0.12)], square=True, mass=(0.07, 0.45),
-        friction=0.8, params={"neck_radius": (0.06, 0.12), "shoulder": (0.20, 0.32),
-                              "neck": (0.84, 0.90), "cap_height": (0.04, 0.07)},
+        shape="squeezer", size=[(0.01, 0.035), (0.11, 0.15), (0.07, 0.11)], handle=True,
+        mass=(0.07, 0.45), friction=0.8, params={"dish": (0.3, 0.5), "ribs": (6, 14)},
         patterns=["solid", "gradient", "solid", "noise", "gradient"],
         base=GLASS[:3] + ["#f0c020", "#20a040", "#f07020", "#f0f0f0", "#c8c8cc", "#e05090",
                           "#3070e0"],
         secondary=["#f8f8f8", "#e0e0e0", "#c0c0c0", "#f0e080", "#a0d0a0"],
-        detail=["#f0f0f0", "#c8c8cc", "#f0c020", "#20a040", "#e0e8f0"], words=[]),
+        detail=["#f0f0f0", "#c8c8cc", "#f0c020", "#20a040", "#e0e8f0"],
+        finishes=["glass", "plastic", "glossy"], glass_alpha=(0.45, 0.7),
+        detail_finishes=["glossy", "plastic"], words=[]),
 }
 
-# What each shape stands in for, for the section comments.
-STAND_INS = {
-    "book": "book: covers and spine around a block of pages",
-    "cellphone": "box: a flat slab",
-    "mouse": "ball: a flattened ellipsoid",
-    "pencilcase": "box: an elongated carton",
-    "ringbinder": "book: thick covers around the sheets",
-    "hairbrush": "hammer: the head is the bristle block, the grip the handle",
-    "hairclip": "banana: a small bent claw",
-    "perfume": "bottle: flat, with a big cap",
-    "sunglasses": "box: a thin slab the size of folded glasses (a stand-in)",
-    "wallet": "box: a flat slab",
-    "flower": "octopus: a centre and eight curled petals (a stand-in)",
-    "glass": "can: a pale, glass-coloured cylinder",
-    "mug": "mug: cup with a cavity and a handle",
-    "remote": "box: an elongated flat slab",
-    "soapdispenser": "bottle: round, with a pump head",
-    "bodylotion": "bottle: flat, with a flip cap",
-    "ovenglove": "sponge: a padded block with a trim layer (a stand-in)",
-    "sodabottle": "bottle: tall, with a small screw cap",
-    "sprayer": "bottle: with a tall trigger head",
-    "squeezer": "bottle: a wide dish below a tapering reamer dome",
+# What each category is built as, for the section comments.
+DESCRIPTIONS = {
+    "book": "covers, spine and a block of pages",
+    "cellphone": "rounded slab, glass screen, speaker, camera",
+    "mouse": "egg-shaped body, two buttons, a wheel",
+    "pencilcase": "soft rounded case, zip and pull tab",
+    "ringbinder": "covers, spine label, sheets, rings on a metal mechanism",
+    "hairbrush": "paddle head, cushion, bristles, handle",
+    "hairclip": "claw clip: arched teeth of two jaws, bar and hinge",
+    "perfume": "flat glass flacon, metal collar, cap (cylinder, ball or cube)",
+    "sunglasses": "folded: rims, tinted lenses, bridge, temples, hinges",
+    "wallet": "leather body, fold, flap and snap",
+    "flower": "lying stem, leaves, petals around a centre",
+    "glass": "see-through hollow tapered cylinder with a thick base",
+    "mug": "tapered cup with a cavity and a handle",
+    "remote": "rounded slab, navigation pad, power key, key grid",
+    "soapdispenser": "round bottle, pump with a spout",
+    "bodylotion": "flat oval bottle on a flip-top cap",
+    "ovenglove": "mitten with a thumb, cuff and hanging loop",
+    "sodabottle": "see-through ribbed PET bottle, wrap label, screw cap",
+    "sprayer": "bottle, trigger head with nozzle, trigger",
+    "squeezer": "dish with a spout and tab, ribbed reamer cone",
 }
+
+# Finishes (MuJoCo material presets of the catalogue) and how far an instance's specular and
+# shininess may stray from the preset.
+PRESETS = {"matte": (0.05, 0.05), "plastic": (0.3, 0.3), "glossy": (0.6, 0.8),
+           "metal": (1.0, 0.9), "glass": (0.9, 0.95)}
+JITTER = 0.08
 
 
 def number(value, digits=3):
@@ -255,6 +302,18 @@ def uniform(rng, bounds, digits=3):
     return round(rng.uniform(lo, hi), digits)
 
 
+def material(rng, finish, glass_alpha):
+    """A material flow map: the finish, its specular and shininess jittered, a glass's alpha."""
+    specular, shininess = PRESETS[finish]
+    clamp = lambda v: min(max(v, 0.0), 1.0)  # noqa: E731
+    items = [("finish", finish),
+             ("specular", number(clamp(specular + rng.uniform(-JITTER, JITTER)), 2)),
+             ("shininess", number(clamp(shininess + rng.uniform(-JITTER, JITTER)), 2))]
+    if finish == "glass":
+        items.append(("alpha", number(rng.uniform(*(glass_alpha or (0.3, 0.4))), 2)))
+    return "{" + ", ".join(f"{key}: {v}" for key, v in items) + "}"
+
+
 def instances(category, k):
     """The 10 instances of category k as ordered dicts of YAML field -> text."""
     spec = CATEGORIES[category]
@@ -279,7 +338,10 @@ def instances(category, k):
         for key, bounds in spec.get("params", {}).items():
             if callable(bounds):  # a range that depends on the size
                 bounds = bounds(x, y, z)
-            params[key] = uniform(rng, bounds, 4 if bounds[1] < 0.05 else 2)
+            if all(isinstance(v, int) for v in bounds):  # a count: teeth, rings, petals
+                params[key] = rng.randint(*bounds)
+            else:
+                params[key] = uniform(rng, bounds, 4 if bounds[1] < 0.05 else 2)
         if "density" in spec:  # paper: mass follows the volume
             mass = spec["density"] * x * y * z * rng.uniform(0.9, 1.1)
             mass = min(max(mass, spec["mass"][0]), spec["mass"][1])
@@ -297,13 +359,13 @@ def instances(category, k):
         texture = [("pattern", pattern), ("base", f'"{base}"')]
         if pattern != "solid":
             texture.append(("secondary", f'"{secondary}"'))
-        if pattern in ("label", "dots"):
+        if pattern in ("label", "dots", "product"):
             texture.append(("accent", f'"{accent}"'))
         if pattern in ("stripes", "checks", "dots", "noise"):
             texture.append(("scale", str(rng.choice([3, 4, 5, 6, 8, 10, 12, 16]))))
         if pattern == "stripes":
             texture.append(("angle", str(rng.choice([0, 45, 90]))))
-        if pattern == "label" and words:
+        if pattern in ("label", "product") and words:
             texture.append(("text", f'"{words[(n - 1) % len(words)]}"'))
         texture.append(("seed", str(oid)))
         fields = {
@@ -320,6 +382,10 @@ def instances(category, k):
             fields["params"] = "{" + ", ".join(f"{key}: {number(v, 4)}"
                                                for key, v in params.items()) + "}"
         fields["texture"] = "{" + ", ".join(f"{key}: {v}" for key, v in texture) + "}"
+        fields["material"] = material(rng, spec["finishes"][(n - 1) % len(spec["finishes"])],
+                                      spec.get("glass_alpha"))
+        if "detail_finishes" in spec:
+            fields["detail_material"] = material(rng, rng.choice(spec["detail_finishes"]), None)
         out.append(fields)
     return out
 
@@ -334,7 +400,14 @@ def object_lines(fields):
     if len(lines[-1]) > 100 and "params" in fields:  # the parameters get a line of their own
         lines[-1] = lines[-1][:lines[-1].index(", params: ")] + ","
         lines.append(f"     params: {fields['params']},")
-    return lines + [f"     texture: {fields['texture']}}}"]
+    finish = [f"     material: {fields['material']},"]
+    if "detail_material" in fields:
+        detail = f"detail_material: {fields['detail_material']},"
+        if len(finish[0]) + 1 + len(detail) <= 100:
+            finish[0] += " " + detail
+        else:
+            finish.append("     " + detail)
+    return lines + finish + [f"     texture: {fields['texture']}}}"]
 
 
 def section():
@@ -343,13 +416,13 @@ def section():
         "  # Written by tools/catalogue/make_icwt_objects.py; do not edit by hand. Re-run it with",
         "  #   /usr/bin/python3 tools/catalogue/make_icwt_objects.py",
         "  # (--check tells whether this section is up to date). iCubWorld Transformations:",
-        "  # 20 categories x 10 instances named <category><N>, ids 300 + 10 k + (N - 1), built",
-        "  # from the existing shapes as stand-ins for the real products (docs/objects.md).",
+        "  # 20 categories x 10 instances named <category><N>, ids 300 + 10 k + (N - 1), each",
+        "  # category with its own product shape (docs/objects.md).",
     ]
     k = 0
     for part, categories in enumerate(PARTS, start=1):
         for category in categories:
-            lines.append(f"  # --- part {part}, {category} -> {STAND_INS[category]}")
+            lines.append(f"  # --- part {part}, {category}: {DESCRIPTIONS[category]}")
             for fields in instances(category, k):
                 lines.extend(object_lines(fields))
             k += 1

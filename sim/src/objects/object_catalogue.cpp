@@ -97,11 +97,37 @@ struct Reader {
     return t;
   }
 
+  SurfaceMaterial material(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsMap()) fail(node, field, "expected a map (finish, specular, shininess, ...)");
+    only_keys(node, field, {"finish", "specular", "shininess", "reflectance", "alpha"});
+    SurfaceMaterial m;
+    if (node["finish"]) {
+      try {
+        m = material_preset(scalar<std::string>(node["finish"], field + ".finish", "a name"));
+      } catch (const Error& e) {
+        fail(node["finish"], field + ".finish", e.message());
+      }
+    }
+    for (auto [key, value] : {std::pair{"specular", &m.specular},
+                              {"shininess", &m.shininess},
+                              {"reflectance", &m.reflectance},
+                              {"alpha", &m.alpha}}) {
+      if (node[key]) *value = scalar<double>(node[key], field + "." + key, "a number");
+    }
+    try {
+      m.check();
+    } catch (const Error& e) {
+      const std::string sub = e.field().value_or("");
+      fail(node[sub].IsDefined() ? node[sub] : node, field + "." + sub, e.message());
+    }
+    return m;
+  }
+
   ObjectSpec object(const YAML::Node& node, const std::string& field) const {
     if (!node.IsMap()) fail(node, field, "expected a map describing an object");
     only_keys(node, field,
               {"name", "id", "set", "category", "instance", "shape", "size", "mass", "friction",
-               "params", "texture", "detail"});
+               "params", "texture", "detail", "material", "detail_material"});
     auto required = [&](const char* key) {
       if (!node[key]) fail(node, field + "." + key, std::string("missing key '") + key + "'");
       return node[key];
@@ -127,6 +153,9 @@ struct Reader {
     }
     o.texture = texture(required("texture"), field + ".texture");
     if (node["detail"]) o.detail = colour(node["detail"], field + ".detail");
+    if (node["material"]) o.material = material(node["material"], field + ".material");
+    if (node["detail_material"])
+      o.detail_material = material(node["detail_material"], field + ".detail_material");
     try {
       o.check();
     } catch (const Error& e) {
@@ -139,6 +168,26 @@ struct Reader {
 };
 
 }  // namespace
+
+void SurfaceMaterial::check() const {
+  for (auto [key, value] :
+       {std::pair{"specular", specular}, {"shininess", shininess}, {"reflectance", reflectance}}) {
+    if (!(value >= 0 && value <= 1))
+      throw Error(std::string(key) + " must be within 0..1").field(key);
+  }
+  if (!(alpha >= 0.05 && alpha <= 1)) throw Error("alpha must be within 0.05..1").field("alpha");
+}
+
+SurfaceMaterial material_preset(const std::string& finish) {
+  if (finish == "matte") return {.specular = 0.05, .shininess = 0.05, .reflectance = 0, .alpha = 1};
+  if (finish == "plastic") return {};
+  if (finish == "glossy") return {.specular = 0.6, .shininess = 0.8, .reflectance = 0, .alpha = 1};
+  if (finish == "metal") return {.specular = 1, .shininess = 0.9, .reflectance = 0, .alpha = 1};
+  if (finish == "glass")
+    return {.specular = 0.9, .shininess = 0.95, .reflectance = 0, .alpha = 0.35};
+  throw Error("unknown finish '" + finish + "' (matte, plastic, glossy, metal, glass)")
+      .field("finish");
+}
 
 void ObjectSpec::check() const {
   if (name.empty() ||
@@ -171,6 +220,13 @@ void ObjectSpec::check() const {
   if (!(friction >= 0.05 && friction <= 3.0))
     throw Error("friction must be within 0.05..3").field("friction");
   texture.check();
+  for (auto [key, m] : {std::pair{"material", &material}, {"detail_material", &detail_material}}) {
+    try {
+      m->check();
+    } catch (const Error& e) {
+      throw Error(e.message()).field(std::string(key) + "." + e.field().value_or(""));
+    }
+  }
 }
 
 ObjectCatalogue ObjectCatalogue::load(const std::string& path) {

@@ -23,15 +23,31 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::string rgba(const Colour& c) {
+std::string rgba(const Colour& c, double alpha = 1) {
   char text[64];
-  std::snprintf(text, sizeof text, "%.4g %.4g %.4g 1", c.r, c.g, c.b);
+  std::snprintf(text, sizeof text, "%.4g %.4g %.4g %.4g", c.r, c.g, c.b, alpha);
   return text;
+}
+
+// The attributes of a <material> after its name and texture: rgba, specular, shininess and, when
+// set, reflectance.
+std::string material_attributes(const Colour& colour, const SurfaceMaterial& m) {
+  char text[96];
+  std::snprintf(text, sizeof text, "rgba=\"%s\" specular=\"%.4g\" shininess=\"%.4g\"",
+                rgba(colour, m.alpha).c_str(), m.specular, m.shininess);
+  std::string out = text;
+  if (m.reflectance > 0) {
+    std::snprintf(text, sizeof text, " reflectance=\"%.4g\"", m.reflectance);
+    out += text;
+  }
+  return out;
 }
 
 // Shapes whose texture wraps around an axis get a 2:1 texture (u around, v along).
 bool wraps(const std::string& shape) {
-  static const std::set<std::string> wrapped{"bottle", "can", "mug", "ball", "banana", "bananas"};
+  static const std::set<std::string> wrapped{"bottle",     "can",     "mug",     "ball",
+                                             "banana",     "bananas", "glass",   "soapdispenser",
+                                             "sodabottle", "sprayer", "squeezer"};
   return wrapped.count(shape) > 0;
 }
 
@@ -144,11 +160,22 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
   std::ostringstream assets;
   assets << "  <texture name=\"" << b << "_texture\" type=\"2d\" file=\"" << b
          << "_texture.png\"/>\n"
-         << "  <material name=\"" << b << "_textured\" texture=\"" << b
-         << "_texture\" rgba=\"1 1 1 1\" specular=\"0.3\" shininess=\"0.3\"/>\n"
-         << "  <material name=\"" << b << "_detail\" rgba=\"" << rgba(spec.detail)
-         << "\" specular=\"0.3\" shininess=\"0.3\"/>\n"
+         << "  <material name=\"" << b << "_textured\" texture=\"" << b << "_texture\" "
+         << material_attributes({1, 1, 1}, spec.material) << "/>\n"
+         << "  <material name=\"" << b << "_detail\" "
+         << material_attributes(spec.detail, spec.detail_material) << "/>\n"
          << "  <material name=\"" << b << "_dark\" rgba=\"0.05 0.05 0.05 1\" specular=\"0.5\"/>\n";
+  // See-through and metal parts, only for objects that have them (the others keep their MJCF).
+  auto uses = [&](PartSurface surface) {
+    return std::any_of(parts.begin(), parts.end(),
+                       [&](const ObjectPart& p) { return p.surface == surface; });
+  };
+  if (uses(PartSurface::clear))
+    assets << "  <material name=\"" << b << "_clear\" "
+           << material_attributes(spec.texture.secondary, material_preset("glass")) << "/>\n";
+  if (uses(PartSurface::metal))
+    assets << "  <material name=\"" << b << "_metal\" "
+           << material_attributes({0.72, 0.73, 0.76}, material_preset("metal")) << "/>\n";
 
   std::ostringstream body;
   body.precision(9);
@@ -161,9 +188,8 @@ MjcfFragment object_fragment(const ObjectSpec& catalogue_spec, const ObjectPlace
     const std::string mesh = b + "_" + p.name;
     f.files.emplace_back(mesh + ".obj", to_obj(p.mesh));
     assets << "  <mesh name=\"" << mesh << "\" file=\"" << mesh << ".obj\"/>\n";
-    const char* material = p.surface == PartSurface::textured ? "_textured"
-                           : p.surface == PartSurface::detail ? "_detail"
-                                                              : "_dark";
+    static const char* const suffixes[] = {"_textured", "_detail", "_dark", "_clear", "_metal"};
+    const char* material = suffixes[static_cast<int>(p.surface)];
     body << "    <geom name=\"" << mesh << "\" type=\"mesh\" mesh=\"" << mesh << "\" material=\""
          << b << material << "\" group=\"2\" condim=\"4\" friction=\"" << spec.friction
          << " 0.01 0.001\" mass=\"" << spec.mass * volume(p.mesh) / total_volume << "\"/>\n";

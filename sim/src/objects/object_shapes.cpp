@@ -1,78 +1,18 @@
 #include "sim/objects/object_shapes.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
 
 #include "common/error.hpp"
+#include "shape_builder.hpp"
 
 namespace icub::sim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-using Parts = std::vector<ObjectPart>;
-using V3 = Eigen::Vector3d;
-
-struct Builder {
-  const ObjectSpec& spec;
-  int segments;
-  double x() const { return spec.size.x(); }
-  double y() const { return spec.size.y(); }
-  double z() const { return spec.size.z(); }
-  double param(const std::string& key) const {
-    const auto it = spec.shape_params.find(key);
-    return it != spec.shape_params.end() ? it->second : shape_defaults(spec.shape).at(key);
-  }
-};
-
-Mesh moved(Mesh m, const V3& offset) {
-  m.translate(offset);
-  return m;
-}
-
-Mesh turned(Mesh m, const V3& axis, double angle) {
-  m.rotate(Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix());
-  return m;
-}
-
-// A closed cylinder along z from 0 to `height`.
-Mesh cylinder(double radius, double height, int segments) {
-  return revolve({{0, 0}, {radius, 0}, {radius, height}, {0, height}}, segments);
-}
-
-// A cylinder along `axis` centred at `centre`.
-Mesh cylinder_at(double radius, double length, const V3& axis, const V3& centre, int segments) {
-  Mesh m = cylinder(radius, length, segments);
-  m.translate({0, 0, -length / 2});
-  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis);
-  m.rotate(q.toRotationMatrix());
-  return moved(m, centre);
-}
-
-Mesh ellipsoid_at(const V3& radii, const V3& centre, int segments) {
-  return moved(ellipsoid(radii, std::max(8, segments / 2), segments), centre);
-}
-
-Mesh box_at(const V3& size, const V3& centre) {
-  return moved(box(size), centre);
-}
-
-// An ellipsoid centred at `centre` whose cap below z = centre.z − cut·radii.z is cut off by a flat
-// base (a rubber duck's bottom), so it stands instead of rolling.
-Mesh flat_bottomed_ellipsoid(const V3& radii, double cut, const V3& centre, int segments) {
-  const double theta0 = std::acos(cut);
-  std::vector<ProfilePoint> profile{{0, -radii.z() * cut}};
-  const int rings = std::max(8, segments / 2);
-  for (int i = 0; i < rings; ++i) {
-    const double theta = theta0 + (kPi - theta0) * i / rings;
-    profile.push_back({radii.x() * std::sin(theta), -radii.z() * std::cos(theta)});
-  }
-  profile.push_back({0, radii.z()});
-  Mesh m = revolve(profile, segments);
-  m.scale({1, radii.y() / radii.x(), 1});
-  return moved(m, centre);
-}
+constexpr double kPi = kShapePi;
 
 // A banana-like tapered arc lying on its side: chord `chord` along x, the arc's middle at the
 // origin and its tips at (±chord/2, −sag, 0), thickness `diameter`; the thin end (stem) at +x.
@@ -87,7 +27,7 @@ Mesh banana_tube(double chord, double sag, double diameter, int segments) {
   return turned(bent_tube(bend, arc, radii, 3 * segments / 2, around, true), V3::UnitX(), kPi / 2);
 }
 
-Parts bottle(const Builder& b) {
+Parts bottle(const ShapeBuilder& b) {
   const double h = b.z();
   const double r = std::min(b.x(), b.y()) / 2;
   const double nr = b.param("neck_radius") * r;
@@ -109,17 +49,19 @@ Parts bottle(const Builder& b) {
            PartSurface::detail}};
 }
 
-Parts mug(const Builder& b) {
+Parts mug(const ShapeBuilder& b) {
   const double h = b.z();
   const double r = b.y() / 2;
   const double wall = b.param("wall");
   const double rt = b.param("handle_radius");
+  const double rb = r * (1 - std::clamp(b.param("taper"), 0.0,
+                                        0.4));  // the foot's radius: tapered cups are narrower
   const double reach = b.x() - b.y();
   if (reach < 2.5 * rt)
     throw Error("the handle needs size.x > size.y + 2.5 handle radii").field("size");
   Parts parts{
       {"cup",
-       revolve({{0, 0}, {r, 0}, {r, h}, {r - wall, h}, {r - wall, wall}, {0, wall}}, b.segments),
+       revolve({{0, 0}, {rb, 0}, {r, h}, {r - wall, h}, {rb - wall, wall}, {0, wall}}, b.segments),
        PartSurface::textured}};
   const double bend = std::min(reach - rt + wall / 2, h / 2 - rt);
   std::vector<double> radii(12, rt);
@@ -130,11 +72,11 @@ Parts mug(const Builder& b) {
   return parts;
 }
 
-Parts carton(const Builder& b) {
+Parts carton(const ShapeBuilder& b) {
   return {{"box", box_at(b.spec.size, {0, 0, b.z() / 2}), PartSurface::textured}};
 }
 
-Parts can(const Builder& b) {
+Parts can(const ShapeBuilder& b) {
   const double h = b.z();
   const double r = std::min(b.x(), b.y()) / 2;
   const double rim = std::min(0.006, 0.06 * h);
@@ -150,12 +92,12 @@ Parts can(const Builder& b) {
            PartSurface::textured}};
 }
 
-Parts ball(const Builder& b) {
+Parts ball(const ShapeBuilder& b) {
   return {{"ball", ellipsoid_at(b.spec.size / 2, {0, 0, b.z() / 2}, b.segments),
            PartSurface::textured}};
 }
 
-Parts toy_car(const Builder& b) {
+Parts toy_car(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double wr = b.param("wheel_radius") * h;
   const double ww = 0.18 * w;
@@ -189,14 +131,14 @@ Parts toy_car(const Builder& b) {
   return parts;
 }
 
-Parts banana(const Builder& b) {
+Parts banana(const ShapeBuilder& b) {
   const double d = b.z();
   return {{"banana",
            banana_tube(b.x() - 0.3 * d, std::max(0.2 * d, b.y() - 0.6 * d), d, b.segments),
            PartSurface::textured}};
 }
 
-Parts book(const Builder& b) {
+Parts book(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double ct = std::min(b.param("cover"), h / 4);
   return {{"cover_bottom", box_at({l, w, ct}, {0, 0, ct / 2}), PartSurface::textured},
@@ -207,7 +149,7 @@ Parts book(const Builder& b) {
            PartSurface::detail}};
 }
 
-Parts duck(const Builder& b) {
+Parts duck(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double rh = std::min(0.22 * l, 0.25 * h);
   const V3 head(0.12 * l, 0, h - rh);
@@ -233,7 +175,7 @@ Parts duck(const Builder& b) {
        PartSurface::textured}};
 }
 
-Parts hammer(const Builder& b) {
+Parts hammer(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double hx = 0.09 * l;  // head thickness along the handle
   const double rs = b.param("handle_radius") * h / 2;
@@ -245,7 +187,7 @@ Parts hammer(const Builder& b) {
   return parts;
 }
 
-Parts bananas(const Builder& b) {
+Parts bananas(const ShapeBuilder& b) {
   // Three bananas lying side by side, nested, joined at a crown at the +x end.
   const double d = b.z();
   const double chord = b.x() - 0.3 * d;
@@ -263,7 +205,7 @@ Parts bananas(const Builder& b) {
   return parts;
 }
 
-Parts octopus(const Builder& b) {
+Parts octopus(const ShapeBuilder& b) {
   const double l = b.x(), h = b.z();
   const V3 head(0, 0, 0.62 * h);
   Parts parts{
@@ -287,7 +229,7 @@ Parts octopus(const Builder& b) {
   return parts;
 }
 
-Parts pig(const Builder& b) {
+Parts pig(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double rh = 0.3 * h;
   const V3 head(0.3 * l, 0, 0.62 * h);
@@ -320,14 +262,14 @@ Parts pig(const Builder& b) {
   return parts;
 }
 
-Parts sponge(const Builder& b) {
+Parts sponge(const ShapeBuilder& b) {
   const double h = b.z();
   const double top = b.param("scourer") * h;
   return {{"sponge", box_at({b.x(), b.y(), h - top}, {0, 0, (h - top) / 2}), PartSurface::textured},
           {"scourer", box_at({b.x(), b.y(), top}, {0, 0, h - top / 2}), PartSurface::detail}};
 }
 
-Parts turtle(const Builder& b) {
+Parts turtle(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double a = 0.38 * l;
   const double rim = 0.28 * h;
@@ -356,18 +298,12 @@ Parts turtle(const Builder& b) {
   return parts;
 }
 
-struct ShapeEntry {
-  std::string name;
-  std::map<std::string, double> defaults;
-  std::function<Parts(const Builder&)> build;
-};
-
 const std::vector<ShapeEntry>& registry() {
   static const std::vector<ShapeEntry> shapes{
       {"bottle",
        {{"neck_radius", 0.35}, {"shoulder", 0.6}, {"neck", 0.8}, {"cap_height", 0.08}},
        bottle},
-      {"mug", {{"wall", 0.005}, {"handle_radius", 0.006}}, mug},
+      {"mug", {{"wall", 0.005}, {"handle_radius", 0.006}, {"taper", 0}}, mug},
       {"box", {}, carton},
       {"can", {}, can},
       {"ball", {}, ball},
@@ -382,7 +318,14 @@ const std::vector<ShapeEntry>& registry() {
       {"sponge", {{"scourer", 0.25}}, sponge},
       {"turtle", {}, turtle},
   };
-  return shapes;
+  static const std::vector<ShapeEntry> all = [] {
+    std::vector<ShapeEntry> out = shapes;
+    for (auto family : {desk_product_shapes, bottle_product_shapes, personal_product_shapes}) {
+      for (ShapeEntry& e : family()) out.push_back(std::move(e));
+    }
+    return out;
+  }();
+  return all;
 }
 
 const ShapeEntry& entry(const std::string& shape) {
@@ -427,7 +370,7 @@ const std::map<std::string, double>& shape_defaults(const std::string& shape) {
 
 std::vector<ObjectPart> build_parts(const ObjectSpec& spec, int segments) {
   if (segments < 8) throw Error("at least 8 segments are needed").field("segments");
-  Parts parts = entry(spec.shape).build(Builder{spec, segments});
+  Parts parts = entry(spec.shape).build(ShapeBuilder{spec, segments});
   fit_to_size(parts, spec.size);
   return parts;
 }

@@ -47,6 +47,21 @@ inline constexpr int demonstrator = 4;  // the human hand and forearm of human m
 inline constexpr int first_object = 10;
 }  // namespace segmentation_id
 
+// The finish of a surface as a MuJoCo 2.2 material: specular, shininess and reflectance in 0..1
+// (reflectance mirrors the scene only on planes and boxes, so meshes ignore it), alpha < 1 is
+// see-through (MuJoCo draws such geoms after the opaque ones). Presets by `finish`:
+// matte (paper, cloth), plastic (the default), glossy, metal, glass (alpha 0.35).
+struct SurfaceMaterial {
+  double specular = 0.3;
+  double shininess = 0.3;
+  double reflectance = 0;
+  double alpha = 1;
+
+  void check() const;  // throws icub::Error naming the field ("specular", "alpha", ...)
+};
+// A preset by name; throws icub::Error (field "finish") for an unknown name.
+SurfaceMaterial material_preset(const std::string& finish);
+
 struct ObjectSpec {
   std::string name;      // unique catalogue name, e.g. "mug_2" or "octopus"
   int id = 0;            // stable segmentation id, ≥ segmentation_id::first_object, unique
@@ -59,7 +74,9 @@ struct ObjectSpec {
   double friction = 0.8;                // sliding friction (MuJoCo geom friction[0]), condim 4
   std::map<std::string, double> shape_params;  // shape-specific overrides (defaults per shape)
   TextureSpec texture;                         // main surface: pattern, colours, text, seed
-  Colour detail{0.2, 0.2, 0.2};  // caps, wheels, beaks, handles, pages (untextured parts)
+  Colour detail{0.2, 0.2, 0.2};     // caps, wheels, beaks, handles, pages (untextured parts)
+  SurfaceMaterial material;         // of the textured parts
+  SurfaceMaterial detail_material;  // of the detail-coloured parts
 
   // Throws icub::Error naming the field (size 0.01..0.5 m, mass 0.005..2 kg, friction 0.05..3,
   // id ≥ 10, known shape and parameters).

@@ -32,7 +32,10 @@
 
 namespace icub::sim {
 
-enum class PartSurface { textured, detail, dark };
+// textured: the spec's texture and `material`; detail: the detail colour and `detail_material`;
+// dark: glossy black (wheels, screens); clear: see-through glass or plastic tinted by the texture's
+// secondary colour (lenses, bottles); metal: polished steel (rings, hinges, snaps).
+enum class PartSurface { textured, detail, dark, clear, metal };
 
 struct ObjectPart {
   std::string name;  // unique within the object: "body", "cap", "wheel_fl", ...

@@ -12,6 +12,9 @@
 //   noise     smoothed seeded noise blending base and secondary (sponge, fruit skin)
 //   label     base with a secondary band across the middle carrying `text` in the accent colour
 //             and a logo (a ring and a star-like polygon), like a product label or a book cover
+//   product   a seeded product label: a brand glyph and `text` (a made-up word when empty), a
+//             band in the secondary colour with a tag line, small print lines and a barcode; a
+//             wide (wrapped) image gets a back panel with the barcode and more small print
 // Colours are linear RGB in [0, 1].
 //
 //   TextureSpec spec{.pattern = Pattern::label, .base = {1, 1, 1}, .text = "AQUA", .seed = 7};
@@ -31,7 +34,7 @@ struct Colour {
   double b = 0.5;
 };
 
-enum class Pattern { solid, stripes, checks, dots, gradient, noise, label };
+enum class Pattern { solid, stripes, checks, dots, gradient, noise, label, product };
 
 // "solid", "stripes", ... ; parse_pattern throws icub::Error (field "pattern") on unknown names.
 const char* pattern_name(Pattern pattern);

@@ -48,9 +48,9 @@ Parts mouse(const ShapeBuilder& b) {
   };
   const double gap = 0.06 * w;
   for (int side : {1, -1}) {
-    const double y0 = side * (gap / 2 + 0.2 * w);
+    const double y0 = side * (gap / 2 + 0.17 * w);
     Mesh button =
-        ellipsoid_at({bl / 2, 0.19 * w, 0.08 * h}, {bx, y0, top_at(bx) - 0.07 * h}, b.segments / 2);
+        ellipsoid_at({bl / 2, 0.17 * w, 0.05 * h}, {bx, y0, top_at(bx) - 0.04 * h}, b.segments / 2);
     parts.push_back({side > 0 ? "button_left" : "button_right", button, PartSurface::detail});
   }
   const double wr = b.param("wheel_radius") * h;
@@ -146,12 +146,18 @@ Parts wallet(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
   const double flap = std::clamp(b.param("flap"), 0.0, 0.7) * l;
   const double body_h = flap > 0 ? 0.8 * h : h;
-  Parts parts{{"body", slab_xy(rounded_rect(l, w, b.param("corner") * w, 6), body_h, 0),
-               PartSurface::textured},
-              {"fold",
-               cylinder_at(body_h / 2, 0.98 * w, V3::UnitY(), {-l / 2 + body_h / 2, 0, body_h / 2},
-                           b.segments / 2),
-               PartSurface::textured}};
+  // The fold: a half-round back edge (a half disc in x-z, extruded along y) behind the body.
+  std::vector<V2> fold;
+  for (int k = 0; k <= 8; ++k) {
+    const double a = kShapePi / 2 + kShapePi * k / 8;
+    fold.emplace_back(-l / 2 + body_h / 2 + body_h / 2 * std::cos(a),
+                      body_h / 2 - body_h / 2 * std::sin(a));
+  }
+  std::reverse(fold.begin(), fold.end());
+  Mesh body = slab_xy(rounded_rect(l - body_h / 2, w, b.param("corner") * w, 6), body_h, 0);
+  body.translate({body_h / 4, 0, 0});
+  Parts parts{{"body", body, PartSurface::textured},
+              {"fold", extrude(fold, 0.98 * w), PartSurface::textured}};
   if (flap > 0) {
     parts.push_back({"flap",
                      slab_xy(rounded_rect(flap, 0.96 * w, 0.1 * w, 5), 0.12 * h, body_h - 0.001),

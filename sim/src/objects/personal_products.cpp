@@ -98,7 +98,7 @@ Parts sunglasses(const ShapeBuilder& b) {
        PartSurface::textured});
   const double temple_t = 0.06 * h;
   for (int side : {1, -1}) {
-    const double z = side > 0 ? 0.62 * h : 0.5 * h;
+    const double z = side > 0 ? 0.04 * h : 0.12 * h;  // folded, resting on the table
     const double x = -d / 2 + temple_t + (side > 0 ? 0.0 : 0.3 * d);
     parts.push_back({side > 0 ? "temple_left" : "temple_right",
                      box_at({temple_t, 0.92 * w, 0.08 * h}, {x, -side * 0.02 * w, z}),
@@ -111,53 +111,49 @@ Parts sunglasses(const ShapeBuilder& b) {
   return parts;
 }
 
-// A cut flower lying on the table: a stem along x that rises over its last part to a bloom
-// facing +x, leaves along the stem, `petals` petals cupped forward around a dense heart.
+// A cut flower lying on the table: a stem along x with leaves, and at +x a bloom facing up:
+// `petals` petals cupped around a domed heart with a dark centre.
 Parts flower(const ShapeBuilder& b) {
   const double l = b.x(), w = b.y(), h = b.z();
-  const double bloom_r = std::min(w, h) / 2;
-  const double stem_r = 0.06 * bloom_r;
-  const double bloom_x = l / 2 - 0.3 * bloom_r;
-  const V3 centre(bloom_x, 0, bloom_r);
-  const double rise_l = 0.25 * l;  // the stem's rising part, along x
-  const double flat_l = bloom_x - rise_l + l / 2;
-  const double angle = std::atan2(bloom_r - stem_r, rise_l);
-  Parts parts{
-      {"stem", cylinder_at(stem_r, flat_l, V3::UnitX(), {-l / 2 + flat_l / 2, 0, stem_r}, 12),
-       PartSurface::detail},
-      {"stem_rise",
-       cylinder_at(stem_r, std::hypot(rise_l, bloom_r - stem_r) + stem_r,
-                   V3(std::cos(angle), 0, std::sin(angle)),
-                   {bloom_x - rise_l / 2, 0, (bloom_r + stem_r) / 2}, 12),
-       PartSurface::detail}};
+  const double bloom_r = w / 2;
+  const double stem_r = std::min(0.06 * bloom_r, 0.2 * h);
+  const double bloom_x = l / 2 - bloom_r;
+  const double stem_l = bloom_x + l / 2;
+  Parts parts{{"stem",
+               cylinder_at(stem_r, stem_l, V3::UnitX(), {-l / 2 + stem_l / 2, 0, stem_r}, 12),
+               PartSurface::detail}};
   const int leaves = b.count("leaves", 1, 4);
   std::vector<Mesh> leaf_meshes;
   for (int k = 0; k < leaves; ++k) {
     const double side = k % 2 == 0 ? 1 : -1;
-    const double x = -l / 2 + (0.2 + 0.5 * k / leaves) * flat_l;
-    Mesh leaf = turned(ellipsoid_at({0.12 * l, 0.22 * w, 0.025 * h}, {0, 0, 0}, 16), V3::UnitZ(),
+    const double x = -l / 2 + (0.15 + 0.5 * k / leaves) * stem_l;
+    Mesh leaf = turned(ellipsoid_at({0.12 * l, 0.18 * w, 0.08 * h}, {0, 0, 0}, 16), V3::UnitZ(),
                        side * 0.5);
-    leaf_meshes.push_back(moved(leaf, {x + 0.1 * l, side * 0.15 * w, 0.025 * h}));
+    leaf_meshes.push_back(moved(leaf, {x + 0.1 * l, side * 0.12 * w, 0.08 * h}));
   }
   parts.push_back({"leaves", merged(leaf_meshes), PartSurface::detail});
   const int petals = b.count("petals", 3, 12);
-  const double pl = std::clamp(b.param("petal_length"), 0.3, 0.6) * bloom_r;
+  const double heart_r = std::clamp(b.param("heart"), 0.2, 0.5) * bloom_r;
   std::vector<Mesh> petal_meshes;
   for (int k = 0; k < petals; ++k) {
-    // A petal pointing up from the heart, leaning 25° forward (+x), turned to its place.
-    Mesh petal =
-        ellipsoid_at({0.1 * bloom_r, std::min(0.6 * pl, 3.6 * pl / petals), pl}, {0, 0, pl}, 16);
-    petal = moved(turned(petal, V3::UnitY(), 0.45), {0, 0, bloom_r - 2 * pl});
-    petal_meshes.push_back(moved(turned(petal, V3::UnitX(), 2 * kShapePi * k / petals), centre));
+    // A petal from a quarter of the bloom's radius out to its rim, its tip raised by 17° (the
+    // bloom is a shallow cup), turned to its place around the heart.
+    const double length = 0.75 * bloom_r;
+    Mesh petal = ellipsoid_at({length / 2, std::min(0.5 * length, 2.6 * length / petals), 0.12 * h},
+                              {0.25 * bloom_r + length / 2, 0, 0}, 16);
+    petal = moved(turned(petal, V3::UnitY(), -0.3), {0, 0, 0.12 * h});
+    petal_meshes.push_back(
+        moved(turned(petal, V3::UnitZ(), 2 * kShapePi * k / petals), {bloom_x, 0, 0}));
   }
   parts.push_back({"petals", merged(petal_meshes), PartSurface::textured});
+  parts.push_back({"heart",
+                   flat_bottomed_ellipsoid({heart_r, heart_r, 0.55 * h}, 0.3,
+                                           {bloom_x, 0, 0.3 * 0.55 * h}, b.segments / 2),
+                   PartSurface::textured});
   parts.push_back(
-      {"heart", ellipsoid_at({0.3 * bloom_r, 0.5 * bloom_r, 0.5 * bloom_r}, centre, b.segments / 2),
-       PartSurface::textured});
-  parts.push_back({"centre",
-                   ellipsoid_at({0.1 * bloom_r, 0.22 * bloom_r, 0.22 * bloom_r},
-                                centre + V3(0.25 * bloom_r, 0, 0), 16),
-                   PartSurface::dark});
+      {"centre",
+       ellipsoid_at({0.35 * heart_r, 0.35 * heart_r, 0.12 * h}, {bloom_x, 0, 0.62 * h}, 16),
+       PartSurface::dark});
   return parts;
 }
 
@@ -211,7 +207,7 @@ std::vector<ShapeEntry> personal_product_shapes() {
        hairbrush},
       {"hairclip", {{"teeth", 6}, {"arch", 0.75}}, hairclip},
       {"sunglasses", {{"bridge", 0.12}, {"lens_round", 0.5}}, sunglasses},
-      {"flower", {{"petals", 6}, {"petal_length", 0.45}, {"leaves", 2}}, flower},
+      {"flower", {{"petals", 6}, {"heart", 0.35}, {"leaves", 2}}, flower},
       {"ovenglove", {{"cuff", 0.2}, {"thumb_length", 0.45}, {"thumb_angle", 0.6}}, ovenglove},
   };
 }

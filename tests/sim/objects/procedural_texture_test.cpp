@@ -28,7 +28,7 @@ double fraction_near(const cv::Mat& bgr, const Colour& c, double tolerance = 30)
 
 TEST(ProceduralTexture, SameSeedSameBytesOtherSeedOtherBytes) {
   for (Pattern p : {Pattern::solid, Pattern::stripes, Pattern::checks, Pattern::dots,
-                    Pattern::gradient, Pattern::noise, Pattern::label}) {
+                    Pattern::gradient, Pattern::noise, Pattern::label, Pattern::product}) {
     SCOPED_TRACE(pattern_name(p));
     TextureSpec spec{.pattern = p,
                      .base = kWhite,
@@ -48,6 +48,58 @@ TEST(ProceduralTexture, SameSeedSameBytesOtherSeedOtherBytes) {
     spec.seed = 5;
     EXPECT_EQ(cv::norm(decoded, make_texture(spec), cv::NORM_INF), 0.0);  // lossless round trip
   }
+}
+
+// Mean absolute difference per channel of two images with the grain smoothed away.
+double layout_difference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat sa, sb;
+  cv::blur(a, sa, cv::Size(7, 7));
+  cv::blur(b, sb, cv::Size(7, 7));
+  return cv::norm(sa, sb, cv::NORM_L1) / static_cast<double>(a.total() * 3);
+}
+
+TEST(ProceduralTexture, ProductLabelsCarryWordsLogoAndBarcodeThatDifferBySeed) {
+  const TextureSpec spec{.pattern = Pattern::product,
+                         .base = {0.95, 0.9, 0.8},
+                         .secondary = kBlue,
+                         .accent = kRed,
+                         .text = "FIZZ",
+                         .seed = 3,
+                         .width = 512,
+                         .height = 256};
+  const cv::Mat label = make_texture(spec);
+  EXPECT_EQ(encode_png(label), encode_png(make_texture(spec)));
+  // A wrapped label's back panel has a barcode: black bars on white in the bottom rows.
+  const cv::Mat code = label(cv::Rect(256 + 64, 256 - 256 / 6 - 256 / 12, 128, 256 / 6));
+  cv::Mat grey;
+  cv::cvtColor(code, grey, cv::COLOR_BGR2GRAY);
+  const double dark = cv::countNonZero(grey < 40) / static_cast<double>(grey.total());
+  const double light = cv::countNonZero(grey > 215) / static_cast<double>(grey.total());
+  EXPECT_GT(dark, 0.2);
+  EXPECT_GT(light, 0.2);
+  // The brand word in the accent colour, the band in the secondary colour.
+  EXPECT_GT(fraction_near(label, kRed, 40), 0.005);
+  EXPECT_GT(fraction_near(label, kBlue, 40), 0.05);
+  // Another word or another seed (glyph, layout, small print, bars) changes the label itself,
+  // not only its grain.
+  TextureSpec other_word = spec;
+  other_word.text = "COLA";
+  EXPECT_GT(layout_difference(label, make_texture(other_word)), 0.3);
+  std::vector<cv::Mat> labels;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    TextureSpec s = spec;
+    s.seed = seed;
+    labels.push_back(make_texture(s));
+    for (std::size_t k = 0; k + 1 < labels.size(); ++k)
+      EXPECT_GT(layout_difference(labels[k], labels.back()), 1.0) << k + 1 << " vs " << seed;
+  }
+  // A square (unwrapped) label keeps its barcode on the front, in the bottom-right corner.
+  TextureSpec square = spec;
+  square.width = 256;
+  const cv::Mat front = make_texture(square);
+  cv::cvtColor(front(cv::Rect(256 - 256 / 12 - 64, 256 - 256 / 6 - 256 / 12, 64, 256 / 6)), grey,
+               cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(grey < 40) / static_cast<double>(grey.total()), 0.2);
 }
 
 TEST(ProceduralTexture, PatternsHaveTheirPixelStatistics) {

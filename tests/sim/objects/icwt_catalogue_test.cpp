@@ -1,7 +1,8 @@
 // Tests of the catalogue's "icwt" set (the iCubWorld Transformations objects): exactly its 20
 // categories in part order, 10 instances each named "<category><N>", no '_' in a category, ids
 // 300 + 10 k + (N - 1) unique and clear of the other sets, every object builds into closed parts
-// that fill its bounding box, and the YAML section equals what its generator script writes.
+// that fill its bounding box, the YAML section equals what its generator script writes, and every
+// object compiles in MuJoCo and shows in the segmentation render.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/objects/catalogue_sheet.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/objects/object_shapes.hpp"
 #include "sim/objects/procedural_mesh.hpp"
@@ -123,6 +125,24 @@ TEST(IcwtCatalogue, TheYamlSectionIsWhatTheGeneratorScriptWrites) {
   EXPECT_EQ(icub::testing::read_text_file(path),
             icub::testing::read_text_file(source + "/models/objects/catalogue.yaml"));
   std::filesystem::remove(path);
+}
+
+// All 200 compile in MuJoCo (the sheet puts at most 64 in one model) and each shows in the
+// segmentation render, see-through glasses and bottles included; within a category the views
+// differ (shape, colour, label and finish).
+TEST(IcwtCatalogue, EveryObjectCompilesAndShowsInTheSegmentationRender) {
+  const std::vector<const ObjectSpec*> objects = catalogue().in_set("icwt");
+  const CatalogueSheet sheet = render_catalogue_sheet(objects, {.tile = 64, .labels = false});
+  ASSERT_EQ(sheet.views.size(), objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const ObjectView& view = sheet.views[i];
+    SCOPED_TRACE(view.name);
+    EXPECT_GT(view.coverage, 0.01);
+    EXPECT_GT(cv::countNonZero(view.mask), 40);
+    if (i > 0 && objects[i]->category == objects[i - 1]->category) {
+      EXPECT_GT(cv::norm(view.rgb, sheet.views[i - 1].rgb, cv::NORM_L1) / view.rgb.total(), 1.0);
+    }
+  }
 }
 
 }  // namespace

@@ -240,55 +240,55 @@ objects:
      texture: {pattern: gradient, base: "#e05090", secondary: "#e8d0f0", seed: 309}}
   # --- part 1, cellphone: rounded slab, glass screen, speaker, camera
   - {name: cellphone1, id: 310, set: icwt, category: cellphone, instance: 1, shape: cellphone,
-     size: [0.132, 0.073, 0.011], mass: 0.135, friction: 0.5, detail: "#101820",
-     params: {corner: 0.06, bezel: 0.03},
-     material: {finish: glossy, specular: 0.59, shininess: 0.72},
-     texture: {pattern: product, base: "#d8b070", secondary: "#606060", accent: "#ffffff", text: "LUMA", seed: 310}}
+     size: [0.161, 0.07, 0.01], mass: 0.112, friction: 0.5, detail: "#e8e8ec",
+     params: {corner: 0.15, bezel: 0.04},
+     material: {finish: glossy, specular: 0.67, shininess: 0.81},
+     texture: {pattern: product, base: "#2050c0", secondary: "#101010", accent: "#c0d030", text: "AXON", seed: 310}}
   - {name: cellphone2, id: 311, set: icwt, category: cellphone, instance: 2, shape: cellphone,
-     size: [0.127, 0.077, 0.012], mass: 0.14, friction: 0.5, detail: "#c0a080",
-     params: {corner: 0.11, bezel: 0.06},
-     material: {finish: metal, specular: 1, shininess: 0.86},
+     size: [0.142, 0.06, 0.01], mass: 0.147, friction: 0.5, detail: "#d8b070",
+     params: {corner: 0.18, bezel: 0.06},
+     material: {finish: metal, specular: 1, shininess: 0.92},
      texture: {pattern: gradient, base: "#302018", secondary: "#202020", seed: 311}}
   - {name: cellphone3, id: 312, set: icwt, category: cellphone, instance: 3, shape: cellphone,
-     size: [0.131, 0.071, 0.012], mass: 0.18, friction: 0.5, detail: "#203020",
-     params: {corner: 0.18, bezel: 0.06},
-     material: {finish: plastic, specular: 0.36, shininess: 0.29},
-     texture: {pattern: product, base: "#3a1a1a", secondary: "#405070", accent: "#f0c020", text: "FLUX", seed: 312}}
+     size: [0.138, 0.065, 0.011], mass: 0.189, friction: 0.5, detail: "#d8b070",
+     params: {corner: 0.17, bezel: 0.05},
+     material: {finish: plastic, specular: 0.32, shininess: 0.27},
+     texture: {pattern: product, base: "#e0d8c8", secondary: "#405070", accent: "#c0d030", text: "KITE", seed: 312}}
   - {name: cellphone4, id: 313, set: icwt, category: cellphone, instance: 4, shape: cellphone,
-     size: [0.131, 0.068, 0.013], mass: 0.14, friction: 0.5, detail: "#b0b8c0",
-     params: {corner: 0.12, bezel: 0.06},
-     material: {finish: glossy, specular: 0.64, shininess: 0.87},
-     texture: {pattern: solid, base: "#e8e8ec", seed: 313}}
+     size: [0.144, 0.066, 0.01], mass: 0.15, friction: 0.5, detail: "#e0d8c8",
+     params: {corner: 0.15, bezel: 0.06},
+     material: {finish: glossy, specular: 0.55, shininess: 0.79},
+     texture: {pattern: solid, base: "#e05090", seed: 313}}
   - {name: cellphone5, id: 314, set: icwt, category: cellphone, instance: 5, shape: cellphone,
-     size: [0.139, 0.066, 0.013], mass: 0.145, friction: 0.5, detail: "#202830",
-     params: {corner: 0.08, bezel: 0.07},
-     material: {finish: glossy, specular: 0.53, shininess: 0.87},
-     texture: {pattern: noise, base: "#101820", secondary: "#405070", scale: 8, seed: 314}}
-  - {name: cellphone6, id: 315, set: icwt, category: cellphone, instance: 6, shape: cellphone,
-     size: [0.14, 0.079, 0.01], mass: 0.209, friction: 0.5, detail: "#2c2c2c",
-     params: {corner: 0.12, bezel: 0.03},
-     material: {finish: metal, specular: 1, shininess: 0.89},
-     texture: {pattern: product, base: "#181818", secondary: "#303848", accent: "#c0d030", text: "ORBI", seed: 315}}
-  - {name: cellphone7, id: 316, set: icwt, category: cellphone, instance: 7, shape: cellphone,
-     size: [0.162, 0.06, 0.012], mass: 0.202, friction: 0.5, detail: "#e0d8c8",
-     params: {corner: 0.08, bezel: 0.04},
-     material: {finish: plastic, specular: 0.22, shininess: 0.3},
-     texture: {pattern: gradient, base: "#203020", secondary: "#606060", seed: 316}}
-  - {name: cellphone8, id: 317, set: icwt, category: cellphone, instance: 8, shape: cellphone,
-     size: [0.127, 0.072, 0.011], mass: 0.152, friction: 0.5, detail: "#181818",
-     params: {corner: 0.11, bezel: 0.02},
-     material: {finish: glossy, specular: 0.59, shininess: 0.79},
-     texture: {pattern: product, base: "#c8c8cc", secondary: "#606060", accent: "#f0f0f0", text: "ZENO", seed: 317}}
-  - {name: cellphone9, id: 318, set: icwt, category: cellphone, instance: 9, shape: cellphone,
-     size: [0.142, 0.063, 0.011], mass: 0.144, friction: 0.5, detail: "#203020",
+     size: [0.163, 0.072, 0.011], mass: 0.13, friction: 0.5, detail: "#e8e8ec",
      params: {corner: 0.12, bezel: 0.05},
-     material: {finish: glossy, specular: 0.55, shininess: 0.83},
-     texture: {pattern: solid, base: "#202830", seed: 318}}
+     material: {finish: glossy, specular: 0.65, shininess: 0.79},
+     texture: {pattern: noise, base: "#f0f0f0", secondary: "#303848", scale: 12, seed: 314}}
+  - {name: cellphone6, id: 315, set: icwt, category: cellphone, instance: 6, shape: cellphone,
+     size: [0.134, 0.068, 0.013], mass: 0.172, friction: 0.5, detail: "#c8c8cc",
+     params: {corner: 0.19, bezel: 0.02},
+     material: {finish: metal, specular: 1, shininess: 0.93},
+     texture: {pattern: product, base: "#e8e8ec", secondary: "#a0a0a8", accent: "#181818", text: "ZENO", seed: 315}}
+  - {name: cellphone7, id: 316, set: icwt, category: cellphone, instance: 7, shape: cellphone,
+     size: [0.13, 0.066, 0.011], mass: 0.169, friction: 0.5, detail: "#302018",
+     params: {corner: 0.14, bezel: 0.08},
+     material: {finish: plastic, specular: 0.24, shininess: 0.22},
+     texture: {pattern: gradient, base: "#181818", secondary: "#a0a0a8", seed: 316}}
+  - {name: cellphone8, id: 317, set: icwt, category: cellphone, instance: 8, shape: cellphone,
+     size: [0.146, 0.061, 0.012], mass: 0.113, friction: 0.5, detail: "#e8e8ec",
+     params: {corner: 0.1, bezel: 0.04},
+     material: {finish: glossy, specular: 0.59, shininess: 0.79},
+     texture: {pattern: product, base: "#d8b070", secondary: "#a0a0a8", accent: "#181818", text: "FLUX", seed: 317}}
+  - {name: cellphone9, id: 318, set: icwt, category: cellphone, instance: 9, shape: cellphone,
+     size: [0.142, 0.069, 0.01], mass: 0.157, friction: 0.5, detail: "#181818",
+     params: {corner: 0.13, bezel: 0.05},
+     material: {finish: glossy, specular: 0.63, shininess: 0.79},
+     texture: {pattern: solid, base: "#c0a080", seed: 318}}
   - {name: cellphone10, id: 319, set: icwt, category: cellphone, instance: 10, shape: cellphone,
-     size: [0.163, 0.074, 0.013], mass: 0.188, friction: 0.5, detail: "#181818",
-     params: {corner: 0.18, bezel: 0.06},
+     size: [0.153, 0.065, 0.011], mass: 0.126, friction: 0.5, detail: "#181818",
+     params: {corner: 0.12, bezel: 0.03},
      material: {finish: metal, specular: 1, shininess: 0.97},
-     texture: {pattern: noise, base: "#1c2c4c", secondary: "#303848", scale: 6, seed: 319}}
+     texture: {pattern: noise, base: "#202830", secondary: "#303848", scale: 6, seed: 319}}
   # --- part 1, mouse: egg-shaped body, two buttons, a wheel
   - {name: mouse1, id: 320, set: icwt, category: mouse, instance: 1, shape: mouse,
      size: [0.119, 0.061, 0.035], mass: 0.095, friction: 0.7, detail: "#e05090",
@@ -297,59 +297,59 @@ objects:
      detail_material: {finish: plastic, specular: 0.36, shininess: 0.23},
      texture: {pattern: solid, base: "#2050c0", seed: 320}}
   - {name: mouse2, id: 321, set: icwt, category: mouse, instance: 2, shape: mouse,
-     size: [0.115, 0.06, 0.039], mass: 0.063, friction: 0.7, detail: "#181818",
+     size: [0.115, 0.06, 0.039], mass: 0.063, friction: 0.7, detail: "#f07020",
      params: {button_length: 0.45, wheel_radius: 0.21},
-     material: {finish: glossy, specular: 0.66, shininess: 0.82},
+     material: {finish: glossy, specular: 0.59, shininess: 0.72},
      detail_material: {finish: glossy, specular: 0.66, shininess: 0.78},
-     texture: {pattern: gradient, base: "#e8e8ec", secondary: "#606878", seed: 321}}
+     texture: {pattern: gradient, base: "#e8e8ec", secondary: "#a0a0a8", seed: 321}}
   - {name: mouse3, id: 322, set: icwt, category: mouse, instance: 3, shape: mouse,
      size: [0.116, 0.061, 0.037], mass: 0.092, friction: 0.7, detail: "#f07020",
      params: {button_length: 0.33, wheel_radius: 0.18},
      material: {finish: matte, specular: 0, shininess: 0.06},
      detail_material: {finish: plastic, specular: 0.24, shininess: 0.33},
-     texture: {pattern: noise, base: "#f0f0f0", secondary: "#606878", scale: 3, seed: 322}}
+     texture: {pattern: noise, base: "#f0f0f0", secondary: "#a0a0a8", scale: 3, seed: 322}}
   - {name: mouse4, id: 323, set: icwt, category: mouse, instance: 4, shape: mouse,
-     size: [0.103, 0.059, 0.033], mass: 0.122, friction: 0.7, detail: "#1c2c4c",
+     size: [0.103, 0.059, 0.033], mass: 0.122, friction: 0.7, detail: "#a06030",
      params: {button_length: 0.43, wheel_radius: 0.23},
-     material: {finish: plastic, specular: 0.27, shininess: 0.26},
-     detail_material: {finish: glossy, specular: 0.55, shininess: 0.79},
-     texture: {pattern: stripes, base: "#c8c8cc", secondary: "#606878", scale: 16, angle: 45, seed: 323}}
+     material: {finish: plastic, specular: 0.33, shininess: 0.36},
+     detail_material: {finish: plastic, specular: 0.28, shininess: 0.27},
+     texture: {pattern: stripes, base: "#c8c8cc", secondary: "#c0c8d8", scale: 10, angle: 90, seed: 323}}
   - {name: mouse5, id: 324, set: icwt, category: mouse, instance: 5, shape: mouse,
-     size: [0.124, 0.057, 0.033], mass: 0.123, friction: 0.7, detail: "#f0f0f0",
-     params: {button_length: 0.45, wheel_radius: 0.16},
-     material: {finish: glossy, specular: 0.57, shininess: 0.82},
-     detail_material: {finish: plastic, specular: 0.28, shininess: 0.38},
-     texture: {pattern: product, base: "#f07020", secondary: "#f0f0f0", accent: "#e05090", text: "TRAK", seed: 324}}
+     size: [0.103, 0.055, 0.041], mass: 0.067, friction: 0.7, detail: "#20a0b0",
+     params: {button_length: 0.4, wheel_radius: 0.18},
+     material: {finish: glossy, specular: 0.61, shininess: 0.81},
+     detail_material: {finish: glossy, specular: 0.66, shininess: 0.76},
+     texture: {pattern: product, base: "#f07020", secondary: "#c0c8d8", accent: "#a06030", text: "TRAK", seed: 324}}
   - {name: mouse6, id: 325, set: icwt, category: mouse, instance: 6, shape: mouse,
-     size: [0.102, 0.069, 0.034], mass: 0.105, friction: 0.7, detail: "#a06030",
-     params: {button_length: 0.37, wheel_radius: 0.24},
-     material: {finish: matte, specular: 0.02, shininess: 0.07},
-     detail_material: {finish: plastic, specular: 0.34, shininess: 0.29},
+     size: [0.095, 0.06, 0.036], mass: 0.127, friction: 0.7, detail: "#3070e0",
+     params: {button_length: 0.46, wheel_radius: 0.17},
+     material: {finish: matte, specular: 0.05, shininess: 0.11},
+     detail_material: {finish: plastic, specular: 0.3, shininess: 0.27},
      texture: {pattern: solid, base: "#181818", seed: 325}}
   - {name: mouse7, id: 326, set: icwt, category: mouse, instance: 7, shape: mouse,
-     size: [0.095, 0.068, 0.035], mass: 0.126, friction: 0.7, detail: "#a06030",
-     params: {button_length: 0.39, wheel_radius: 0.2},
-     material: {finish: plastic, specular: 0.22, shininess: 0.35},
-     detail_material: {finish: plastic, specular: 0.26, shininess: 0.36},
-     texture: {pattern: gradient, base: "#8040a0", secondary: "#f0f0f0", seed: 326}}
+     size: [0.114, 0.063, 0.037], mass: 0.109, friction: 0.7, detail: "#c82828",
+     params: {button_length: 0.45, wheel_radius: 0.24},
+     material: {finish: plastic, specular: 0.27, shininess: 0.26},
+     detail_material: {finish: plastic, specular: 0.3, shininess: 0.3},
+     texture: {pattern: gradient, base: "#8040a0", secondary: "#c0c8d8", seed: 326}}
   - {name: mouse8, id: 327, set: icwt, category: mouse, instance: 8, shape: mouse,
-     size: [0.118, 0.063, 0.042], mass: 0.075, friction: 0.7, detail: "#f0c020",
-     params: {button_length: 0.39, wheel_radius: 0.15},
-     material: {finish: glossy, specular: 0.65, shininess: 0.77},
-     detail_material: {finish: plastic, specular: 0.3, shininess: 0.35},
-     texture: {pattern: noise, base: "#20a040", secondary: "#f0f0f0", scale: 12, seed: 327}}
+     size: [0.123, 0.059, 0.034], mass: 0.079, friction: 0.7, detail: "#302018",
+     params: {button_length: 0.39, wheel_radius: 0.21},
+     material: {finish: glossy, specular: 0.6, shininess: 0.87},
+     detail_material: {finish: glossy, specular: 0.65, shininess: 0.88},
+     texture: {pattern: noise, base: "#20a040", secondary: "#f0f0f0", scale: 8, seed: 327}}
   - {name: mouse9, id: 328, set: icwt, category: mouse, instance: 9, shape: mouse,
-     size: [0.112, 0.063, 0.04], mass: 0.115, friction: 0.7, detail: "#f0f0f0",
-     params: {button_length: 0.32, wheel_radius: 0.19},
-     material: {finish: matte, specular: 0.01, shininess: 0},
-     detail_material: {finish: glossy, specular: 0.54, shininess: 0.81},
-     texture: {pattern: stripes, base: "#c82828", secondary: "#f0f0f0", scale: 5, angle: 90, seed: 328}}
+     size: [0.097, 0.056, 0.033], mass: 0.08, friction: 0.7, detail: "#181818",
+     params: {button_length: 0.39, wheel_radius: 0.18},
+     material: {finish: matte, specular: 0.02, shininess: 0.12},
+     detail_material: {finish: glossy, specular: 0.54, shininess: 0.84},
+     texture: {pattern: stripes, base: "#c82828", secondary: "#f0f0f0", scale: 3, angle: 90, seed: 328}}
   - {name: mouse10, id: 329, set: icwt, category: mouse, instance: 10, shape: mouse,
-     size: [0.103, 0.066, 0.038], mass: 0.084, friction: 0.7, detail: "#3a1a1a",
-     params: {button_length: 0.44, wheel_radius: 0.19},
-     material: {finish: plastic, specular: 0.27, shininess: 0.34},
-     detail_material: {finish: plastic, specular: 0.31, shininess: 0.25},
-     texture: {pattern: product, base: "#202830", secondary: "#303030", accent: "#c0d030", text: "ROLO", seed: 329}}
+     size: [0.102, 0.056, 0.04], mass: 0.078, friction: 0.7, detail: "#c82828",
+     params: {button_length: 0.34, wheel_radius: 0.21},
+     material: {finish: plastic, specular: 0.35, shininess: 0.28},
+     detail_material: {finish: plastic, specular: 0.23, shininess: 0.36},
+     texture: {pattern: product, base: "#202830", secondary: "#101010", accent: "#d04060", text: "ROLO", seed: 329}}
   # --- part 1, pencilcase: soft rounded case, zip and pull tab
   - {name: pencilcase1, id: 330, set: icwt, category: pencilcase, instance: 1, shape: pencilcase,
      size: [0.223, 0.099, 0.06], mass: 0.148, friction: 0.9,

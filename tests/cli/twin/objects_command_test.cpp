@@ -44,6 +44,12 @@ TEST(ObjectsCommand, ListsTheCatalogueAsTableAndJsonLines) {
   EXPECT_EQ(count_lines(icwt_mugs.out), 10);
   const auto all_mugs = run_command(std::string(ICUB_TWIN_CLI) + " objects --category mug");
   EXPECT_EQ(count_lines(all_mugs.out), 14);
+  // One instance of each category: the contact sheet of docs/objects.md.
+  const auto firsts = run_command(std::string(ICUB_TWIN_CLI) + " objects --set icwt --instance 1");
+  ASSERT_EQ(firsts.exit_code, 0) << firsts.err;
+  EXPECT_EQ(count_lines(firsts.out), 20);
+  EXPECT_NE(firsts.out.find("sprayer1 "), std::string::npos) << firsts.out;
+  EXPECT_EQ(firsts.out.find("sprayer2 "), std::string::npos) << firsts.out;
 }
 
 TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
@@ -51,6 +57,10 @@ TEST(ObjectsCommand, BadFiltersAreUsageErrors) {
   EXPECT_EQ(category.exit_code, 2);
   EXPECT_NE(category.err.find("--category"), std::string::npos) << category.err;
   EXPECT_NE(category.err.find("mug"), std::string::npos) << category.err;
+  const auto instance =
+      run_command(std::string(ICUB_TWIN_CLI) + " objects --set icubworld1 --instance 3");
+  EXPECT_EQ(instance.exit_code, 2);
+  EXPECT_NE(instance.err.find("--instance"), std::string::npos) << instance.err;
   const auto set = run_command(std::string(ICUB_TWIN_CLI) + " objects --set nothing");
   EXPECT_EQ(set.exit_code, 2);
   EXPECT_NE(set.err.find("categorization, icubworld1, icwt"), std::string::npos) << set.err;

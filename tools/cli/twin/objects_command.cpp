@@ -1,6 +1,7 @@
 // `icub-twin objects`: the object catalogue (models/objects/catalogue.yaml) — a table of the
 // objects (name, segmentation id, set, category, instance, shape, size, mass, friction), or JSON
-// lines with --json, optionally filtered by set or category, and a rendered contact sheet with
+// lines with --json, optionally filtered by set, category or instance, and a rendered contact sheet
+// with
 // --sheet (every listed object alone, from 0.3–0.6 m, as the eyes see it).
 #include <spdlog/spdlog.h>
 
@@ -25,6 +26,7 @@ struct ObjectsArguments {
   std::string catalogue = sim::ObjectCatalogue::builtin_path();
   std::string set;
   std::string category;
+  int instance = 0;  // 0: every instance
   bool json = false;
   std::string sheet;
   int tile = 96;
@@ -54,9 +56,12 @@ void run_objects(const ObjectsArguments& args) {
   std::vector<const sim::ObjectSpec*> chosen;
   for (const sim::ObjectSpec& o : catalogue.objects()) {
     if ((args.set.empty() || o.set == args.set) &&
-        (args.category.empty() || o.category == args.category))
+        (args.category.empty() || o.category == args.category) &&
+        (args.instance == 0 || o.instance == args.instance))
       chosen.push_back(&o);
   }
+  if (chosen.empty() && args.instance != 0)
+    throw usage_error("no category has an instance " + std::to_string(args.instance), "--instance");
   if (chosen.empty()) {
     std::string hint;
     for (const std::string& c : sim::close_names(args.category, catalogue.categories()))
@@ -106,6 +111,8 @@ void register_objects_command(CLI::App& app) {
       ->check(input_file());
   command->add_option("--set", args->set, "Only this set: categorization, icubworld1 or icwt");
   command->add_option("--category", args->category, "Only this category (e.g. mug)");
+  command->add_option("--instance", args->instance,
+                      "Only this instance of each category (e.g. 1: one object per category)");
   command->add_flag("--json", args->json, "One JSON object per line instead of a table");
   command->add_option("--sheet", args->sheet, "Also render the listed objects into this PNG")
       ->check(output_file());
@@ -117,6 +124,7 @@ void register_objects_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([args] {
     if (args->tile < 16 || args->tile > 1024) throw usage_error("must lie in [16, 1024]", "--tile");
+    if (args->instance < 0) throw usage_error("must be at least 0", "--instance");
     run_objects(*args);
   });
 }

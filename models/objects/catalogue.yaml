@@ -406,7 +406,7 @@ objects:
      params: {cover: 0.0034, rings: 4, label_width: 0.62},
      material: {finish: glossy, specular: 0.68, shininess: 0.75},
      detail_material: {finish: matte, specular: 0, shininess: 0.05},
-     texture: {pattern: solid, base: "#f0f0f0", seed: 340}}
+     texture: {pattern: solid, base: "#181818", seed: 340}}
   - {name: ringbinder2, id: 341, set: icwt, category: ringbinder, instance: 2, shape: ringbinder,
      size: [0.292, 0.257, 0.058], mass: 0.551, friction: 0.6, detail: "#f8f4e8",
      params: {cover: 0.0037, rings: 3, label_width: 0.83},
@@ -442,7 +442,7 @@ objects:
      params: {cover: 0.004, rings: 4, label_width: 0.68},
      material: {finish: glossy, specular: 0.67, shininess: 0.74},
      detail_material: {finish: matte, specular: 0, shininess: 0.04},
-     texture: {pattern: product, base: "#8040a0", secondary: "#f8c8d0", accent: "#181818", text: "NOTES", seed: 346}}
+     texture: {pattern: product, base: "#c0d030", secondary: "#c8e8f8", accent: "#d04060", text: "NOTES", seed: 346}}
   - {name: ringbinder8, id: 347, set: icwt, category: ringbinder, instance: 8, shape: ringbinder,
      size: [0.311, 0.264, 0.069], mass: 0.689, friction: 0.6, detail: "#fafaf4",
      params: {cover: 0.0034, rings: 2, label_width: 0.75},

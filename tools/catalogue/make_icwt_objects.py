@@ -101,7 +101,8 @@ CATEGORIES = {
     "ringbinder": dict(
         shape="ringbinder", size=[(0.29, 0.32), (0.25, 0.29), (0.035, 0.08)], mass=(0.35, 0.95),
         friction=0.6, params={"cover": (0.003, 0.004), "rings": (2, 4), "label_width": (0.5, 0.9)},
-        patterns=["solid", "product", "gradient", "product", "stripes"], base=VIVID,
+        patterns=["solid", "product", "gradient", "product", "stripes"],
+        base=[c for c in VIVID if c != "#f0f0f0"],  # the white spine label shows on the colour
         secondary=PASTEL, detail=["#fafaf4", "#f4f4f4", "#f8f4e8"], density=120,
         finishes=["glossy", "plastic", "matte"], detail_finishes=["matte"],
         words=["FILES", "NOTES", "LAB", "ARCHIVE", "2016", "INVOICES", "THESIS", "MINUTES",

@@ -12,8 +12,8 @@
 //     own category;
 //   - "icwt": the 20 categories of iCubWorld Transformations (book, cellphone, mouse, ...,
 //     squeezer), 10 instances each named "<category><N>" (e.g. "mug3", no '_': category names
-//     have none), written by tools/catalogue/make_icwt_objects.py from the existing shapes as
-//     stand-ins for the real products (docs/objects.md). Its "mug" and "book" categories share
+//     have none), written by tools/catalogue/make_icwt_objects.py, each category with its own
+//     product shape, labels and finishes (docs/objects.md). Its "mug" and "book" categories share
 //     their names with categorization's: pass the set to categories() and in_category().
 // The geometry comes from `shape` (one builder per shape, object_shapes.hpp) with the bounding
 // box `size`; the object frame is upright (+z up), x forward (mug handle, car front), origin at

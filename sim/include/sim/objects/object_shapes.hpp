@@ -19,6 +19,29 @@
 //   pig      body, head, snout, ears, legs   —
 //   sponge   soft block + scourer layer      scourer (fraction of height)
 //   turtle   domed shell, head, legs         —
+// The iCWT products (desk_products.cpp, bottle_products.cpp, personal_products.cpp; counts are
+// rounded, docs/objects.md shows them):
+//   cellphone   rounded slab, screen, speaker, camera          corner, bezel
+//   mouse       egg body, two buttons, wheel                   button_length, wheel_radius
+//   pencilcase  soft case, zip, pull                           roundness, pull_at
+//   ringbinder  covers, spine label, sheets, rings, mechanism  cover (m), rings, label_width
+//   remote      slab, pad, power key, key grid                 button_rows, button_columns, corner
+//   wallet      body, fold, flap, snap                         flap, corner
+//   perfume     glass flacon, collar, cap                      cap_height, cap_style (0..2), corner
+//   glass       see-through hollow cylinder, rim               taper, wall (m), base
+//   soapdispenser  bottle, pump, spout (+x)                    neck_radius, shoulder, pump
+//   bodylotion  flat bottle on a flip cap                      neck_radius, shoulder, cap_height
+//   sodabottle  clear ribbed body, label, neck ring, cap       cap_height, shoulder, ribs, waist,
+//                                                              label_height
+//   sprayer     bottle, collar, trigger head, nozzle, trigger  neck_radius, shoulder, head, trigger
+//   squeezer    dish, spout, tab, ribbed reamer                dish, ribs
+//   hairbrush   paddle head, cushion, bristles, handle         head_length, handle_width,
+//                                                              bristle_rows
+//   hairclip    arched teeth of two jaws, bar, hinge           teeth, arch (of π)
+//   sunglasses  rims, clear lenses, bridge, folded temples     bridge, lens_round
+//   flower      stem, leaves, petals, heart, centre            petals, heart, leaves
+//   ovenglove   mitten, thumb, cuff, loop                      cuff, thumb_length, thumb_angle
+// The mug also takes `taper` (the foot's radius is (1 − taper) of the rim's; default 0).
 //
 //   std::vector<ObjectPart> parts = build_parts(spec, 32);
 #pragma once

@@ -242,7 +242,8 @@ TEST_F(GeneratorTest, SameSeedGivesTheSameBytesWhateverTheJobCount) {
   EXPECT_TRUE(a == tree(two.out));
   EXPECT_TRUE(a.count("manifest.jsonl"));
   // Transformations: the released tree, left and right JPEG frames with an img_info.txt each.
-  const PlannedSequence& first_sequence = plan_dataset(one).sequences.front();
+  const PlannedSequence first_sequence =
+      plan_dataset(one).sequences.front();  // a copy: the plan is a temporary
   const SequencePaths paths = sequence_paths(one.out, first_sequence.key);
   const std::string left = fs::relative(paths.frames_dir, one.out).string();
   const std::string right = fs::relative(paths.right_frames_dir, one.out).string();

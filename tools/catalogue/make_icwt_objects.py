@@ -88,8 +88,8 @@ CATEGORIES = {
         base=["#181818", "#f0f0f0", "#c8c8cc", "#c82828", "#2050c0", "#202830", "#e8e8ec",
               "#20a040", "#8040a0", "#f07020"],
         secondary=["#303030", "#a0a0a8", "#f0f0f0", "#101010", "#c0c8d8"],
-        detail=VIVID + DARK, finishes=["plastic", "glossy", "matte"],
-        detail_finishes=["glossy", "plastic"],
+        detail=DARK[:4] + ["#c8c8cc", "#f0f0f0", "#a0a0a8"],  # buttons: black, grey or white
+        finishes=["plastic", "glossy", "matte"], detail_finishes=["glossy", "plastic"],
         words=["CLIK", "GLIDE", "TRAK", "ROLO", "SWIFT", "POINT", "MIKO", "DOT", "ZOOM", "TAP"]),
     "pencilcase": dict(
         shape="pencilcase", size=[(0.19, 0.24), (0.06, 0.10), (0.035, 0.07)], mass=(0.05, 0.25),

@@ -12,8 +12,8 @@
 //     own category;
 //   - "icwt": the 20 categories of iCubWorld Transformations (book, cellphone, mouse, ...,
 //     squeezer), 10 instances each named "<category><N>" (e.g. "mug3", no '_': category names
-//     have none), written by tools/catalogue/make_icwt_objects.py from the existing shapes as
-//     stand-ins for the real products (docs/objects.md). Its "mug" and "book" categories share
+//     have none), written by tools/catalogue/make_icwt_objects.py, each category with its own
+//     product shape, labels and finishes (docs/objects.md). Its "mug" and "book" categories share
 //     their names with categorization's: pass the set to categories() and in_category().
 // The geometry comes from `shape` (one builder per shape, object_shapes.hpp) with the bounding
 // box `size`; the object frame is upright (+z up), x forward (mug handle, car front), origin at
@@ -50,6 +50,21 @@ inline constexpr int demonstrator = 4;  // the human hand and forearm of human m
 inline constexpr int first_object = 10;
 }  // namespace segmentation_id
 
+// The finish of a surface as a MuJoCo 2.2 material: specular, shininess and reflectance in 0..1
+// (reflectance mirrors the scene only on planes and boxes, so meshes ignore it), alpha < 1 is
+// see-through (MuJoCo draws such geoms after the opaque ones). Presets by `finish`:
+// matte (paper, cloth), plastic (the default), glossy, metal, glass (alpha 0.35).
+struct SurfaceMaterial {
+  double specular = 0.3;
+  double shininess = 0.3;
+  double reflectance = 0;
+  double alpha = 1;
+
+  void check() const;  // throws icub::Error naming the field ("specular", "alpha", ...)
+};
+// A preset by name; throws icub::Error (field "finish") for an unknown name.
+SurfaceMaterial material_preset(const std::string& finish);
+
 struct ObjectSpec {
   std::string name;      // unique catalogue name, e.g. "mug_2" or "octopus"
   int id = 0;            // stable segmentation id, ≥ segmentation_id::first_object, unique
@@ -62,7 +77,9 @@ struct ObjectSpec {
   double friction = 0.8;                // sliding friction (MuJoCo geom friction[0]), condim 4
   std::map<std::string, double> shape_params;  // shape-specific overrides (defaults per shape)
   TextureSpec texture;                         // main surface: pattern, colours, text, seed
-  Colour detail{0.2, 0.2, 0.2};  // caps, wheels, beaks, handles, pages (untextured parts)
+  Colour detail{0.2, 0.2, 0.2};     // caps, wheels, beaks, handles, pages (untextured parts)
+  SurfaceMaterial material;         // of the textured parts
+  SurfaceMaterial detail_material;  // of the detail-coloured parts
   // User objects (set "user", shape "user_mesh", user_objects.hpp): the mesh read once.
   std::shared_ptr<const UserMesh> user_mesh;
 

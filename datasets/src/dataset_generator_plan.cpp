@@ -7,6 +7,7 @@
 #include "common/option_table.hpp"
 #include "datasets/dataset_generator.hpp"
 #include "perception/image_crop.hpp"
+#include "sim/lab/lab_photos.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::datasets {
@@ -50,6 +51,7 @@ sim::AcquisitionDay make_day(const GeneratorOptions& options, int index) {
   day.index = index;
   day.seed = derived_seed(
       options.seed, std::string(preset_name(options.preset)) + ":day" + std::to_string(index));
+  day.backgrounds = options.backgrounds.string();
   if (options.preset == DatasetPreset::categorization && index == 3) {
     // The "background" test set: the same objects in front of a clearly different background.
     day.background_colour_jitter = 0.45;
@@ -348,6 +350,10 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "Also write each frame's object mask (PNG, 255 = object) into DIR/masks/")
           .add("depth", &O::depth,
                "Also write each frame's depth (16-bit PNG, millimetres) into DIR/depth/")
+          .add("backgrounds", &O::backgrounds,
+               "Directory of PNG/JPEG photos hung as the lab's posters (default: procedural "
+               "posters)",
+               {}, path_codec())
           .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
           .add("resume", &O::resume,
                "Keep the complete sequences of the directory, redo partial and damaged ones")
@@ -381,6 +387,15 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
 void GeneratorOptions::check() const {
   table().check(*this);
   images.check();
+  if (!backgrounds.empty()) {
+    try {
+      sim::check_lab_photos(backgrounds);  // every photo readable, before any work starts
+    } catch (Error& e) {
+      e.kind(Error::Kind::bad_usage);
+      if (!e.field()) e.field("backgrounds");
+      throw;
+    }
+  }
 }
 
 std::uint64_t derived_seed(std::uint64_t dataset_seed, std::string_view name) {

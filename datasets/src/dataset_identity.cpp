@@ -7,6 +7,8 @@
 #include "common/fnv1a.hpp"
 #include "common/json_errors.hpp"
 #include "datasets/sequence_record.hpp"
+#include "sim/lab/lab_photos.hpp"
+#include "sim/model/scene_spec.hpp"
 
 namespace icub::datasets {
 namespace fs = std::filesystem;
@@ -18,9 +20,9 @@ constexpr int kFormatVersion = 3;
 
 // The inputs are compared in this order; the first that differs is the one reported.
 constexpr const char* kIdentityKeys[] = {
-    "preset",       "seed",   "frames",     "resolution",       "scene", "png_compression",
-    "jpeg_quality", "format", "categories", "instances",        "sets",  "cue",
-    "masks",        "depth",  "sequences",  "generator_version"};
+    "preset",       "seed",   "frames",     "resolution",    "scene",       "png_compression",
+    "jpeg_quality", "format", "categories", "instances",     "sets",        "cue",
+    "masks",        "depth",  "sequences",  "default_scene", "backgrounds", "generator_version"};
 
 nlohmann::json scene_identity(const fs::path& scene) {
   if (scene.empty()) return "none";
@@ -31,8 +33,22 @@ nlohmann::json scene_identity(const fs::path& scene) {
   return {{"path", scene.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(content.str()))}};
 }
 
+// The photos of a backgrounds directory: their names and one hash over names and bytes.
+nlohmann::json backgrounds_identity(const fs::path& directory) {
+  if (directory.empty()) return "none";
+  std::string all;
+  for (const fs::path& photo : sim::list_lab_photos(directory)) {
+    std::ifstream in(photo, std::ios::binary);
+    std::stringstream content;
+    content << in.rdbuf();
+    if (!in) throw Error("cannot read the photo").file(photo.string()).field("backgrounds");
+    all += photo.filename().string() + '\0' + fnv1a64_hex(fnv1a64(content.str())) + '\n';
+  }
+  return {{"path", directory.string()}, {"fnv1a64", fnv1a64_hex(fnv1a64(all))}};
+}
+
 std::string describe(const std::string& key, const nlohmann::json& value) {
-  if (key == "scene" && value.is_object())
+  if ((key == "scene" || key == "default_scene" || key == "backgrounds") && value.is_object())
     return value.value("path", "?") + " (hash " + value.value("fnv1a64", "?") + ")";
   if (key == "resolution" && value.is_array() && value.size() == 2)
     return value[0].dump() + "x" + value[1].dump();
@@ -41,7 +57,8 @@ std::string describe(const std::string& key, const nlohmann::json& value) {
 
 bool same_input(const std::string& key, const nlohmann::json& existing,
                 const nlohmann::json& wanted) {
-  if (key == "scene" && existing.is_object() && wanted.is_object())
+  if ((key == "scene" || key == "default_scene" || key == "backgrounds") && existing.is_object() &&
+      wanted.is_object())
     return existing.value("fnv1a64", "") == wanted.value("fnv1a64", "");
   return existing == wanted;
 }
@@ -57,6 +74,10 @@ nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPl
           {"frames", first.frames},
           {"resolution", {first.outputs.width, first.outputs.height}},
           {"scene", scene_identity(options.scene)},
+          // Without a scene file the sessions load the lab: its content is an input too.
+          {"default_scene",
+           options.scene.empty() ? scene_identity(sim::lab_scene_path()) : nlohmann::json("none")},
+          {"backgrounds", backgrounds_identity(options.backgrounds)},
           {"png_compression", options.images.png_compression},
           {"jpeg_quality", options.images.jpeg_quality},
           {"categories", options.categories},

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "sim/lab/lab_day.hpp"
 
 namespace icub::sim {
 namespace {
@@ -100,6 +101,7 @@ SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day) {
   // Seeded texture grain and, if asked, the objects' day look (object_fragment.hpp).
   scene.variation.seed = static_cast<unsigned>(random.next() & 0x7fffffffu) + 1u;
   scene.variation.object_look = day.object_day_look;
+  apply_lab_day(scene, day);  // furniture, ceiling lights, daylight, posters (sim/lab/lab_day.hpp)
   return scene;
 }
 

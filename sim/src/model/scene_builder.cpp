@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "model/scene_robot.hpp"
 #include "model/scene_surfaces.hpp"
+#include "sim/lab/lab_fragment.hpp"
 #include "sim/model/robot_fragment.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/objects/object_fragment.hpp"
@@ -195,6 +196,18 @@ BuiltScene build_scene(const SceneSpec& input, const SceneBuildOptions& options)
   const unsigned texture_seed = spec.variation.seed;
   built.fragment.append(detail::room_fragment(spec.room, texture_seed));
   built.fragment.append(detail::lights_fragment(spec.lights));
+  if (!spec.lab.props.empty()) {
+    LabPart lab;
+    try {
+      lab = lab_fragment(spec.lab, spec.room, options.object_mesh_segments);
+    } catch (Error& e) {
+      if (!spec.source_file.empty() && !e.file()) e.file(spec.source_file);
+      throw;
+    }
+    built.fragment.append(lab.fragment);
+    for (const std::string& body : lab.object_bodies)
+      built.labels.push_back({body, segmentation_id::room});
+  }
   if (spec.table.enabled) {
     built.fragment.append(detail::table_fragment(spec.table, texture_seed));
     built.labels.push_back({"table", segmentation_id::table});

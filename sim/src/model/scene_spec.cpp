@@ -10,6 +10,8 @@
 
 #include "common/error.hpp"
 #include "common/strict_yaml.hpp"
+#include "lab/lab_reader.hpp"
+#include "model/scene_people.hpp"
 
 namespace icub::sim {
 namespace {
@@ -238,6 +240,8 @@ SceneSpec read_scene(const YAML::Node& root, const Context& context) {
     }
   }
   if (auto n = map.take("clutter"); n) read_clutter(n, context, spec.clutter);
+  if (auto n = map.take("lab"); n) detail::read_lab(n, context, spec.room, spec.lab);
+  if (auto n = map.take("people"); n) detail::read_people(n, context, spec.room, spec.people);
   if (auto n = map.take("robot"); n) read_robot(n, context, spec.robot);
   if (auto n = map.take("variation"); n) read_variation(n, context, spec.variation);
   map.finish();
@@ -298,6 +302,12 @@ void SceneSpec::check() const {
     require(table.enabled || !objects[i].on_table, field + ".pose",
             "[x, y] stands the object on the table, but the scene has no table: give x, y, z");
   }
+  check_lab(lab, room, "lab");
+  require(lights.size() + lab_light_count(lab) <= kMaxSceneLights, "lights",
+          "at most " + std::to_string(kMaxSceneLights) +
+              " lights with the lab's windows and ceiling lights (the renderer draws 8 with "
+              "the headlight, and a session may add one)");
+  check_people(people, room);
   require(clutter.count >= 0 && clutter.count <= 50, "clutter.count", "must lie in [0, 50]");
   require(clutter.margin >= 0.0, "clutter.margin", "must not be negative");
   require(robot.camera_width >= 16 && robot.camera_width <= 4096, "robot.camera.width",
@@ -332,6 +342,10 @@ SceneSpec load_scene_spec(const std::string& path) {
 
 std::string default_scene_path() {
   return ICUB_TWIN_MODELS_DIR "/scenes/tabletop.yaml";
+}
+
+std::string lab_scene_path() {
+  return ICUB_TWIN_MODELS_DIR "/scenes/lab.yaml";
 }
 
 }  // namespace icub::sim

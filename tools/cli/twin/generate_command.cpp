@@ -27,9 +27,9 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset",    "out",  "seed",   "frames", "categories",
-                                       "instances", "sets", "cue",    "masks",  "depth",
-                                       "shard",     "jobs", "resume", "verify"};
+const std::vector<std::string> kFields{"preset",    "out",  "seed",   "frames",      "categories",
+                                       "instances", "sets", "cue",    "masks",       "depth",
+                                       "shard",     "jobs", "resume", "backgrounds", "verify"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -248,7 +248,8 @@ void register_generate_command(CLI::App& app) {
                       "transformations); crops scale with the width");
   command->add_flag("--dry-run", args->dry_run,
                     "Print the plan (sequences, frames, disk estimate) and write nothing");
-  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)")
+  command
+      ->add_option("--scene", args->scene, "Scene file (default: the lab, models/scenes/lab.yaml)")
       ->check(input_file());
   command->callback([args] { run_generate(*args); });
 }

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "sim/model/scene_spec.hpp"
 
@@ -27,6 +28,9 @@ struct AcquisitionDay {
   double camera_noise_sigma = 2.0;  // grey levels, Gaussian sensor noise (0: none)
   double camera_blur_sigma = 0.0;   // px (0: none)
   double exposure_gain_jitter = 0.1;  // relative, ±
+  // A directory of the user's photos, hung as the lab's posters (sim/lab/lab_photos.hpp); empty:
+  // the scene's own (procedural) posters.
+  std::string backgrounds{};
   void check() const;
 };
 

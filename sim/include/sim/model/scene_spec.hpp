@@ -23,8 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/lab/lab_spec.hpp"
+
 namespace icub::sim {
 
+// The lab around the robot (furniture, posters, window, ceiling lights): sim/lab/lab_spec.hpp.
 // A surface look: a flat colour, optionally modulated by a procedural texture.
 struct SurfaceSpec {
   Eigen::Vector3d colour{0.6, 0.6, 0.6};  // RGB in [0, 1]
@@ -104,6 +107,18 @@ struct PersonSpec {
   std::uint64_t look_seed = 1;             // clothes, skin, hair and build
 };
 
+// People stand (and walk) this far from the robot, m: nearer they would crowd the demonstration,
+// farther they would be through the wall of an ordinary lab.
+inline constexpr double kMinPersonDistance = 1.0;
+inline constexpr double kMaxPersonDistance = 4.5;
+inline constexpr std::size_t kMaxPeople = 8;
+struct RoomSpec;
+// Throws icub::Error naming `field` + ".<member>": the name, the distance from the robot (of
+// the position and of the whole walk), speed > 0, inside the room.
+void check_person(const PersonSpec& person, const RoomSpec& room, const std::string& field);
+// Every person (fields "people[i]...") and unique names.
+void check_people(const std::vector<PersonSpec>& people, const RoomSpec& room);
+
 // Small random perturbations of the scene's look, reproducible from `seed`.
 struct VariationSpec {
   unsigned seed = 0;             // 0 together with zero amplitudes: no variation
@@ -128,7 +143,8 @@ struct SceneSpec {
   std::vector<LightSpec> lights = {LightSpec{}};
   std::vector<SceneObjectSpec> objects;
   ClutterSpec clutter;
-  std::vector<PersonSpec> people;
+  LabSpec lab;                     // the furniture around the table (empty: a plain room)
+  std::vector<PersonSpec> people;  // read and checked here, built by add_people
   RobotSpec robot;
   VariationSpec variation;
 
@@ -143,5 +159,7 @@ SceneSpec parse_scene_spec(const std::string& yaml_text, const std::string& sour
 
 // The default scene, models/scenes/tabletop.yaml of the source tree.
 std::string default_scene_path();
+// The lab scene, models/scenes/lab.yaml of the source tree: the dataset presets' default.
+std::string lab_scene_path();
 
 }  // namespace icub::sim

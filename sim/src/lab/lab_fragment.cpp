@@ -131,8 +131,17 @@ class LabWriter {
   }
 
   LabPart build() {
+    if (!lab_.props.empty()) {  // a lab has a ceiling (the plain room is open above the walls)
+      const double e = room_.half_extent;
+      PropWriter ceiling(part_.fragment, "ceiling", {0, 0, room_.wall_height + 0.01}, 0.0);
+      ceiling.box({0, 0, 0}, {e, e, 0.01}, {0.9, 0.9, 0.88});
+    }
     for (std::size_t i = 0; i < lab_.props.size(); ++i)
       write(lab_.props[i], "lab.props[" + std::to_string(i) + "]");
+    // One static body without collidable geoms: MuJoCo's broad phase skips it, where the same
+    // geoms in the world body would be paired with every robot body at every step.
+    part_.fragment.worldbody =
+        "<body name=\"" + std::string(kLabBody) + "\">\n" + part_.fragment.worldbody + "</body>\n";
     return std::move(part_);
   }
 

@@ -85,6 +85,7 @@ std::vector<double> lab_size(const LabProp& prop) {
 void check_lab_prop(const LabProp& prop, const RoomSpec& room, const std::string& field) {
   const LabPlacement placement = placement_of(prop.kind);
   const std::vector<double> size = lab_size(prop);
+  require(prop.name != "ceiling", field + ".name", "'ceiling' is the lab's own (the ceiling)");
   const std::size_t expected = placement == LabPlacement::floor ? 3 : 2;
   require(valid_name(prop.name), field + ".name",
           "must be 1-64 letters, digits, '_' or '-', got '" + prop.name + "'");

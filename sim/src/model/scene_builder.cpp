@@ -205,6 +205,7 @@ BuiltScene build_scene(const SceneSpec& input, const SceneBuildOptions& options)
       throw;
     }
     built.fragment.append(lab.fragment);
+    built.labels.push_back({kLabBody, segmentation_id::room});
     for (const std::string& body : lab.object_bodies)
       built.labels.push_back({body, segmentation_id::room});
   }

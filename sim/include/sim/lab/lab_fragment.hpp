@@ -1,5 +1,5 @@
 // lab_fragment — the MJCF of a LabSpec (sim/lab/lab_spec.hpp): every prop as visual-only geoms of
-// the world body (so the renderer labels them `room`), boxes and cylinders with seeded colours,
+// one static body, kLabBody (the scene labels it `room`), boxes and cylinders with seeded colours,
 // textured panels (box meshes whose front face carries the whole texture: monitor screens,
 // posters, the whiteboard, the view through a window) and the lights the props bring: a
 // directional daylight through each window and a downward light under each lit ceiling panel.
@@ -18,6 +18,9 @@
 #include "sim/model/scene_spec.hpp"
 
 namespace icub::sim {
+
+// The static body that holds the whole lab (label it `room`).
+inline constexpr const char* kLabBody = "lab";
 
 struct LabPart {
   MjcfFragment fragment;

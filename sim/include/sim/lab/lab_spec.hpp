@@ -78,19 +78,19 @@ struct LabProp {
   LabPropKind kind = LabPropKind::desk;
   std::string name;                    // unique among the props (geom prefix "lab_<name>")
   Eigen::Vector2d position{2.0, 0.0};  // floor props and ceiling lights: (x, y), m
-  std::optional<double> elevation;     // floor props: base height (unset: the kind's default)
-  std::optional<double> yaw;           // floor props: the front's direction, rad (unset: robot)
+  std::optional<double> elevation{};   // floor props: base height (unset: the kind's default)
+  std::optional<double> yaw{};         // floor props: the front's direction, rad (unset: robot)
   LabWall wall = LabWall::front;       // wall props
   double at = 0.0;                     // wall props: position along the wall, m
-  std::optional<double> height;        // wall props: centre height, m (unset: the kind's)
-  std::vector<double> size;            // empty: the kind's default (see the header comment)
+  std::optional<double> height{};      // wall props: centre height, m (unset: the kind's)
+  std::vector<double> size{};          // empty: the kind's default (see the header comment)
   std::uint64_t seed = 1;              // colours, texture, the shelf's primitive objects
   bool on = true;                      // ceiling lights and monitors: lit
   double intensity = -1.0;             // window daylight / ceiling light; < 0: the kind's
-  std::optional<LabScreen> screen;     // monitors (unset: from the seed)
-  std::vector<std::string> objects;    // shelves: catalogue objects on the boards
-  std::optional<Eigen::Vector3d> light_direction;  // window: daylight direction (unset: inward)
-  Eigen::Vector3d light_colour{1.0, 0.96, 0.88};   // window daylight / ceiling light colour
+  std::optional<LabScreen> screen{};   // monitors (unset: from the seed)
+  std::vector<std::string> objects{};  // shelves: catalogue objects on the boards
+  std::optional<Eigen::Vector3d> light_direction{};  // window: daylight direction (unset: inward)
+  Eigen::Vector3d light_colour{1.0, 0.96, 0.88};     // window daylight / ceiling light colour
   int photo = -1;  // posters with photos: which photo (−1: the poster's ordinal), modulo count
 };
 
@@ -101,10 +101,10 @@ inline constexpr std::size_t kMaxShelfObjects = 12;
 inline constexpr std::size_t kMaxSceneLights = 6;
 
 struct LabSpec {
-  std::vector<LabProp> props;
+  std::vector<LabProp> props{};
   // Photos for the posters: a directory of PNG/JPEG files (sim/lab/lab_photos.hpp); empty: the
   // posters are procedural. Relative paths in a scene file are relative to the file.
-  std::string photos;
+  std::string photos{};
 };
 
 struct RoomSpec;

@@ -2,7 +2,8 @@
 //
 // A scene is a value: the table (size, height, position, surface colour/texture), the room (floor
 // and wall colours/textures), the lights, the catalogue objects with their poses, optional seeded
-// clutter, the robot options (URDF override, eye-camera resolution and focal length) and a
+// clutter, the lab's furniture around the table (`lab:`, docs/lab.md), the people in the room
+// (`people:`), the robot options (URDF override, eye-camera resolution and focal length) and a
 // variation seed. `SceneBuilder` turns it into MJCF; `World` owns the compiled result. Every field
 // has a default, so `SceneSpec{}` is a valid (empty-table) scene, and `check()` names a bad field.
 // World conventions: +x forward from the robot, +y left, +z up, metres and radians; the robot
@@ -99,12 +100,12 @@ struct RobotSpec {
 // A person standing or walking in the room behind the table (not the demonstrator of human
 // mode): built by add_people (sim/model/person_fragment.hpp), read from the scene's `people:`.
 struct PersonSpec {
-  std::string name;                        // unique among the scene's people (body prefix)
-  Eigen::Vector2d position{2.5, 0.5};      // where the feet stand on the floor (x, y), m
-  double facing = 3.14159265358979;        // yaw of the body about +z, rad (π: facing the robot)
-  std::optional<Eigen::Vector2d> walk_to;  // if set, walks back and forth to this point (x, y)
-  double speed = 0.8;                      // walking speed, m/s (> 0)
-  std::uint64_t look_seed = 1;             // clothes, skin, hair and build
+  std::string name;                          // unique among the scene's people (body prefix)
+  Eigen::Vector2d position{2.5, 0.5};        // where the feet stand on the floor (x, y), m
+  double facing = 3.14159265358979;          // yaw of the body about +z, rad (π: facing the robot)
+  std::optional<Eigen::Vector2d> walk_to{};  // if set, walks back and forth to this point (x, y)
+  double speed = 0.8;                        // walking speed, m/s (> 0)
+  std::uint64_t look_seed = 1;               // clothes, skin, hair and build
 };
 
 // People stand (and walk) this far from the robot, m: nearer they would crowd the demonstration,

@@ -127,9 +127,9 @@ TEST(LabSpec, ErrorsNameFileLineAndField) {
 
 TEST(LabSpec, TooManyLightsAreRefused) {
   std::string yaml = "room: {half_extent: 4.5}\nlab:\n  props:\n";
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < 6; ++i)
     yaml += "    - {kind: ceiling_light, position: [" + std::to_string(1.0 + 0.5 * i) + ", 0]}\n";
-  // The default two lights of a scene plus five panels: seven, one too many.
+  // The scene's default light plus six panels: seven, one too many.
   EXPECT_NE(parse_error(yaml).find("scene.yaml: lights: at most 6 lights"), std::string::npos)
       << parse_error(yaml);
 }

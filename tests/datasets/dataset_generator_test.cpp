@@ -505,9 +505,10 @@ TEST(GeneratorOptionsTable, OneNamePerFieldAndErrorsNameIt) {
   const auto& table = GeneratorOptions::table();
   std::vector<std::string> names;
   for (const auto& field : table.fields()) names.push_back(field.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height",
-                                             "shard", "categories", "instances", "sets", "cue",
-                                             "masks", "depth", "jobs", "resume", "verify"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"preset", "out", "seed", "frames", "width", "height", "shard",
+                                      "categories", "instances", "sets", "cue", "masks", "depth",
+                                      "backgrounds", "jobs", "resume", "verify"}));
   GeneratorOptions o;
   table.set(o, "preset", "categorization");
   table.set(o, "out", "data");

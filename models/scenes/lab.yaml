@@ -50,11 +50,11 @@ lab:
     - {kind: whiteboard, name: whiteboard, wall: front, at: -0.9, height: 1.5, seed: 54}
     - {kind: door, name: door, wall: front, at: -3.6, seed: 55}
     - {kind: poster, name: poster_c, wall: left, at: 3.2, height: 1.7, seed: 56}
-    # Fluorescent panels; two of them light the room (the others are panels only).
-    - {kind: ceiling_light, name: ceiling_a, position: [1.6, -1.0], intensity: 0.12}
+    # Fluorescent panels; one of them also lights the room (each light costs render time).
+    - {kind: ceiling_light, name: ceiling_a, position: [1.6, -1.0], intensity: 0.0}
     - {kind: ceiling_light, name: ceiling_b, position: [1.6, 1.0], intensity: 0.0}
     - {kind: ceiling_light, name: ceiling_c, position: [3.2, -1.0], intensity: 0.0}
-    - {kind: ceiling_light, name: ceiling_d, position: [3.2, 1.0], intensity: 0.12}
+    - {kind: ceiling_light, name: ceiling_d, position: [3.2, 1.0], intensity: 0.18}
 
 people:                          # built by add_people; one walks along the aisle
   - {name: colleague, position: [1.7, 1.3], facing: 2.6, look_seed: 1}

@@ -1,11 +1,11 @@
 // Acquisition days (sim/exploration/acquisition_day.hpp): the variation setting of one
 // iCubWorld-style acquisition day, applied to the scene spec (lights, background colours and
-// textures, clutter, object look) and to each captured image (exposure, blur, sensor noise).
+// textures, clutter, object look) and to the eye cameras (read noise, lens blur, where the white
+// balance starts the day).
 #include "sim/exploration/acquisition_day.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "common/error.hpp"
@@ -43,12 +43,6 @@ Eigen::Vector3d jitter_direction(const Eigen::Vector3d& direction, double jitter
   return Eigen::AngleAxisd(angle, axis.normalized()) * direction;
 }
 
-// The day's exposure gain: fixed for the whole day (one camera setting).
-double exposure_gain(const AcquisitionDay& day) {
-  DayRandom random(day.seed, 0xE7905E);
-  return 1.0 + random.uniform(-day.exposure_gain_jitter, day.exposure_gain_jitter);
-}
-
 void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw usage_error(message, "AcquisitionDay." + field);
 }
@@ -66,12 +60,12 @@ void AcquisitionDay::check() const {
   require(background_colour_jitter >= 0.0 && background_colour_jitter <= 0.5,
           "background_colour_jitter", "must lie in [0, 0.5]");
   require(clutter_objects >= 0 && clutter_objects <= 10, "clutter_objects", "must lie in [0, 10]");
-  require(camera_noise_sigma >= 0.0 && camera_noise_sigma <= 50.0, "camera_noise_sigma",
-          "must lie in [0, 50] grey levels");
+  require(camera_noise_sigma >= 0.0 && camera_noise_sigma <= 1000.0, "camera_noise_sigma",
+          "must lie in [0, 1000] electrons");
   require(camera_blur_sigma >= 0.0 && camera_blur_sigma <= 10.0, "camera_blur_sigma",
           "must lie in [0, 10] px");
-  require(exposure_gain_jitter >= 0.0 && exposure_gain_jitter < 1.0, "exposure_gain_jitter",
-          "must lie in [0, 1)");
+  require(camera_white_balance_jitter >= 0.0 && camera_white_balance_jitter <= 0.5,
+          "camera_white_balance_jitter", "must lie in [0, 0.5]");
 }
 
 SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day) {
@@ -103,24 +97,33 @@ SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day) {
   return scene;
 }
 
-void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t frame_seed) {
+CameraSensorParameters camera_parameters(const AcquisitionDay& day) {
+  CameraSensorParameters camera;
+  camera.read_noise_electrons = day.camera_noise_sigma;
+  camera.lens_blur_sigma_px = day.camera_blur_sigma;
+  return camera;
+}
+
+std::pair<double, double> white_balance_start(const AcquisitionDay& day) {
+  DayRandom random(day.seed, 0xA3B);
+  const double j = day.camera_white_balance_jitter;
+  const double red = 1.0 + random.uniform(-j, j);
+  return {red, 1.0 + random.uniform(-j, j)};
+}
+
+void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t frame_seed,
+                          double focal_px) {
   if (bgr.empty()) return;
   if (bgr.type() != CV_8UC3) throw Error("camera effects need a CV_8UC3 image").field("bgr");
-  const double gain = exposure_gain(day);
-  const bool noisy = day.camera_noise_sigma > 0.0;
-  if (day.camera_blur_sigma > 0.0) cv::GaussianBlur(bgr, bgr, cv::Size(), day.camera_blur_sigma);
-  if (!noisy) {
-    if (gain != 1.0) bgr.convertTo(bgr, CV_8UC3, gain);
-    return;
-  }
-  // Gain and noise in one pass over a float image, saturated back to 8 bits.
-  cv::Mat noise(bgr.size(), CV_32FC3);
-  cv::RNG rng(frame_seed);
-  rng.fill(noise, cv::RNG::NORMAL, 0.0, day.camera_noise_sigma);
-  cv::Mat value;
-  bgr.convertTo(value, CV_32FC3, gain);
-  value += noise;
-  value.convertTo(bgr, CV_8UC3);
+  day.check();
+  // The iCub's calibrated eye (fx 219 px at 320×240) when no focal length is given.
+  const double focal = focal_px > 0.0 ? focal_px : 219.0 * bgr.cols / 320.0;
+  const auto [red, blue] = white_balance_start(day);
+  CameraSensor sensor(camera_parameters(day), frame_seed, red, blue);
+  const cv::Mat light = CameraSensor::linear_from_render(bgr);
+  constexpr double kFrameInterval = 1.0 / 20.0;  // SessionOutputs' default frame rate
+  sensor.settle_exposure(light, focal, kFrameInterval);
+  bgr = sensor.capture(light, focal, kFrameInterval);
 }
 
 }  // namespace icub::sim

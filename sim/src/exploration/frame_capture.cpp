@@ -32,12 +32,14 @@ bool any_id(const cv::Mat& segmentation, const std::vector<int>& ids) {
       perception::ImageBox{0, 0, double(segmentation.cols), double(segmentation.rows)}, 0);
 }
 
-// A per-eye seed, so the two eyes do not share their noise.
-std::uint64_t eye_seed(std::uint64_t frame_seed, int eye) {
-  std::uint64_t z = frame_seed + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(eye + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
+ViewSample view_of(const CameraImage& image, const Pose& object, const Eigen::Vector3d& centre,
+                   const ObjectSpec& spec) {
+  ViewSample view;
+  view.world_from_camera = image.world_from_camera;
+  view.object_centre = centre;
+  view.object_rotation = object.rotation;
+  view.object_radius = spec.size.norm() / 2.0;
+  return view;
 }
 
 }  // namespace
@@ -96,7 +98,6 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   CameraImage left = renderer.render(request.left_camera, left_request);
   frame.K = left.K;
   frame.world_from_camera = left.world_from_camera;
-  frame.rgb = left.rgb;
   if (out.depth) frame.depth = left.depth;
 
   int visible_pixels = 0;
@@ -127,22 +128,39 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   const Eigen::Vector2d uv = left.project(centre);
   frame.object_centre_px = cv::Point2d(uv.x(), uv.y());
 
+  CameraImage right;
   if (out.right_eye) {
     RenderRequest right_request;
     right_request.width = out.width;
     right_request.height = out.height;
-    CameraImage right = renderer.render(request.right_camera, right_request);
-    frame.right_rgb = right.rgb;
+    right = renderer.render(request.right_camera, right_request);
     frame.right_K = right.K;
     frame.right_world_from_camera = right.world_from_camera;
   }
   frame.joints = joint_positions(world);
 
-  if (request.day != nullptr) {
-    apply_camera_effects(frame.rgb, *request.day, eye_seed(request.frame_seed, 0));
-    if (!frame.right_rgb.empty())
-      apply_camera_effects(frame.right_rgb, *request.day, eye_seed(request.frame_seed, 1));
+  if (request.day == nullptr) {
+    frame.rgb = left.rgb;
+    frame.right_rgb = right.rgb;
+    return frame;
   }
+  EyeCameras one_frame;
+  EyeCameras& cameras = request.cameras != nullptr ? *request.cameras : one_frame;
+  if (!cameras.started()) {
+    const auto [red, blue] = white_balance_start(*request.day);
+    cameras.start(camera_parameters(*request.day), request.frame_seed, red, blue);
+  }
+  const double nominal_interval = 1.0 / out.frame_rate;
+  const double interval = cameras.has_previous() && world.time() > cameras.previous_time() + 1e-9
+                              ? world.time() - cameras.previous_time()
+                              : nominal_interval;
+  frame.rgb = cameras.expose(0, world, renderer, request.left_camera, left,
+                             view_of(left, pose, centre, spec), interval);
+  if (out.right_eye) {
+    frame.right_rgb = cameras.expose(1, world, renderer, request.right_camera, right,
+                                     view_of(right, pose, centre, spec), interval);
+  }
+  cameras.finish_frame(world);
   return frame;
 }
 

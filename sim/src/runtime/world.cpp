@@ -1,5 +1,6 @@
 #include "sim/runtime/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -253,6 +254,35 @@ void World::restore_state(const WorldState& state) {
     throw Error("restoring a world state that belongs to another world");
   }
   mj_copyData(data_.get(), model_.get(), state.data_.get());
+}
+
+KinematicState World::kinematic_state() const {
+  const mjModel& m = *model_;
+  KinematicState state;
+  state.time = data_->time;
+  state.qpos.assign(data_->qpos, data_->qpos + m.nq);
+  state.mocap_pos.assign(data_->mocap_pos, data_->mocap_pos + 3 * m.nmocap);
+  state.mocap_quat.assign(data_->mocap_quat, data_->mocap_quat + 4 * m.nmocap);
+  return state;
+}
+
+void World::set_kinematic_state(const KinematicState& state) {
+  const mjModel& m = *model_;
+  if (state.qpos.size() != static_cast<size_t>(m.nq) ||
+      state.mocap_pos.size() != static_cast<size_t>(3 * m.nmocap) ||
+      state.mocap_quat.size() != static_cast<size_t>(4 * m.nmocap)) {
+    throw Error("the kinematic state does not fit this world's model").field("KinematicState");
+  }
+  std::copy(state.qpos.begin(), state.qpos.end(), data_->qpos);
+  std::copy(state.mocap_pos.begin(), state.mocap_pos.end(), data_->mocap_pos);
+  std::copy(state.mocap_quat.begin(), state.mocap_quat.end(), data_->mocap_quat);
+  update_positions();
+}
+
+void World::update_positions() {
+  mj_kinematics(model_.get(), data_.get());
+  mj_comPos(model_.get(), data_.get());
+  mj_camlight(model_.get(), data_.get());
 }
 
 }  // namespace icub::sim

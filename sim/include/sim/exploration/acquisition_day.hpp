@@ -1,15 +1,18 @@
 // Acquisition days — the variation setting of one iCubWorld-style acquisition day (lighting,
-// background, clutter, object look, camera noise/blur/exposure), applied to the scene spec and
+// background, clutter, object look, the eye cameras' settings), applied to the scene spec and
 // to each captured image: same day seed → same look.
 //
 //   AcquisitionDay day;  day.index = 2;  day.seed = 7;
 //   SceneSpec scene = apply_day(load_scene_spec(path), day);
-//   apply_camera_effects(frame_bgr, day, frame_seed);
+//   CameraSensorParameters camera = camera_parameters(day);    // sim/camera/camera_sensor.hpp
+//   apply_camera_effects(frame_bgr, day, frame_seed);          // one still through the camera
 #pragma once
 
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <utility>
 
+#include "sim/camera/camera_sensor.hpp"
 #include "sim/model/scene_spec.hpp"
 
 namespace icub::sim {
@@ -22,17 +25,28 @@ struct AcquisitionDay {
   double light_colour_jitter = 0.08;     // per channel, ±
   double light_direction_jitter = 0.4;   // rad, ±
   double background_colour_jitter = 0.15;
-  int clutter_objects = 2;          // structured clutter on the table behind the scene
-  bool object_day_look = true;      // objects get the day's texture variation (object_fragment.hpp)
-  double camera_noise_sigma = 2.0;  // grey levels, Gaussian sensor noise (0: none)
-  double camera_blur_sigma = 0.0;   // px (0: none)
-  double exposure_gain_jitter = 0.1;  // relative, ±
+  int clutter_objects = 2;      // structured clutter on the table behind the scene
+  bool object_day_look = true;  // objects get the day's texture variation (object_fragment.hpp)
+  // The eye cameras (sim/camera/camera_sensor.hpp, docs/camera.md); the rest of their settings
+  // are the camera's own (CameraSensorParameters' defaults).
+  double camera_noise_sigma = 15.0;  // the sensor's read noise, electrons r.m.s. (0: none)
+  double camera_blur_sigma = 0.0;    // the lens's blur, Gaussian sigma in px (0: sharp)
+  // Where the auto white balance starts the day (the lab's light differs from day to day): red
+  // and blue gains each 1 ± this (relative), seeded by the day; it adapts from there.
+  double camera_white_balance_jitter = 0.1;
   void check() const;
 };
 
 // Applies the day's scene variations (lights, colours, clutter, object look) to a scene spec.
 SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day);
-// Applies the day's camera effects (exposure, blur, noise) to a BGR frame, seeded per frame.
-void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t frame_seed);
+// The eye cameras' parameters on this day.
+CameraSensorParameters camera_parameters(const AcquisitionDay& day);
+// The auto white balance's red and blue gains at the start of the day.
+std::pair<double, double> white_balance_start(const AcquisitionDay& day);
+// One still BGR render through the day's camera, as its first frame: auto exposure settled on
+// it, white balance at the day's start, noise seeded by `frame_seed`. `focal_px` ≤ 0: the
+// iCub's calibrated focal length (219 px at 320 columns) scaled to the image width.
+void apply_camera_effects(cv::Mat& bgr, const AcquisitionDay& day, std::uint64_t frame_seed,
+                          double focal_px = 0.0);
 
 }  // namespace icub::sim

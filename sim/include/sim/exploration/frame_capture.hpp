@@ -12,13 +12,18 @@
 //     fraction is 1 whenever the object is seen;
 //   - object_centre_px: the projection of the centre of the object's bounding box;
 //   - joints by official name, the camera pose and K, the time;
-//   - finally the day's camera effects (exposure, blur, noise) on the RGB images, after
-//     segmentation, seeded per frame.
+//   - finally the eye images through the eye cameras (sim/camera/eye_cameras.hpp): linear light,
+//     vignetting, the exposure's motion blur (sub-frames rendered between the previous frame's
+//     state and this one when the image moved), auto exposure and white balance, Bayer mosaic,
+//     noise, ADC, demosaicing, tone curve. The session's EyeCameras carry the cameras' state from
+//     frame to frame; without them each frame is a first frame (no adaptation, no motion blur).
+//     The ground truth (segmentation, boxes, depth) is that of the frame's instant.
 // The detector or the kinematics then supply the detected box: set_detected_box fills
 // box_detected, the IoU with the true box and the square crop around the detected box.
 //
 //   FrameCaptureRequest request;  request.object = "held";  request.outputs = options.outputs;
 //   request.day = &options.day;   request.frame_seed = seed ^ index;
+//   request.cameras = &cameras;   // the session's EyeCameras
 //   Frame frame = capture_frame(world, renderer, request);
 //   set_detected_box(frame, detection_box, crop_side_for(outputs, CropMode::human));
 #pragma once
@@ -30,6 +35,7 @@
 #include <vector>
 
 #include "perception/image_crop.hpp"
+#include "sim/camera/eye_cameras.hpp"
 #include "sim/exploration/acquisition_day.hpp"
 #include "sim/exploration/frame.hpp"
 #include "sim/runtime/camera_renderer.hpp"
@@ -40,8 +46,11 @@ namespace icub::sim {
 struct FrameCaptureRequest {
   std::string object;                   // scene name of the shown object (World::object)
   SessionOutputs outputs;               // image size, which images to keep, right eye
-  const AcquisitionDay* day = nullptr;  // camera effects; nullptr: none
-  std::uint64_t frame_seed = 0;         // seeds the camera noise of this frame
+  const AcquisitionDay* day = nullptr;  // the eye cameras' day; nullptr: the renders as they are
+  // The session's eye cameras (started on their first frame from the day and frame_seed);
+  // nullptr: a camera for this frame alone, seeded by frame_seed.
+  EyeCameras* cameras = nullptr;
+  std::uint64_t frame_seed = 0;
   std::string left_camera = "left_eye", right_camera = "right_eye";
   // Segmentation ids that may hide the object (human: segmentation_id::demonstrator, robot:
   // segmentation_id::robot) and a callback rendering the left-eye segmentation (CV_32S, same

@@ -15,6 +15,7 @@
 //   icub::sim::Pose mug = world.object_pose("mug");
 //   bool touching = world.in_contact("mug", "table");
 //   icub::sim::WorldState saved = world.save_state();   // mj_copyData; restore_state(saved)
+//   icub::sim::KinematicState pose = world.kinematic_state();  // qpos + mocap poses only
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -53,6 +54,14 @@ class WorldState {
   friend class World;
   const mjModel* model_ = nullptr;  // the model the state belongs to
   DataPtr data_;
+};
+
+// The positions alone (joint coordinates, mocap poses) and the time they belong to: enough to
+// render the world as it was, e.g. the sub-frames of a camera exposure
+// (sim/camera/motion_blur.hpp).
+struct KinematicState {
+  double time = 0.0;
+  std::vector<double> qpos, mocap_pos, mocap_quat;
 };
 
 class World {
@@ -127,6 +136,13 @@ class World {
 
   WorldState save_state() const;
   void restore_state(const WorldState& state);
+  // Positions only: set_kinematic_state writes qpos and the mocap poses (velocities, controls and
+  // time untouched) and recomputes the position-dependent quantities a renderer reads (bodies,
+  // geoms, cameras, lights: mj_kinematics, mj_comPos, mj_camlight); contacts are left as they
+  // were. Restoring the state that was read before gives the same positions bit for bit.
+  KinematicState kinematic_state() const;
+  void set_kinematic_state(const KinematicState& state);
+  void update_positions();  // the position stage alone, after editing qpos or mocap poses
 
  private:
   void index_bodies();

@@ -168,7 +168,8 @@ void CameraSensor::settle_exposure(const cv::Mat& light, double focal_px, double
   }
 }
 
-cv::Mat CameraSensor::capture(const cv::Mat& light_in, double focal_px, double frame_interval_s) {
+cv::Mat CameraSensor::capture_raw(const cv::Mat& light_in, double focal_px,
+                                  double frame_interval_s) {
   if (light_in.type() != CV_32FC3) throw Error("the light must be CV_32FC3").field("light");
   if (light_in.rows < 2 || light_in.cols < 2)
     throw Error("the image is smaller than 2x2").field("light");
@@ -216,14 +217,6 @@ cv::Mat CameraSensor::capture(const cv::Mat& light_in, double focal_px, double f
       out[c] = static_cast<unsigned short>(std::clamp<long>(std::lround(balanced), 0, max_level));
     }
   }
-  cv::Mat bgr16 = demosaic_rggb(raw);
-  cv::Mat bgr(bgr16.size(), CV_8UC3);
-  for (int r = 0; r < bgr16.rows; ++r) {
-    const unsigned short* in = bgr16.ptr<unsigned short>(r);
-    unsigned char* out = bgr.ptr<unsigned char>(r);
-    for (int i = 0; i < 3 * bgr16.cols; ++i) out[i] = tone_[std::min<int>(in[i], max_level)];
-  }
-
   Metering metering;
   metering.mean = balanced_sum / (double(light.total()) * max_level);
   metering.blue = sums[0] / (std::max<long>(counts[0], 1) * double(max_level));
@@ -231,7 +224,24 @@ cv::Mat CameraSensor::capture(const cv::Mat& light_in, double focal_px, double f
   metering.red = sums[2] / (std::max<long>(counts[2], 1) * double(max_level));
   adapt(metering, frame_interval_s);
   ++frames_;
+  return raw;
+}
+
+cv::Mat CameraSensor::develop(const cv::Mat& raw) const {
+  if (raw.type() != CV_16U) throw Error("the read-out must be CV_16U").field("raw");
+  const cv::Mat bgr16 = demosaic_rggb(raw);
+  const int max_level = static_cast<int>(tone_.size()) - 1;
+  cv::Mat bgr(bgr16.size(), CV_8UC3);
+  for (int r = 0; r < bgr16.rows; ++r) {
+    const unsigned short* in = bgr16.ptr<unsigned short>(r);
+    unsigned char* out = bgr.ptr<unsigned char>(r);
+    for (int i = 0; i < 3 * bgr16.cols; ++i) out[i] = tone_[std::min<int>(in[i], max_level)];
+  }
   return bgr;
+}
+
+cv::Mat CameraSensor::capture(const cv::Mat& light, double focal_px, double frame_interval_s) {
+  return develop(capture_raw(light, focal_px, frame_interval_s));
 }
 
 }  // namespace icub::sim

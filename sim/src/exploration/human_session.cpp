@@ -212,6 +212,7 @@ class HumanSession final : public ExplorationSession {
     request.object = demonstrator_.object_scene_name;
     request.outputs = options_.common.outputs;
     request.day = &options_.common.day;
+    request.cameras = &cameras_;
     request.frame_seed =
         mix_seed(options_.common.seed ^ mix_seed(options_.common.day.seed, 0xda7), index_);
     request.occluder_ids = {segmentation_id::demonstrator};
@@ -299,6 +300,7 @@ class HumanSession final : public ExplorationSession {
   Demonstrator demonstrator_;
   std::unique_ptr<World> world_;
   std::unique_ptr<CameraRenderer> renderer_;
+  EyeCameras cameras_;  // the eye cameras' state from frame to frame
   std::unique_ptr<GazeController> gaze_;
   std::unique_ptr<SmoothTrajectory> trajectory_;
   perception::MotionDetector detector_;

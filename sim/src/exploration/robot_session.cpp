@@ -75,6 +75,7 @@ struct RobotSession::State {
   const ObjectSpec* object = nullptr;
   std::unique_ptr<World> world;
   std::unique_ptr<CameraRenderer> renderer;
+  EyeCameras cameras;  // the eye cameras' state from frame to frame
   std::unique_ptr<HandController> hand;
   std::unique_ptr<ArmController> arm;
   std::unique_ptr<GazeController> gaze;
@@ -296,6 +297,7 @@ Frame RobotSession::next_frame() {
   request.object = held_object_name;
   request.outputs = s.options.common.outputs;
   request.day = &s.options.common.day;
+  request.cameras = &s.cameras;
   request.frame_seed =
       mix_seed(s.options.common.seed ^ mix_seed(s.options.common.day.seed, 0xda7), s.index);
   request.occluder_ids = {segmentation_id::robot};

@@ -48,8 +48,8 @@ TEST(AcquisitionDay, BadValuesNameTheField) {
   d.camera_blur_sigma = -0.5;
   EXPECT_EQ(field_of_check(d), "AcquisitionDay.camera_blur_sigma");
   d = {};
-  d.exposure_gain_jitter = 1.5;
-  EXPECT_EQ(field_of_check(d), "AcquisitionDay.exposure_gain_jitter");
+  d.camera_white_balance_jitter = 0.9;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.camera_white_balance_jitter");
 }
 
 TEST(AcquisitionDay, SameDaySameSceneAnotherDayAnotherScene) {
@@ -87,26 +87,34 @@ TEST(AcquisitionDay, CameraEffectsAreSeededPerFrame) {
   apply_camera_effects(c, day, 12);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);  // same frame seed, same pixels
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);   // another frame, other noise
-  // Noise of the asked sigma around the day's gain (one gain for the whole day).
-  cv::Scalar mean_a, sd_a, mean_c, sd_c;
-  cv::meanStdDev(a, mean_a, sd_a);
-  cv::meanStdDev(c, mean_c, sd_c);
-  EXPECT_NEAR(sd_a[0], day.camera_noise_sigma, 0.3);
-  EXPECT_NEAR(mean_a[0], mean_c[0], 0.5);
-  EXPECT_LE(std::abs(mean_a[0] / 120.0 - 1.0), day.exposure_gain_jitter + 0.01);
-  // No effects: the image is untouched; blur smooths an edge.
-  AcquisitionDay none = day;
-  none.camera_noise_sigma = 0.0;
-  none.exposure_gain_jitter = 0.0;
-  cv::Mat untouched = flat_image(90);
-  apply_camera_effects(untouched, none, 1);
-  EXPECT_EQ(cv::norm(untouched, flat_image(90), cv::NORM_INF), 0.0);
-  none.camera_blur_sigma = 2.0;
-  cv::Mat edge = flat_image(0);
+  // The centre of a flat grey: auto exposure brings it to mid grey (~118 after the tone curve,
+  // the corners darker by the vignetting), tinted only by the day's white-balance start.
+  const cv::Rect centre(30, 20, 20, 20);
+  cv::Scalar mean_a, sd_a;
+  cv::meanStdDev(a(centre), mean_a, sd_a);
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_NEAR(mean_a[ch], 118.0, 118.0 * (day.camera_white_balance_jitter + 0.08)) << ch;
+    EXPECT_GT(sd_a[ch], 0.3);  // shot and read noise
+    EXPECT_LT(sd_a[ch], 4.0);
+  }
+  EXPECT_LT(cv::mean(a(cv::Rect(0, 0, 4, 4)))[1], mean_a[1]);
+  // The day's white balance start differs between days, not between frames.
+  EXPECT_EQ(white_balance_start(day), white_balance_start(day_with_seed(3)));
+  EXPECT_NE(white_balance_start(day), white_balance_start(day_with_seed(4)));
+  AcquisitionDay neutral = day;
+  neutral.camera_white_balance_jitter = 0.0;
+  EXPECT_EQ(white_balance_start(neutral), std::make_pair(1.0, 1.0));
+  // The day's read noise and lens blur reach the camera; the blur smooths an edge.
+  neutral.camera_noise_sigma = 3.0;
+  EXPECT_EQ(camera_parameters(neutral).read_noise_electrons, 3.0);
+  neutral.camera_blur_sigma = 2.0;
+  cv::Mat edge = flat_image(30), sharp = flat_image(30);
   edge.colRange(40, 80).setTo(cv::Scalar(200, 200, 200));
-  apply_camera_effects(edge, none, 1);
-  EXPECT_GT(edge.at<cv::Vec3b>(30, 39)[0], 20);
-  EXPECT_LT(edge.at<cv::Vec3b>(30, 40)[0], 180);
+  edge.copyTo(sharp);
+  apply_camera_effects(edge, neutral, 1);
+  neutral.camera_blur_sigma = 0.0;
+  apply_camera_effects(sharp, neutral, 1);
+  EXPECT_GT(edge.at<cv::Vec3b>(30, 38)[1], sharp.at<cv::Vec3b>(30, 38)[1] + 10);
 }
 
 TEST(AcquisitionDay, RenderedDaysLookDifferentAndTheSameDayLooksTheSame) {

@@ -81,8 +81,13 @@ class CameraSensor {
   // The 8-bit BGR image of `light` (CV_32FC3, linear; what reached the sensor, averaged over
   // the exposure) with the current settings, then the metering of it moves the settings for the
   // next frame. `focal_px` (the lens's focal length in pixels) sets the vignetting's field
-  // angles; `frame_interval_s` bounds the shutter.
+  // angles; `frame_interval_s` bounds the shutter. capture = develop(capture_raw).
   cv::Mat capture(const cv::Mat& light, double focal_px, double frame_interval_s);
+  // The sensor's read-out alone: the white-balanced RGGB mosaic in ADC levels (CV_16U, 0 …
+  // 2^adc_bits − 1), metered like capture.
+  cv::Mat capture_raw(const cv::Mat& light, double focal_px, double frame_interval_s);
+  // Demosaicing and the tone curve: the 8-bit BGR image of a read-out.
+  cv::Mat develop(const cv::Mat& raw) const;
 
   // sRGB decode of a CV_8UC3 render into CV_32FC3 linear light (and back, for the tone curve).
   static cv::Mat linear_from_render(const cv::Mat& bgr);

@@ -66,6 +66,8 @@ void AcquisitionDay::check() const {
           "must lie in [0, 10] px");
   require(camera_white_balance_jitter >= 0.0 && camera_white_balance_jitter <= 0.5,
           "camera_white_balance_jitter", "must lie in [0, 0.5]");
+  require(camera_vignetting_strength >= 0.0 && camera_vignetting_strength <= 2.0,
+          "camera_vignetting_strength", "must lie in [0, 2]");
 }
 
 SceneSpec apply_day(SceneSpec scene, const AcquisitionDay& day) {
@@ -101,6 +103,7 @@ CameraSensorParameters camera_parameters(const AcquisitionDay& day) {
   CameraSensorParameters camera;
   camera.read_noise_electrons = day.camera_noise_sigma;
   camera.lens_blur_sigma_px = day.camera_blur_sigma;
+  camera.vignetting_strength = day.camera_vignetting_strength;
   return camera;
 }
 

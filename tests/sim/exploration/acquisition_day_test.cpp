@@ -50,6 +50,9 @@ TEST(AcquisitionDay, BadValuesNameTheField) {
   d = {};
   d.camera_white_balance_jitter = 0.9;
   EXPECT_EQ(field_of_check(d), "AcquisitionDay.camera_white_balance_jitter");
+  d = {};
+  d.camera_vignetting_strength = -1.0;
+  EXPECT_EQ(field_of_check(d), "AcquisitionDay.camera_vignetting_strength");
 }
 
 TEST(AcquisitionDay, SameDaySameSceneAnotherDayAnotherScene) {
@@ -87,8 +90,8 @@ TEST(AcquisitionDay, CameraEffectsAreSeededPerFrame) {
   apply_camera_effects(c, day, 12);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);  // same frame seed, same pixels
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);   // another frame, other noise
-  // The centre of a flat grey: auto exposure brings it to mid grey (~118 after the tone curve,
-  // the corners darker by the vignetting), tinted only by the day's white-balance start.
+  // The centre of a flat grey: auto exposure brings it to mid grey (~118 after the tone curve),
+  // tinted only by the day's white-balance start.
   const cv::Rect centre(30, 20, 20, 20);
   cv::Scalar mean_a, sd_a;
   cv::meanStdDev(a(centre), mean_a, sd_a);
@@ -97,7 +100,13 @@ TEST(AcquisitionDay, CameraEffectsAreSeededPerFrame) {
     EXPECT_GT(sd_a[ch], 0.3);  // shot and read noise
     EXPECT_LT(sd_a[ch], 4.0);
   }
-  EXPECT_LT(cv::mean(a(cv::Rect(0, 0, 4, 4)))[1], mean_a[1]);
+  // Vignetting when the day turns it on: the corners darker than the centre.
+  AcquisitionDay vignetted = day;
+  vignetted.camera_vignetting_strength = 0.5;
+  EXPECT_EQ(camera_parameters(vignetted).vignetting_strength, 0.5);
+  cv::Mat v = flat_image(120);
+  apply_camera_effects(v, vignetted, 11);
+  EXPECT_LT(cv::mean(v(cv::Rect(0, 0, 4, 4)))[1], 0.8 * cv::mean(v(centre))[1]);
   // The day's white balance start differs between days, not between frames.
   EXPECT_EQ(white_balance_start(day), white_balance_start(day_with_seed(3)));
   EXPECT_NE(white_balance_start(day), white_balance_start(day_with_seed(4)));

@@ -6,12 +6,15 @@
 
 namespace icub::datasets {
 
+std::string preset_default_scene(DatasetPreset preset) {
+  return preset == DatasetPreset::transformations ? sim::default_scene_path()
+                                                  : sim::lab_scene_path();
+}
+
 SessionFactory exploration_session_factory(const std::string& scene_path) {
-  // The presets' default scene is the lab around the table (models/scenes/lab.yaml).
-  const std::string scene = scene_path.empty() ? sim::lab_scene_path() : scene_path;
-  return [scene](const PlannedSequence& s) -> std::unique_ptr<sim::ExplorationSession> {
+  return [scene_path](const PlannedSequence& s) -> std::unique_ptr<sim::ExplorationSession> {
     const sim::SessionCommon common{
-        .scene_path = scene,
+        .scene_path = scene_path.empty() ? preset_default_scene(s.key.preset) : scene_path,
         .object = s.object,
         .seed = s.seed,
         .day = s.day,

@@ -1,5 +1,6 @@
 // An example recognizer plugin (scenarios/recognizer_plugin.hpp): each crop becomes a 16×16
-// colour thumbnail, and the answer is the label whose mean thumbnail is closest. Built by the
+// colour thumbnail, zero-mean and unit-length (so a camera's exposure changes do not move it), and
+// the answer is the label whose mean thumbnail is closest. Built by the
 // project as build/examples/libtiny_image_recognizer.so:
 //   icub-twin run scenarios/on-the-fly-human.yaml --recognizer-plugin
 //   build/examples/libtiny_image_recognizer.so
@@ -90,7 +91,11 @@ class TinyImageRecognizer : public icub::scenarios::Recognizer {
     cv::Mat small, values;
     cv::resize(crop, small, cv::Size(16, 16), 0, 0, cv::INTER_AREA);
     small.reshape(1, 1).convertTo(values, CV_32F, 1.0 / 255.0);
-    return Eigen::Map<const Eigen::VectorXf>(values.ptr<float>(), values.cols);
+    Eigen::VectorXf t = Eigen::Map<const Eigen::VectorXf>(values.ptr<float>(), values.cols);
+    t.array() -= t.mean();
+    const float norm = t.norm();
+    if (norm > 1e-6f) t /= norm;
+    return t;
   }
 
   LearnerUpdate record(const std::string& what, const std::string& label, int examples,

@@ -269,7 +269,10 @@ void register_bench_generate_command(CLI::App& app) {
   command->add_option("--png-compression", args->png_compression, "PNG compression level 0-9")
       ->capture_default_str();
   command
-      ->add_option("--scene", args->scene, "Scene file (default: the lab, models/scenes/lab.yaml)")
+      ->add_option(
+          "--scene", args->scene,
+          "Scene file (default: the lab, models/scenes/lab.yaml; transformations: the plain room "
+          "of models/scenes/tabletop.yaml)")
       ->check(input_file());
   command->add_option("--json", args->json, "Write the figures as JSON to this file")
       ->check(output_file());

@@ -250,7 +250,10 @@ void register_generate_command(CLI::App& app) {
   command->add_flag("--dry-run", args->dry_run,
                     "Print the plan (sequences, frames, disk estimate) and write nothing");
   command
-      ->add_option("--scene", args->scene, "Scene file (default: the lab, models/scenes/lab.yaml)")
+      ->add_option(
+          "--scene", args->scene,
+          "Scene file (default: the lab, models/scenes/lab.yaml; transformations: the plain room "
+          "of models/scenes/tabletop.yaml)")
       ->check(input_file());
   command->callback([args] { run_generate(*args); });
 }

@@ -12,7 +12,6 @@ namespace {
 
 using recognition::CoderType;
 using recognition::ComparisonReport;
-using recognition::MethodResult;
 using recognition::PoolingType;
 
 PaperFigure figure(std::string section, std::string method, CoderType coder, PoolingType pooling,
@@ -59,23 +58,14 @@ std::vector<PaperFigure> figures_of(FidelitySet set) {
   return figures;
 }
 
-// The report row of a method: same coder, pooling and levels, no ablation settings.
-const MethodResult* find_row(const ComparisonReport& report, const PaperFigure& f) {
-  for (const MethodResult& row : report.rows)
+// The spread row of a method: same coder, pooling and levels, no ablation settings.
+const recognition::RowSpread* find_row(const std::vector<recognition::RowSpread>& rows,
+                                       const PaperFigure& f) {
+  for (const recognition::RowSpread& row : rows)
     if (row.external.empty() && row.method.coder == f.coder && row.method.pooling == f.pooling &&
         row.method.levels == f.levels && row.method.settings.empty())
       return &row;
   return nullptr;
-}
-
-std::pair<double, double> mean_and_std(const std::vector<double>& values) {
-  double sum = 0;
-  for (double v : values) sum += v;
-  const double mean = sum / double(values.size());
-  double squares = 0;
-  for (double v : values) squares += (v - mean) * (v - mean);
-  const double std = values.size() > 1 ? std::sqrt(squares / double(values.size() - 1)) : 0.0;
-  return {mean, std};
 }
 
 std::string points(double fraction, bool sign = false) {
@@ -135,38 +125,27 @@ FidelityTable fidelity_table(FidelitySet set, const std::vector<ComparisonReport
   table.twin_data = twin_data;
   table.seeds = static_cast<int>(runs.size());
   table.tolerance = tolerance;
-  const auto accuracies = [&](const PaperFigure& f) {
-    std::vector<double> values;
-    for (const ComparisonReport& report : runs) {
-      const MethodResult* row = find_row(report, f);
-      if (row == nullptr)
-        throw Error("the comparison has no row " + method_name(f) + " (needed for '" + f.method +
-                    "'); run it with the paper's methods")
-            .field("methods");
-      values.push_back(row->accuracy);
-    }
-    return values;
-  };
-  const PaperFigure* real_max = nullptr;
-  const PaperFigure* real_mlcw = nullptr;
+  // Mean, spread and the paired lift over max pooling per row (recognition/comparison.hpp).
+  const std::vector<recognition::RowSpread> spread = recognition::accuracy_spread(runs);
   for (const PaperFigure& f : paper_figures(set)) {
+    const recognition::RowSpread* twin = find_row(spread, f);
+    if (twin == nullptr)
+      throw Error("the comparison has no row " + method_name(f) + " (needed for '" + f.method +
+                  "'); run it with the paper's methods")
+          .field("methods");
     FidelityRow row;
     row.real = f;
-    std::tie(row.twin_mean, row.twin_std) = mean_and_std(accuracies(f));
+    row.twin_mean = twin->mean;
+    row.twin_std = twin->std;
     row.within = std::abs(row.difference()) <= tolerance + 1e-12;
     table.rows.push_back(row);
-    if (f.section == "pooling" && f.coder == CoderType::llc) {
-      if (f.pooling == PoolingType::max) real_max = &f;
-      if (f.pooling == PoolingType::mlcw) real_mlcw = &f;
+    if (f.section != "pooling" || f.coder != CoderType::llc) continue;
+    if (f.pooling == PoolingType::max) table.real_lift -= f.accuracy;
+    if (f.pooling == PoolingType::mlcw) {
+      table.real_lift += f.accuracy;
+      table.twin_lift_mean = twin->lift_mean.value_or(0.0);
+      table.twin_lift_std = twin->lift_std.value_or(0.0);
     }
-  }
-  if (real_max != nullptr && real_mlcw != nullptr) {
-    table.real_lift = real_mlcw->accuracy - real_max->accuracy;
-    const std::vector<double> with_mlcw = accuracies(*real_mlcw);
-    const std::vector<double> with_max = accuracies(*real_max);
-    std::vector<double> lifts;
-    for (std::size_t s = 0; s < with_mlcw.size(); ++s) lifts.push_back(with_mlcw[s] - with_max[s]);
-    std::tie(table.twin_lift_mean, table.twin_lift_std) = mean_and_std(lifts);
   }
   return table;
 }

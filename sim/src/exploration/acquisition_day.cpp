@@ -9,26 +9,13 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "exploration/day_random.hpp"
 #include "sim/lab/lab_day.hpp"
 
 namespace icub::sim {
 namespace {
 
-// Uniform numbers from a seeded mt19937_64 by hand (std distributions differ between standard
-// libraries; a day seed must mean the same look everywhere).
-class DayRandom {
- public:
-  DayRandom(std::uint64_t seed, std::uint64_t stream)
-      : engine_(seed * 0x9e3779b97f4a7c15ull ^ stream) {}
-  double uniform(double low, double high) {
-    const double unit = static_cast<double>(engine_() >> 11) / 9007199254740992.0;  // [0, 1)
-    return low + (high - low) * unit;
-  }
-  std::uint64_t next() { return engine_(); }
-
- private:
-  std::mt19937_64 engine_;
-};
+using detail::DayRandom;
 
 void jitter_colour(Eigen::Vector3d& colour, double amplitude, DayRandom& random) {
   for (int c = 0; c < 3; ++c)

@@ -6,22 +6,15 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "exploration/day_random.hpp"
 
 namespace icub::sim {
 namespace {
 
-class DayLabRandom {
+// The lab's own stream of the day seed (the scene's jitters use another).
+class DayLabRandom : public detail::DayRandom {
  public:
-  explicit DayLabRandom(std::uint64_t seed)
-      : engine_(seed * 0x9e3779b97f4a7c15ull ^ 0x1AB0DA7ull) {}
-  double uniform(double low, double high) {
-    const double unit = static_cast<double>(engine_() >> 11) / 9007199254740992.0;  // [0, 1)
-    return low + (high - low) * unit;
-  }
-  std::uint64_t next() { return engine_(); }
-
- private:
-  std::mt19937_64 engine_;
+  explicit DayLabRandom(std::uint64_t seed) : DayRandom(seed, 0x1AB0DA7ull) {}
 };
 
 // How far a prop of each kind wanders between days: position (m) and yaw (rad).

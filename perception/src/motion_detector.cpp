@@ -53,6 +53,24 @@ void clear_edge(cv::Mat& mask, int margin) {
   mask.colRange(std::max(0, cols - margin), cols).setTo(0);
 }
 
+// |image − reference| less what a misregistration of `error_px` pixels explains: error_px times
+// the reference's local slope (grey levels per pixel, |∂x| + |∂y|); saturates at 0. Flat regions
+// keep their full difference, edges only what a shift of error_px cannot produce.
+cv::Mat registration_tolerant_difference(const cv::Mat& image, const cv::Mat& reference,
+                                         double error_px) {
+  cv::Mat difference;
+  cv::absdiff(image, reference, difference);
+  if (error_px <= 0.0) return difference;
+  cv::Mat dx, dy;
+  cv::Sobel(reference, dx, CV_16S, 1, 0);
+  cv::Sobel(reference, dy, CV_16S, 0, 1);
+  cv::convertScaleAbs(dx, dx, error_px / 8.0);  // the 3×3 Sobel filter is 8× the slope
+  cv::convertScaleAbs(dy, dy, error_px / 8.0);
+  cv::subtract(difference, dx, difference);
+  cv::subtract(difference, dy, difference);
+  return difference;
+}
+
 ImageBox blend(const ImageBox& old_box, const ImageBox& new_box, double weight) {
   return {old_box.x + weight * (new_box.x - old_box.x),
           old_box.y + weight * (new_box.y - old_box.y),
@@ -67,6 +85,8 @@ void MotionDetectorOptions::check() const {
   if (!(difference_threshold > 0.0 && difference_threshold < 255.0))
     throw bad_option("must be in (0, 255)", "difference_threshold");
   if (border_margin < 0) throw bad_option("must be ≥ 0", "border_margin");
+  if (!(registration_error_px >= 0.0 && registration_error_px <= 8.0))
+    throw bad_option("must be in [0, 8]", "registration_error_px");
   if (open_radius < 0) throw bad_option("must be ≥ 0", "open_radius");
   if (close_radius < 0) throw bad_option("must be ≥ 0", "close_radius");
   if (!(min_blob_fraction >= 0.0 && min_blob_fraction < 1.0))
@@ -98,6 +118,7 @@ void MotionDetector::reset() {
   previous_grey_.release();
   background_.reset();
   foreground_.release();
+  untolerated_departure_.release();
   track_.reset();
   candidate_.reset();
 }
@@ -129,8 +150,9 @@ std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
   std::optional<MotionDetection> detection = advance_track(blob);
   if (options_.background_model) {
     // Not learnt (until it stands still long enough): the foreground, grown a little.
-    cv::Mat protect;
-    cv::dilate(foreground_, protect, disc(scaled(2)));
+    cv::Mat protect = foreground_;
+    if (!untolerated_departure_.empty()) protect = protect | untolerated_departure_;
+    cv::dilate(protect, protect, disc(scaled(2)));
     background_.learn(grey, changed_, protect, k, world_from_camera);
   }
   previous_grey_ = grey;
@@ -183,6 +205,18 @@ std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
     cv::absdiff(grey, expected, departure);
     departure.setTo(0, ~known);
     background_difference_ = departure.clone();
+    if (options_.registration_error_px > 0.0) {
+      // Every departure is kept from the background's learning (an object's rim, which the
+      // tolerance hides, must not seep into it); only what misregistration cannot explain is
+      // motion.
+      cv::threshold(departure, untolerated_departure_, options_.background_threshold, 255,
+                    cv::THRESH_BINARY);
+      departure = registration_tolerant_difference(
+          grey, expected, options_.registration_error_px / options_.downsample);
+      departure.setTo(0, ~known);
+    } else {
+      untolerated_departure_.release();
+    }
     cv::threshold(departure, departure, options_.background_threshold, 255, cv::THRESH_BINARY);
     moving.setTo(0, known);
     moving |= departure;

@@ -29,14 +29,14 @@ Eigen::Matrix3d intrinsics(double cx = 160.0, double cy = 120.0) {
 }
 
 // Smooth random colour texture with a few sharp-edged shapes (like table edges and posters).
-cv::Mat texture(cv::Size size, int cells, unsigned seed, bool shapes) {
+cv::Mat texture(cv::Size size, int cells, unsigned seed, int shapes) {
   cv::RNG rng(seed);
   cv::Mat coarse(cells * size.height / size.width + 1, cells, CV_8UC3);
   rng.fill(coarse, cv::RNG::UNIFORM, 0, 256);
   cv::Mat image;
   cv::resize(coarse, image, size, 0, 0, cv::INTER_CUBIC);
-  if (shapes) {
-    for (int i = 0; i < 40; ++i) {
+  {
+    for (int i = 0; i < shapes; ++i) {
       const cv::Point p(rng.uniform(0, size.width), rng.uniform(0, size.height));
       const cv::Scalar colour(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256));
       if (i % 2 == 0)
@@ -64,13 +64,19 @@ struct SequenceSpec {
   int object_first = 0, object_last = 1 << 30;  // frames in which the object is drawn
   double object_speed = 1.0;                    // scales the object's path speed
   bool plain_object = false;                    // one flat colour instead of a texture
+  // Frames sampled from the panorama with the nearest pixel, as a renderer without
+  // anti-aliasing does: sharp edges jump by whole pixels, which no warp of a past frame predicts.
+  bool aliased = false;
+  bool cluttered = false;  // a panorama of many small sharp-edged shapes
 };
 
 // The panorama is the image of the plane at infinity through a virtual camera K_p with identity
 // rotation: a frame pixel x sees world direction R K⁻¹ x, i.e. panorama pixel K_p R K⁻¹ x.
 Sequence make_sequence(const SequenceSpec& spec) {
-  static const cv::Mat panorama = texture({1400, 1000}, 90, 7, true);
-  static const cv::Mat patch = texture({44, 40}, 6, 11, false);
+  static const cv::Mat panorama = texture({1400, 1000}, 90, 7, 40);
+  // A cluttered room: many small sharp-edged shapes.
+  static const cv::Mat cluttered = texture({1400, 1000}, 90, 7, 1500);
+  static const cv::Mat patch = texture({44, 40}, 6, 11, 0);
   const Eigen::Matrix3d K = intrinsics();
   const Eigen::Matrix3d Kp = intrinsics(700.0, 500.0);
   Sequence sequence;
@@ -83,8 +89,9 @@ Sequence make_sequence(const SequenceSpec& spec) {
                                   .toRotationMatrix();
     cv::Mat M, frame;
     cv::eigen2cv(Eigen::Matrix3d(Kp * R * K.inverse()), M);
-    cv::warpPerspective(panorama, frame, M, {kWidth, kHeight},
-                        cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
+    cv::warpPerspective(
+        spec.cluttered ? cluttered : panorama, frame, M, {kWidth, kHeight},
+        (spec.aliased ? cv::INTER_NEAREST : cv::INTER_LINEAR) | cv::WARP_INVERSE_MAP);
     std::optional<ImageBox> truth;
     if (spec.object && i >= spec.object_first && i <= spec.object_last) {
       const double s = spec.object_speed * i;
@@ -192,6 +199,37 @@ TEST(MotionDetector, TheBackgroundModelSeesTheWholeOfAPlainSlowObject) {
   EXPECT_EQ(run(make_sequence(empty), options).boxes, 0);
 }
 
+// Human mode's thresholds (a change of 8 grey levels, 12 from the background) on aliased frames
+// of a cluttered room:
+// the sharp edges' whole-pixel jumps depart from the warped background and join the object's blob;
+// the registration tolerance takes them out.
+TEST(MotionDetector, RegistrationToleranceIgnoresAliasedEdgesAndKeepsTheObject) {
+  MotionDetectorOptions options;
+  options.difference_threshold = 8.0;
+  options.background_model = true;
+  options.background_threshold = 12.0;
+  options.background.absorb_after_frames = 4;
+  options.min_blob_fraction = 0.005;
+  SequenceSpec still;
+  still.object = false;
+  still.aliased = still.cluttered = true;
+  SequenceSpec moving;
+  moving.aliased = moving.cluttered = true;
+  const Outcome plain_empty = run(make_sequence(still), options);
+  const Outcome plain_object = run(make_sequence(moving), options);
+  options.registration_error_px = 1.0;
+  const Outcome tolerant_empty = run(make_sequence(still), options);
+  const Outcome tolerant_object = run(make_sequence(moving), options);
+  std::printf(
+      "aliased edges: boxes without an object %d (plain) / %d (tolerant); IoU>=0.5 on %.3f / "
+      "%.3f\n",
+      plain_empty.boxes, tolerant_empty.boxes, plain_object.good_fraction,
+      tolerant_object.good_fraction);
+  EXPECT_EQ(tolerant_empty.boxes, 0);
+  EXPECT_GE(tolerant_object.good_fraction, 0.95);
+  EXPECT_GT(tolerant_object.good_fraction, plain_object.good_fraction + 0.05);
+}
+
 TEST(MotionDetector, StaticSceneWithAMovingCameraGivesNoBox) {
   SequenceSpec spec;
   spec.object = false;
@@ -242,6 +280,14 @@ TEST(MotionDetector, BadOptionsAndImagesAreErrorsNamingTheField) {
   options = {};
   options.downsample = 3;
   EXPECT_THROW(options.check(), Error);
+  options = {};
+  options.registration_error_px = -0.5;
+  try {
+    options.check();
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field().value_or(""), "MotionDetectorOptions.registration_error_px");
+  }
   options = {};
   options.background.learning_rate = 0.0;
   try {

@@ -18,7 +18,9 @@
 //     background, docs/tuning.md#motion-residual.)
 //  2b. Optionally (`background_model`, what human mode uses) the departure from a running-average
 //     background kept in rotation-compensated coordinates
-//     (perception/rotation_compensated_background.hpp) decides wherever that background is known:
+//     (perception/rotation_compensated_background.hpp), less what a small misregistration
+//     explains at the background's edges (`registration_error_px`), decides wherever that
+//     background is known:
 //     frame differencing sees only the edges of a plain-coloured object that moves slowly, the
 //     background the whole object. Foreground that has not changed for
 //     `background.absorb_after_frames` is learnt (a still object fades, and so does the "ghost" of
@@ -74,6 +76,12 @@ struct MotionDetectorOptions {
   // not only its edges. Where the background is not known yet, frame differencing decides.
   bool background_model = false;
   double background_threshold = 24.0;  // grey levels from the background that count as motion
+  // The warped background sits up to this many px off the frame at edges (resampling by two
+  // warps, an aliased render, motion blur): a departure counts only beyond this times the
+  // background's local slope, so a cluttered room's edges are not motion while flat regions
+  // keep their full sensitivity. Departures below that still keep the background from learning
+  // the pixel. 0 = plain |frame − background|.
+  double registration_error_px = 0.0;
   BackgroundModelOptions background;
 
   // Throws icub::Error (kind bad_usage) naming the first bad field.
@@ -135,6 +143,7 @@ class MotionDetector {
   Eigen::Matrix3d previous_rotation_ = Eigen::Matrix3d::Identity();
   cv::Mat foreground_;
   cv::Mat background_difference_;
+  cv::Mat untolerated_departure_;  // departure > threshold before the registration tolerance
   cv::Mat changed_;             // pixels that changed since the previous frame (frame differencing)
   std::optional<Track> track_;  // the track being reported (or growing)
   std::optional<Track> candidate_;  // a new blob challenging a confirmed track

@@ -13,6 +13,7 @@
 
 #include "common/error.hpp"
 #include "sim/exploration/exploration_session.hpp"
+#include "sim/model/scene_spec.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::sim {
@@ -42,13 +43,16 @@ SessionRun run(const HumanSessionOptions& options) {
   return result;
 }
 
-TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred) {
-  // Three objects of different shapes and sizes, 6 s each (120 frames at 20 frames/s).
+// Three objects of different shapes and sizes, 6 s each (120 frames at 20 frames/s), in the
+// given scene ("" = the plain room); `target`: the share of frames with IoU ≥ 0.5.
+void expect_detector_box_overlaps_and_gaze_centres(const std::string& scene, double target) {
   int seen = 0, good = 0, centred = 0, frames = 0;
   double seconds = 0.0;
   std::vector<double> ious;
   for (const char* object : {"mug_1", "bottle_2", "box_1"}) {
-    const SessionRun r = run(short_session(object, 3, 6.0));
+    HumanSessionOptions options = short_session(object, 3, 6.0);
+    options.common.scene_path = scene;
+    const SessionRun r = run(options);
     seconds += r.seconds;
     frames += static_cast<int>(r.frames.size());
     for (const Frame& f : r.frames) {
@@ -72,10 +76,20 @@ TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred)
   EXPECT_GT(seen, frames * 9 / 10);  // the gaze keeps the object in view
   // The target: IoU >= 0.5 on >= 80% of the frames where the object is seen
   // (docs/tuning.md#human-mode-detector).
-  EXPECT_GE(static_cast<double>(good) / seen, 0.8);
-  EXPECT_GE(quantile(0.5), 0.7);
-  EXPECT_GE(quantile(0.25), 0.5);
+  EXPECT_GE(static_cast<double>(good) / seen, target);
+  EXPECT_GE(quantile(0.5), target - 0.1);
+  EXPECT_GE(quantile(0.25), target - 0.3);
   EXPECT_GE(static_cast<double>(centred) / seen, 0.8);
+}
+
+TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred) {
+  expect_detector_box_overlaps_and_gaze_centres("", 0.8);
+}
+
+// The lab's cluttered furniture, posters and screens: held to less than the plain room's 80% for
+// now (docs/lab.md#the-motion-detector-in-the-lab: the share measured and what takes the rest).
+TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxInTheLab) {
+  expect_detector_box_overlaps_and_gaze_centres(lab_scene_path(), 0.65);
 }
 
 TEST(HumanSession, SameOptionsGiveIdenticalFramesAndFramesAreComplete) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "product_label.hpp"
 
 namespace icub::sim {
 namespace {
@@ -169,17 +170,19 @@ const char* pattern_name(Pattern pattern) {
       return "noise";
     case Pattern::label:
       return "label";
+    case Pattern::product:
+      return "product";
   }
   return "solid";
 }
 
 Pattern parse_pattern(const std::string& name) {
   for (Pattern p : {Pattern::solid, Pattern::stripes, Pattern::checks, Pattern::dots,
-                    Pattern::gradient, Pattern::noise, Pattern::label}) {
+                    Pattern::gradient, Pattern::noise, Pattern::label, Pattern::product}) {
     if (name == pattern_name(p)) return p;
   }
   throw Error("unknown pattern '" + name +
-              "' (solid, stripes, checks, dots, gradient, noise, label)")
+              "' (solid, stripes, checks, dots, gradient, noise, label, product)")
       .field("pattern");
 }
 
@@ -213,6 +216,9 @@ cv::Mat make_texture(const TextureSpec& spec) {
       break;
     case Pattern::label:
       draw_label(image, spec, rng);
+      break;
+    case Pattern::product:
+      draw_product_label(image, spec, rng);
       break;
   }
   add_grain(image, rng, 5.0);

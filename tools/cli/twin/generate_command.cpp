@@ -27,9 +27,9 @@ struct GenerateArguments {
 };
 
 // The generator's options that are flags ("width" and "height" come from --resolution).
-const std::vector<std::string> kFields{"preset",    "out",  "seed",   "frames", "categories",
-                                       "instances", "sets", "cue",    "masks",  "depth",
-                                       "shard",     "jobs", "resume", "verify"};
+const std::vector<std::string> kFields{
+    "preset", "out",   "seed",  "frames", "categories", "instances",   "sets",   "cue",
+    "masks",  "depth", "shard", "jobs",   "resume",     "backgrounds", "verify", "objects"};
 
 // "WxH" → width, height (usage error on --resolution otherwise).
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -225,6 +225,7 @@ Examples:
   icub-twin generate --preset hello-icubworld --out hello --frames 50 --jobs 2
   icub-twin generate --preset categorization --out cat --shard 0/4 --resume
   icub-twin generate --preset transformations --out icwt --categories mug,book --instances 2
+  icub-twin generate --preset hello-icubworld --out mine --objects my_objects --categories cup
   icub-twin dataset check icwt
   icub-twin evaluate --train hello/crops/human/train --test hello/crops/human/test
 )";
@@ -248,7 +249,11 @@ void register_generate_command(CLI::App& app) {
                       "transformations); crops scale with the width");
   command->add_flag("--dry-run", args->dry_run,
                     "Print the plan (sequences, frames, disk estimate) and write nothing");
-  command->add_option("--scene", args->scene, "Scene file (default: the table-top scene)")
+  command
+      ->add_option(
+          "--scene", args->scene,
+          "Scene file (default: the lab, models/scenes/lab.yaml; transformations: the plain room "
+          "of models/scenes/tabletop.yaml)")
       ->check(input_file());
   command->callback([args] { run_generate(*args); });
 }

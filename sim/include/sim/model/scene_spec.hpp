@@ -2,7 +2,8 @@
 //
 // A scene is a value: the table (size, height, position, surface colour/texture), the room (floor
 // and wall colours/textures), the lights, the catalogue objects with their poses, optional seeded
-// clutter, the robot options (URDF override, eye-camera resolution and focal length) and a
+// clutter, the lab's furniture around the table (`lab:`, docs/lab.md), the people in the room
+// (`people:`), the robot options (URDF override, eye-camera resolution and focal length) and a
 // variation seed. `SceneBuilder` turns it into MJCF; `World` owns the compiled result. Every field
 // has a default, so `SceneSpec{}` is a valid (empty-table) scene, and `check()` names a bad field.
 // World conventions: +x forward from the robot, +y left, +z up, metres and radians; the robot
@@ -23,8 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/lab/lab_spec.hpp"
+
 namespace icub::sim {
 
+// The lab around the robot (furniture, posters, window, ceiling lights): sim/lab/lab_spec.hpp.
 // A surface look: a flat colour, optionally modulated by a procedural texture.
 struct SurfaceSpec {
   Eigen::Vector3d colour{0.6, 0.6, 0.6};  // RGB in [0, 1]
@@ -96,13 +100,25 @@ struct RobotSpec {
 // A person standing or walking in the room behind the table (not the demonstrator of human
 // mode): built by add_people (sim/model/person_fragment.hpp), read from the scene's `people:`.
 struct PersonSpec {
-  std::string name;                        // unique among the scene's people (body prefix)
-  Eigen::Vector2d position{2.5, 0.5};      // where the feet stand on the floor (x, y), m
-  double facing = 3.14159265358979;        // yaw of the body about +z, rad (π: facing the robot)
-  std::optional<Eigen::Vector2d> walk_to;  // if set, walks back and forth to this point (x, y)
-  double speed = 0.8;                      // walking speed, m/s (> 0)
-  std::uint64_t look_seed = 1;             // clothes, skin, hair and build
+  std::string name;                          // unique among the scene's people (body prefix)
+  Eigen::Vector2d position{2.5, 0.5};        // where the feet stand on the floor (x, y), m
+  double facing = 3.14159265358979;          // yaw of the body about +z, rad (π: facing the robot)
+  std::optional<Eigen::Vector2d> walk_to{};  // if set, walks back and forth to this point (x, y)
+  double speed = 0.8;                        // walking speed, m/s (> 0)
+  std::uint64_t look_seed = 1;               // clothes, skin, hair and build
 };
+
+// People stand (and walk) this far from the robot, m: nearer they would crowd the demonstration,
+// farther they would be through the wall of an ordinary lab.
+inline constexpr double kMinPersonDistance = 1.0;
+inline constexpr double kMaxPersonDistance = 4.5;
+inline constexpr std::size_t kMaxPeople = 8;
+struct RoomSpec;
+// Throws icub::Error naming `field` + ".<member>": the name, the distance from the robot (of
+// the position and of the whole walk), speed > 0, inside the room.
+void check_person(const PersonSpec& person, const RoomSpec& room, const std::string& field);
+// Every person (fields "people[i]...") and unique names.
+void check_people(const std::vector<PersonSpec>& people, const RoomSpec& room);
 
 // Small random perturbations of the scene's look, reproducible from `seed`.
 struct VariationSpec {
@@ -128,7 +144,8 @@ struct SceneSpec {
   std::vector<LightSpec> lights = {LightSpec{}};
   std::vector<SceneObjectSpec> objects;
   ClutterSpec clutter;
-  std::vector<PersonSpec> people;
+  LabSpec lab;                     // the furniture around the table (empty: a plain room)
+  std::vector<PersonSpec> people;  // read and checked here, built by add_people
   RobotSpec robot;
   VariationSpec variation;
 
@@ -143,5 +160,7 @@ SceneSpec parse_scene_spec(const std::string& yaml_text, const std::string& sour
 
 // The default scene, models/scenes/tabletop.yaml of the source tree.
 std::string default_scene_path();
+// The lab scene, models/scenes/lab.yaml of the source tree: the dataset presets' default.
+std::string lab_scene_path();
 
 }  // namespace icub::sim

@@ -12,16 +12,16 @@
 //     own category;
 //   - "icwt": the 20 categories of iCubWorld Transformations (book, cellphone, mouse, ...,
 //     squeezer), 10 instances each named "<category><N>" (e.g. "mug3", no '_': category names
-//     have none), written by tools/catalogue/make_icwt_objects.py from the existing shapes as
-//     stand-ins for the real products (docs/objects.md). Its "mug" and "book" categories share
+//     have none), written by tools/catalogue/make_icwt_objects.py, each category with its own
+//     product shape, labels and finishes (docs/objects.md). Its "mug" and "book" categories share
 //     their names with categorization's: pass the set to categories() and in_category().
 // The geometry comes from `shape` (one builder per shape, object_shapes.hpp) with the bounding
 // box `size`; the object frame is upright (+z up), x forward (mug handle, car front), origin at
 // the centre of the bottom face of the bounding box, so an object rests at z = table top.
 //
 // Segmentation ids (what CameraRenderer writes for each geom's body): 0 background, 1 robot,
-// 2 table, 3 room and clutter, 4 human demonstrator, catalogue objects ≥ 10 (their `id`, fixed in
-// the YAML so adding objects never renumbers old ones).
+// 2 table, 3 room and clutter, 4 human demonstrator, catalogue objects 10..999 (their `id`, fixed
+// in the YAML so adding objects never renumbers old ones), user objects 1000..9999.
 //
 //   const ObjectCatalogue& cat = ObjectCatalogue::builtin();
 //   const ObjectSpec& mug = cat.get("mug_2");                 // unknown → Error with close names
@@ -31,12 +31,15 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "sim/objects/procedural_texture.hpp"
 
 namespace icub::sim {
+
+struct UserMesh;  // user_objects.hpp
 
 namespace segmentation_id {
 inline constexpr int background = 0;
@@ -46,6 +49,21 @@ inline constexpr int room = 3;          // walls, floor, background boards, clut
 inline constexpr int demonstrator = 4;  // the human hand and forearm of human mode
 inline constexpr int first_object = 10;
 }  // namespace segmentation_id
+
+// The finish of a surface as a MuJoCo 2.2 material: specular, shininess and reflectance in 0..1
+// (reflectance mirrors the scene only on planes and boxes, so meshes ignore it), alpha < 1 is
+// see-through (MuJoCo draws such geoms after the opaque ones). Presets by `finish`:
+// matte (paper, cloth), plastic (the default), glossy, metal, glass (alpha 0.35).
+struct SurfaceMaterial {
+  double specular = 0.3;
+  double shininess = 0.3;
+  double reflectance = 0;
+  double alpha = 1;
+
+  void check() const;  // throws icub::Error naming the field ("specular", "alpha", ...)
+};
+// A preset by name; throws icub::Error (field "finish") for an unknown name.
+SurfaceMaterial material_preset(const std::string& finish);
 
 struct ObjectSpec {
   std::string name;      // unique catalogue name, e.g. "mug_2" or "octopus"
@@ -59,7 +77,11 @@ struct ObjectSpec {
   double friction = 0.8;                // sliding friction (MuJoCo geom friction[0]), condim 4
   std::map<std::string, double> shape_params;  // shape-specific overrides (defaults per shape)
   TextureSpec texture;                         // main surface: pattern, colours, text, seed
-  Colour detail{0.2, 0.2, 0.2};  // caps, wheels, beaks, handles, pages (untextured parts)
+  Colour detail{0.2, 0.2, 0.2};     // caps, wheels, beaks, handles, pages (untextured parts)
+  SurfaceMaterial material;         // of the textured parts
+  SurfaceMaterial detail_material;  // of the detail-coloured parts
+  // User objects (set "user", shape "user_mesh", user_objects.hpp): the mesh read once.
+  std::shared_ptr<const UserMesh> user_mesh;
 
   // Throws icub::Error naming the field (size 0.01..0.5 m, mass 0.005..2 kg, friction 0.05..3,
   // id ≥ 10, known shape and parameters).
@@ -71,9 +93,16 @@ class ObjectCatalogue {
   // Parses a catalogue file; errors carry the file, the line and the field ("objects[3].mass").
   static ObjectCatalogue load(const std::string& path);
   static ObjectCatalogue parse(const std::string& yaml_text, const std::string& source_name);
-  // The built-in catalogue (models/objects/catalogue.yaml of the source tree, loaded once).
+  // The built-in catalogue (models/objects/catalogue.yaml of the source tree, loaded once), or
+  // what install() put in its place.
   static const ObjectCatalogue& builtin();
   static std::string builtin_path();
+  // This catalogue plus the objects of a user-object folder (user_objects.hpp); a name or id
+  // that repeats one of this catalogue's is an error naming the object's YAML file.
+  ObjectCatalogue with_user_objects(const std::string& directory) const;
+  // From now on builtin() returns `catalogue` (the built-in objects plus user objects), for the
+  // whole process; call before other threads read the catalogue. Earlier references stay valid.
+  static void install(ObjectCatalogue catalogue);
 
   // Lookup by name; an unknown name throws icub::Error listing the closest names.
   const ObjectSpec& get(const std::string& name) const;

@@ -1,6 +1,7 @@
-// `icub-twin fidelity` end to end on a tiny hello-icubworld (6 frames per sequence, K = 16):
-// both iCubWorld 1.0 tables with every real row, the JSON beside the Markdown, a second run that
-// reuses the datasets and prints the same report (same seed, same bytes), and usage errors.
+// `icub-twin fidelity` end to end on a tiny hello-icubworld (10 frames per sequence, enough for
+// every human-mode sequence to give a box; K = 16): both iCubWorld 1.0 tables with every real
+// row, the JSON beside the Markdown, a second run that reuses the datasets and prints the same
+// report (same seed, same bytes), and usage errors.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -27,7 +28,7 @@ TEST(FidelityCommand, TablesJsonReuseAndUsageErrors) {
   fs::remove_all(root);
   fs::create_directories(root);
   const std::string command = cli +
-                              " fidelity --preset hello-icubworld --frames 6 --dict-size 16 " +
+                              " fidelity --preset hello-icubworld --frames 10 --dict-size 16 " +
                               "--jobs 2 --out " + (root / "sets").string();
   const auto first = run_command(command + " --markdown " + (root / "a.md").string() + " --json " +
                                  (root / "a.json").string());

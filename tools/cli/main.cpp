@@ -1,4 +1,5 @@
 // icub-twin — the command line of the digital twin for iCub visual recognition.
+#include <malloc.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -49,6 +50,11 @@ std::string describe(const std::exception& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Frames are megabyte buffers made and freed many times a second. glibc serves blocks over
+  // its mmap threshold with fresh pages, each a page fault; kept in the heap they are reused
+  // (docs/tuning.md#large-buffers). 32 MiB is the largest threshold glibc accepts.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{
       "icub-twin: a headless MuJoCo digital twin of the iCub and the visual recognition pipeline\n"
       "of 'Visual Recognition for Humanoid Robots' (dense SIFT, VQ/SC/LLC/BCE coding, "

@@ -121,16 +121,21 @@ MjcfFragment room_fragment(const RoomSpec& room, unsigned seed) {
   body << "<geom name=\"room_floor\" type=\"plane\" size=\"" << mjcf_numbers({e, e, 0.1})
        << "\" material=\"room_floor\"/>\n";
   // Walls: visual only (nothing in the scene reaches them), so they cost no collision checks.
+  // MuJoCo maps a 2D texture onto a box from its local x and y, so each wall is turned to have
+  // its face in the room in its local x–y plane (local z along the wall's normal); upright, a
+  // textured wall showed the texture's one row stretched into vertical streaks.
   const struct {
     const char* name;
-    double x, y, sx, sy;
-  } walls[] = {{"room_wall_front", e + t, 0, t, e},
-               {"room_wall_back", -e - t, 0, t, e},
-               {"room_wall_left", 0, e + t, e, t},
-               {"room_wall_right", 0, -e - t, e, t}};
+    double x, y;
+    const char* quat;
+  } walls[] = {{"room_wall_front", e + t, 0, "0.5 0.5 0.5 0.5"},  // local x, y, z → world y, z, x
+               {"room_wall_back", -e - t, 0, "0.5 0.5 0.5 0.5"},
+               {"room_wall_left", 0, e + t, "0.70710678 0.70710678 0 0"},  // → world x, z, −y
+               {"room_wall_right", 0, -e - t, "0.70710678 0.70710678 0 0"}};
   for (const auto& wall : walls) {
     body << "<geom name=\"" << wall.name << "\" type=\"box\" pos=\""
-         << mjcf_numbers({wall.x, wall.y, h}) << "\" size=\"" << mjcf_numbers({wall.sx, wall.sy, h})
+         << mjcf_numbers({wall.x, wall.y, h}) << "\" quat=\"" << wall.quat << "\" size=\""
+         << mjcf_numbers({e, h, t})
          << "\" material=\"room_walls\" contype=\"0\" conaffinity=\"0\"/>\n";
   }
   fragment.worldbody = body.str();

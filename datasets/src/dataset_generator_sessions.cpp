@@ -6,9 +6,8 @@
 
 namespace icub::datasets {
 
-std::string preset_default_scene(DatasetPreset preset) {
-  return preset == DatasetPreset::transformations ? sim::default_scene_path()
-                                                  : sim::lab_scene_path();
+std::string preset_default_scene(DatasetPreset /*preset*/) {
+  return sim::lab_scene_path();
 }
 
 SessionFactory exploration_session_factory(const std::string& scene_path) {

@@ -72,10 +72,7 @@ void depth_boxes_overlap_the_object_on_most_written_frames_of_every_set(
   for (const auto& [set, counts] : per_set) {
     std::printf("%s: %d written, IoU >= 0.5 on %.1f%%\n", set.c_str(), counts.first,
                 100.0 * counts.second / counts.first);
-    // 80%, not the 85% of the stand-in objects: the product mug is a plain glossy cup, and on
-    // this seed's day 7 (a streaked wall) the depth cue finds only part of it in MIX
-    // (docs/datasets.md#depth-tracking).
-    EXPECT_GE(double(counts.second) / counts.first, 0.80) << set;
+    EXPECT_GE(double(counts.second) / counts.first, 0.85) << set;
   }
   for (const auto& [reason, n] : reasons) std::printf("not written (%s): %d\n", reason.c_str(), n);
   // Each eye drops about 2% of its frames on its own; no other reason should be common.

@@ -146,10 +146,8 @@ using SessionFactory =
 // The real twin: make_human_session / make_robot_session with the sequence's options
 // (dataset_generator_sessions.cpp), in `scene_path` or, if empty, the preset's default scene.
 SessionFactory exploration_session_factory(const std::string& scene_path = "");
-// A preset's scene without --scene: the lab (sim::lab_scene_path) for hello-icubworld and
-// categorization; for transformations the plain room of the table-top scene
-// (sim::default_scene_path), because the depth cue does not yet find the object reliably in front
-// of the lab's furniture (docs/lab.md).
+// A preset's scene without --scene: the lab (sim::lab_scene_path), for every preset. Kept per
+// preset so that a preset can have its own scene again without changing the callers.
 std::string preset_default_scene(DatasetPreset preset);
 
 // Quality figures of a dataset, computed from its manifest.

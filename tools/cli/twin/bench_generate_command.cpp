@@ -271,8 +271,8 @@ void register_bench_generate_command(CLI::App& app) {
   command
       ->add_option(
           "--scene", args->scene,
-          "Scene file (default: the lab, models/scenes/lab.yaml; transformations: the plain room "
-          "of models/scenes/tabletop.yaml)")
+          "Scene file (default: the lab, models/scenes/lab.yaml; the plain room without furniture: "
+          "models/scenes/tabletop.yaml)")
       ->check(input_file());
   command->add_option("--json", args->json, "Write the figures as JSON to this file")
       ->check(output_file());

@@ -35,11 +35,9 @@ struct AcquisitionDay {
   // Where the auto white balance starts the day (the lab's light differs from day to day): red
   // and blue gains each 1 ± this (relative), seeded by the day; it adapts from there.
   double camera_white_balance_jitter = 0.1;
-  // The lens's falloff (CameraSensorParameters::vignetting_strength; the lens itself: 0.5, the
-  // corners at ~55%). Off by default: the twin's human-mode motion detector compares frames
-  // against a background warped by the eyes' rotation and takes the image-fixed falloff moving
-  // over the scene for motion; turn it on once the detector divides by the flat field.
-  double camera_vignetting_strength = 0.0;
+  // The lens's falloff (CameraSensorParameters::vignetting_strength: the corners at ~55% of the
+  // centre's light); 0 turns it off.
+  double camera_vignetting_strength = 0.5;
   // A directory of the user's photos, hung as the lab's posters (sim/lab/lab_photos.hpp); empty:
   // the scene's own (procedural) posters.
   std::string backgrounds{};

@@ -76,8 +76,8 @@ struct MotionDetectorOptions {
   // not only its edges. Where the background is not known yet, frame differencing decides.
   bool background_model = false;
   double background_threshold = 24.0;  // grey levels from the background that count as motion
-  // The warped background sits up to this many px off the frame at edges (resampling by two
-  // warps, an aliased render, motion blur): a departure counts only beyond this times the
+  // The warped background sits up to this many px off the frame at edges (resampled by two
+  // warps, of an aliased render): a departure counts only beyond this times the
   // background's local slope, so a cluttered room's edges are not motion while flat regions
   // keep their full sensitivity. Departures below that still keep the background from learning
   // the pixel. 0 = plain |frame − background|.

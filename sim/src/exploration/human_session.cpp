@@ -58,8 +58,7 @@ perception::MotionDetectorOptions detector_options() {
   options.background_model = true;
   options.background_threshold = 12.0;
   // A cluttered room's edges sit up to a pixel off the warped background (two resamplings of an
-  // aliased render): replayed on recorded lab sessions this took IoU ≥ 0.5 from 61% to 79% of
-  // the frames, 89% → 88% in the plain room (docs/tuning.md#human-mode-detector).
+  // aliased render; docs/tuning.md#registration-tolerance).
   options.registration_error_px = 1.0;
   options.background.absorb_after_frames = 4;
   // A paused object fades into the background in those 4 frames, its blob shrinking: the held

@@ -1,7 +1,7 @@
 // `generate --preset transformations` with the real twin, read back as a user of the released
 // iCubWorld Transformations would: the tree passes the release checker (every file, line and
 // rule of docs/datasets.md#the-released-icubworld-transformations-format), the depth cue's box
-// overlaps the true box on ≥ 80% of the written frames of every set, the frames left out are
+// overlaps the true box on ≥ 85% of the written frames of every set, the frames left out are
 // in the manifest with their reason, and the eyes' frame lists differ as real ones do.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -72,9 +72,7 @@ void depth_boxes_overlap_the_object_on_most_written_frames_of_every_set(
   for (const auto& [set, counts] : per_set) {
     std::printf("%s: %d written, IoU >= 0.5 on %.1f%%\n", set.c_str(), counts.first,
                 100.0 * counts.second / counts.first);
-    // 80%, not the stand-ins' 85%: with the lens's vignetting SCALE holds 81.9% of this pair's
-    // frames (docs/datasets.md#depth-tracking).
-    EXPECT_GE(double(counts.second) / counts.first, 0.80) << set;
+    EXPECT_GE(double(counts.second) / counts.first, 0.85) << set;
   }
   for (const auto& [reason, n] : reasons) std::printf("not written (%s): %d\n", reason.c_str(), n);
   // Each eye drops about 2% of its frames on its own; no other reason should be common.

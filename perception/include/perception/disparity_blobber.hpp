@@ -65,7 +65,7 @@ struct DisparityBlobberOptions {
   // Windows whose mean horizontal gradient is below this (grey levels per pixel) are not matched.
   // Above the camera's noise: a plain surface's noise alone passes at 1, and the matcher's
   // smoothing then carries a near object's disparity into it (docs/tuning.md#depth-cue-texture).
-  double min_texture = 2.0;
+  double min_texture = 3.0;
   double max_depth_m = 2.5;  // nothing farther counts as a target
   void check() const;        // throws icub::Error (bad_usage) naming the field
 };

@@ -6,14 +6,12 @@
 
 namespace icub::datasets {
 
-std::string preset_default_scene(DatasetPreset /*preset*/) {
-  return sim::lab_scene_path();
-}
-
 SessionFactory exploration_session_factory(const std::string& scene_path) {
-  return [scene_path](const PlannedSequence& s) -> std::unique_ptr<sim::ExplorationSession> {
+  // The presets' default scene is the lab around the table (models/scenes/lab.yaml).
+  const std::string scene = scene_path.empty() ? sim::lab_scene_path() : scene_path;
+  return [scene](const PlannedSequence& s) -> std::unique_ptr<sim::ExplorationSession> {
     const sim::SessionCommon common{
-        .scene_path = scene_path.empty() ? preset_default_scene(s.key.preset) : scene_path,
+        .scene_path = scene,
         .object = s.object,
         .seed = s.seed,
         .day = s.day,

@@ -9,7 +9,6 @@
 #include "common/error.hpp"
 #include "common/fnv1a.hpp"
 #include "common/json_errors.hpp"
-#include "datasets/dataset_generator.hpp"
 #include "datasets/sequence_record.hpp"
 #include "sim/lab/lab_photos.hpp"
 #include "sim/model/scene_spec.hpp"
@@ -114,28 +113,27 @@ bool same_input(const std::string& key, const nlohmann::json& existing,
 
 nlohmann::json dataset_identity(const GeneratorOptions& options, const DatasetPlan& plan) {
   const PlannedSequence& first = plan.sequences.front();
-  return {
-      {"format", kFormatVersion},
-      {"generator_version", ICUB_TWIN_VERSION},
-      {"preset", std::string(preset_name(options.preset))},
-      {"seed", options.seed},
-      {"frames", first.frames},
-      {"resolution", {first.outputs.width, first.outputs.height}},
-      {"scene", scene_identity(options.scene)},
-      {"objects", objects_identity(options.objects)},
-      // Without a scene file the sessions load the preset's scene: its content is an input too.
-      {"default_scene", options.scene.empty() ? scene_identity(preset_default_scene(options.preset))
-                                              : nlohmann::json("none")},
-      {"backgrounds", backgrounds_identity(options.backgrounds)},
-      {"png_compression", options.images.png_compression},
-      {"jpeg_quality", options.images.jpeg_quality},
-      {"categories", options.categories},
-      {"instances", options.instances},
-      {"sets", options.sets},
-      {"cue", options.cue},
-      {"masks", options.masks},
-      {"depth", options.depth},
-      {"sequences", plan.sequences.size()}};
+  return {{"format", kFormatVersion},
+          {"generator_version", ICUB_TWIN_VERSION},
+          {"preset", std::string(preset_name(options.preset))},
+          {"seed", options.seed},
+          {"frames", first.frames},
+          {"resolution", {first.outputs.width, first.outputs.height}},
+          {"scene", scene_identity(options.scene)},
+          {"objects", objects_identity(options.objects)},
+          // Without a scene file the sessions load the lab: its content is an input too.
+          {"default_scene",
+           options.scene.empty() ? scene_identity(sim::lab_scene_path()) : nlohmann::json("none")},
+          {"backgrounds", backgrounds_identity(options.backgrounds)},
+          {"png_compression", options.images.png_compression},
+          {"jpeg_quality", options.images.jpeg_quality},
+          {"categories", options.categories},
+          {"instances", options.instances},
+          {"sets", options.sets},
+          {"cue", options.cue},
+          {"masks", options.masks},
+          {"depth", options.depth},
+          {"sequences", plan.sequences.size()}};
 }
 
 std::optional<nlohmann::json> read_dataset_identity(const fs::path& directory) {

@@ -53,14 +53,11 @@ void clear_edge(cv::Mat& mask, int margin) {
   mask.colRange(std::max(0, cols - margin), cols).setTo(0);
 }
 
-// |image − reference| less what a misregistration of `error_px` pixels explains: error_px times
-// the reference's local slope (grey levels per pixel, |∂x| + |∂y|); saturates at 0. Flat regions
-// keep their full difference, edges only what a shift of error_px cannot produce.
-cv::Mat registration_tolerant_difference(const cv::Mat& image, const cv::Mat& reference,
-                                         double error_px) {
-  cv::Mat difference;
-  cv::absdiff(image, reference, difference);
-  if (error_px <= 0.0) return difference;
+// Takes from `difference` (|image − reference|, 8-bit) what a misregistration of `error_px`
+// pixels explains: error_px times the reference's local slope (grey levels per pixel,
+// |∂x| + |∂y|), saturating at 0. Flat regions keep their full difference, edges only what a
+// shift of error_px cannot produce.
+void subtract_misregistration(cv::Mat& difference, const cv::Mat& reference, double error_px) {
   cv::Mat dx, dy;
   cv::Sobel(reference, dx, CV_16S, 1, 0);
   cv::Sobel(reference, dy, CV_16S, 0, 1);
@@ -68,7 +65,6 @@ cv::Mat registration_tolerant_difference(const cv::Mat& image, const cv::Mat& re
   cv::convertScaleAbs(dy, dy, error_px / 8.0);
   cv::subtract(difference, dx, difference);
   cv::subtract(difference, dy, difference);
-  return difference;
 }
 
 ImageBox blend(const ImageBox& old_box, const ImageBox& new_box, double weight) {
@@ -211,9 +207,8 @@ std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
       // motion.
       cv::threshold(departure, untolerated_departure_, options_.background_threshold, 255,
                     cv::THRESH_BINARY);
-      departure = registration_tolerant_difference(
-          grey, expected, options_.registration_error_px / options_.downsample);
-      departure.setTo(0, ~known);
+      subtract_misregistration(departure, expected,
+                               options_.registration_error_px / options_.downsample);
     } else {
       untolerated_departure_.release();
     }

@@ -75,7 +75,7 @@ struct GeneratorOptions {
   int jobs = 1;                 // worker threads, each with its own sessions and GL context
   bool resume = false;          // skip complete sequences (partial and damaged ones are redone)
   bool verify = false;          // with resume: check the checksum of every file, not only its size
-  std::filesystem::path scene;  // the scene file the factory loads ("" → preset_default_scene)
+  std::filesystem::path scene;  // the scene file the factory loads ("" → the lab, lab_scene_path)
   // A directory of PNG/JPEG photos hung as the lab's posters (sim/lab/lab_photos.hpp; "" → the
   // scene's procedural posters). check() lists and loads every photo first.
   std::filesystem::path backgrounds;
@@ -144,11 +144,9 @@ std::uint64_t derived_seed(std::uint64_t dataset_seed, std::string_view name);
 using SessionFactory =
     std::function<std::unique_ptr<sim::ExplorationSession>(const PlannedSequence& sequence)>;
 // The real twin: make_human_session / make_robot_session with the sequence's options
-// (dataset_generator_sessions.cpp), in `scene_path` or, if empty, the preset's default scene.
+// (dataset_generator_sessions.cpp), in `scene_path` or, if empty, the lab (sim::lab_scene_path),
+// every preset's default.
 SessionFactory exploration_session_factory(const std::string& scene_path = "");
-// A preset's scene without --scene: the lab (sim::lab_scene_path), for every preset. Kept per
-// preset so that a preset can have its own scene again without changing the callers.
-std::string preset_default_scene(DatasetPreset preset);
 
 // Quality figures of a dataset, computed from its manifest.
 struct DatasetQuality {

@@ -1,7 +1,7 @@
 // An example recognizer plugin (scenarios/recognizer_plugin.hpp): each crop becomes a 16×16
 // colour thumbnail, zero-mean and unit-length (so a camera's exposure changes do not move it), and
-// the answer is the label whose mean thumbnail is closest. Built by the
-// project as build/examples/libtiny_image_recognizer.so:
+// the answer is the label whose mean thumbnail is closest. Built by the project as
+// build/examples/libtiny_image_recognizer.so:
 //   icub-twin run scenarios/on-the-fly-human.yaml --recognizer-plugin
 //   build/examples/libtiny_image_recognizer.so
 #include <algorithm>

@@ -9,6 +9,7 @@
 #include "model/scene_robot.hpp"
 #include "model/scene_surfaces.hpp"
 #include "sim/lab/lab_fragment.hpp"
+#include "sim/model/person_fragment.hpp"
 #include "sim/model/robot_fragment.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/objects/object_fragment.hpp"
@@ -258,6 +259,8 @@ BuiltScene build_scene(const SceneSpec& input, const SceneBuildOptions& options)
     built.objects.push_back(
         {object.name, object.catalogue_name, placement.body_name, id, object.free});
   }
+  // Bystanders stand in their pose of time 0; sessions move them with update_people.
+  if (!spec.people.empty()) add_people(built, spec.people);
   return built;
 }
 

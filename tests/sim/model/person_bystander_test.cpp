@@ -22,7 +22,7 @@ std::vector<PersonSpec> two_people() {
   walker.look_seed = 4;
   PersonSpec stander;
   stander.name = "stander";
-  stander.position = {2.6, 0.3};
+  stander.position = {1.6, 0.3};
   stander.look_seed = 5;
   return {walker, stander};
 }
@@ -40,9 +40,7 @@ Eigen::Quaterniond mocap_rotation(const World& world, const std::string& body) {
 TEST(Bystanders, WalkersGoAndComeBackWithSwingingLegsAndStandersStay) {
   SceneSpec spec = load_scene_spec(default_scene_path());
   spec.people = two_people();
-  BuiltScene built = build_scene(spec, {});
-  add_people(built, spec.people);
-  World world(std::move(built));
+  World world(build_scene(spec, {}));  // build_scene adds the scene's people
   const PersonBodies walker = person_bodies("person_walker"),
                      stander = person_bodies("person_stander");
   for (const std::string* b : {&walker.torso, &walker.head, &stander.leg[0]})

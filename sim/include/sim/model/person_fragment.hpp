@@ -13,9 +13,7 @@
 // Bystanders are labelled segmentation_id::room (scenery, like the walls): they are neither the
 // object nor an occluder of it. The demonstrator is segmentation_id::demonstrator.
 //
-//   BuiltScene built = build_scene(spec, {});
-//   add_people(built, built.spec.people);
-//   World world(std::move(built));
+//   World world(build_scene(spec, {}));   // build_scene adds spec.people (add_people)
 //   update_people(world, world.spec().people, world.time());   // each frame, then step/forward
 #pragma once
 

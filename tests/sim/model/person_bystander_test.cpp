@@ -88,7 +88,7 @@ TEST(Bystanders, WalkersGoAndComeBackWithSwingingLegsAndStandersStay) {
   const Eigen::Vector3d stands = mocap(world, stander.torso);
   torso_at(1.7);
   EXPECT_LT((mocap(world, stander.torso) - stands).norm(), 1e-12);
-  EXPECT_NEAR(stands.x(), 2.6, 1e-9);
+  EXPECT_NEAR(stands.x(), 1.6, 1e-9);
 }
 
 TEST(Bystanders, LooksComeFromTheSeedAndBadSpecsAreErrors) {

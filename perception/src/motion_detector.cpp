@@ -92,6 +92,10 @@ void MotionDetectorOptions::check() const {
   if (!(gate_centre_fraction >= 0.0)) throw bad_option("must be ≥ 0", "gate_centre_fraction");
   if (max_missed_frames < 0) throw bad_option("must be ≥ 0", "max_missed_frames");
   if (hold_lookback_frames < 0) throw bad_option("must be ≥ 0", "hold_lookback_frames");
+  if (!(track_growth_fraction >= 0.0)) throw bad_option("must be ≥ 0", "track_growth_fraction");
+  if (takeover_frames < 0) throw bad_option("must be ≥ 0", "takeover_frames");
+  if (!(max_moving_fraction > 0.0 && max_moving_fraction <= 1.0))
+    throw bad_option("must be in (0, 1]", "max_moving_fraction");
   if (!(smoothing > 0.0 && smoothing <= 1.0)) throw bad_option("must be in (0, 1]", "smoothing");
   if (!(thin_part_fraction >= 0.0 && thin_part_fraction <= 1.0))
     throw bad_option("must be in [0, 1]", "thin_part_fraction");
@@ -137,7 +141,7 @@ std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
   }
   std::optional<Blob> blob;
   if (!previous_grey_.empty() && previous_grey_.size() == grey.size()) {
-    blob = largest_blob(grey, k, world_from_camera);
+    blob = find_blob(grey, k, world_from_camera);
   } else {
     track_.reset();
     candidate_.reset();
@@ -163,7 +167,7 @@ int MotionDetector::scaled(int pixels) const {
   return std::max(1, int(std::lround(double(pixels) / options_.downsample)));
 }
 
-std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
+std::optional<MotionDetector::Blob> MotionDetector::find_blob(
     const cv::Mat& grey, const Eigen::Matrix3d& K, const Eigen::Matrix3d& world_from_camera) {
   const cv::Size size = grey.size();
   // Valid pixels: those that see the inside of the previous frame, minus a margin. The previous
@@ -219,6 +223,13 @@ std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
     moving |= departure;
     clear_edge(moving, margin);
   }
+  if (options_.max_moving_fraction < 1.0 &&
+      cv::countNonZero(moving) > options_.max_moving_fraction * cv::countNonZero(valid)) {
+    // Most of the view departs at once: the eyes moved too fast for the registration (motion
+    // blur of a saccade), not an object; no blob this frame.
+    foreground_ = cv::Mat::zeros(size, CV_8U);
+    return std::nullopt;
+  }
   if (options_.open_radius > 0)
     cv::morphologyEx(moving, moving, cv::MORPH_OPEN, disc(scaled(options_.open_radius)));
   if (options_.close_radius > 0)
@@ -227,18 +238,50 @@ std::optional<MotionDetector::Blob> MotionDetector::largest_blob(
 
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(moving, labels, stats, centroids, 8, CV_32S);
-  int best = 0, best_area = 0;
+  auto rect_of = [&stats](int label) {
+    return cv::Rect(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                    stats.at<int>(label, cv::CC_STAT_WIDTH),
+                    stats.at<int>(label, cv::CC_STAT_HEIGHT));
+  };
+  const double min_area = options_.min_blob_fraction * size.area();
+  // The largest blob, or with `prefer_tracked_blob` the largest that continues the confirmed
+  // track: a bigger mover elsewhere (a person walking past) then has to outlast the track.
+  const bool prefer_track =
+      options_.prefer_tracked_blob && track_ && track_->age >= options_.min_persistence_frames;
+  const double f = options_.downsample;  // back to the input image's pixels
+  int best = 0, best_area = 0, best_tracked = 0, best_tracked_area = 0;
   for (int label = 1; label < count; ++label) {
     const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area < min_area) continue;
     if (area > best_area) best = label, best_area = area;
+    if (prefer_track && area > best_tracked_area) {
+      const cv::Rect r = rect_of(label);
+      if (matches(track_->box, {f * r.x, f * r.y, f * r.width, f * r.height}))
+        best_tracked = label, best_tracked_area = area;
+    }
   }
-  const double min_area = options_.min_blob_fraction * size.area();
-  if (best == 0 || best_area < min_area) return std::nullopt;
-  cv::Rect rect(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
-                stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  if (best_tracked != 0) best = best_tracked, best_area = best_tracked_area;
+  if (best == 0) return std::nullopt;
+  cv::Rect rect = rect_of(best);
   int area = best_area;
+  if (best_tracked != 0 && options_.track_growth_fraction > 0.0) {
+    // The tracked blob's pixels near the track only: a mover passing behind the object joins
+    // its blob, but the box grows by at most this fraction of the track's size per side a frame.
+    const ImageBox& t = track_->box;
+    const double gx = options_.track_growth_fraction * t.width / f,
+                 gy = options_.track_growth_fraction * t.height / f;
+    const cv::Rect gate =
+        cv::Rect(int(std::floor(t.x / f - gx)), int(std::floor(t.y / f - gy)),
+                 int(std::ceil(t.width / f + 2 * gx)), int(std::ceil(t.height / f + 2 * gy))) &
+        cv::Rect(0, 0, size.width, size.height);
+    const cv::Mat near = labels(gate) == best;
+    const cv::Rect inside = cv::boundingRect(near);
+    if (inside.area() > 0) {
+      rect = inside + gate.tl();
+      area = cv::countNonZero(near);
+    }
+  }
   if (options_.thin_part_fraction > 0.0) trim_thin_parts(labels == best, rect, area);
-  const double f = options_.downsample;  // back to the input image's pixels
   return Blob{{f * rect.x, f * rect.y, f * rect.width, f * rect.height}, int(f * f * area)};
 }
 
@@ -314,7 +357,8 @@ std::optional<MotionDetection> MotionDetector::advance_track(const std::optional
     } else {
       candidate_ = Track{blob->box, 1, 0, {blob->box}};
     }
-    if (candidate_->age >= confirmed_age || track_->missed > options_.max_missed_frames) {
+    if (candidate_->age >= std::max(confirmed_age, options_.takeover_frames) ||
+        track_->missed > options_.max_missed_frames) {
       track_ = candidate_;
       candidate_.reset();
     }

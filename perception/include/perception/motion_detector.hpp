@@ -68,6 +68,18 @@ struct MotionDetectorOptions {
   double gate_iou = 0.1;              // a blob continues the track when IoU ≥ this ...
   double gate_centre_fraction = 0.5;  // ... or its centre is within this × track box size
   int max_missed_frames = 10;         // frames a confirmed track is held without a blob
+  // A confirmed track continues with the largest blob that matches it, not the largest one:
+  // another mover must then outlast it (min_persistence_frames) to take over.
+  bool prefer_tracked_blob = false;
+  // With prefer_tracked_blob, the tracked blob's box is cut to the track's box grown by this
+  // fraction of its size on each side (0 = the whole blob's box).
+  double track_growth_fraction = 0.0;
+  // Frames a blob elsewhere must persist to take a confirmed track over (at least
+  // min_persistence_frames): an object's pause must not hand the gaze to a passer-by.
+  int takeover_frames = 0;
+  // More of the valid view than this changing at once is no object (the eyes turned faster than
+  // the registration follows): no blob that frame. 1 = never.
+  double max_moving_fraction = 1.0;
   // The box held when the blob is lost is the one measured this many frames before: an object
   // that stops fades into the background model over a few frames, its blob shrinking first.
   int hold_lookback_frames = 0;
@@ -137,8 +149,8 @@ class MotionDetector {
     int pixels = 0;
   };
 
-  std::optional<Blob> largest_blob(const cv::Mat& grey, const Eigen::Matrix3d& K,
-                                   const Eigen::Matrix3d& world_from_camera);
+  std::optional<Blob> find_blob(const cv::Mat& grey, const Eigen::Matrix3d& K,
+                                const Eigen::Matrix3d& world_from_camera);
   // Shrinks the blob's box and area to its thick part (thin_part_fraction).
   void trim_thin_parts(const cv::Mat& blob, cv::Rect& rect, int& area) const;
   int scaled(int pixels) const;  // input pixels → processing pixels (≥ 1 unless 0)

@@ -138,6 +138,8 @@ std::string header_text(const SceneSpec& spec, const SceneBuildOptions& options)
                          ? options.offscreen_height
                          : std::max(spec.robot.camera_height, options.minimum_offscreen_height);
   std::ostringstream header;
+  // Speed mode draws spheres, capsules and cylinders with half MuJoCo's slices and stacks (a
+  // quarter of the triangles; docs/tuning.md#primitive-tessellation).
   // exactmeshinertia: MuJoCo 2.2's default mesh inertia underestimates the catalogue's hollow
   // shapes (docs/tuning.md#mesh-inertia); impratio 10 keeps squeezed objects in the robot's
   // fingers (sim/model/robot_fragment.hpp, kRobotGraspOptions).
@@ -149,7 +151,8 @@ std::string header_text(const SceneSpec& spec, const SceneBuildOptions& options)
          << "<visual>\n"
          << "  <global offwidth=\"" << width << "\" offheight=\"" << height << "\"/>\n"
          << "  <quality shadowsize=\"" << (quality ? 4096 : 0) << "\" offsamples=\""
-         << (quality ? 4 : 0) << "\"/>\n"
+         << (quality ? 4 : 0) << "\" numslices=\"" << (quality ? 28 : 14) << "\" numstacks=\""
+         << (quality ? 16 : 8) << "\"/>\n"
          << "  <map znear=\"0.005\" zfar=\"30\"/>\n"
          << "  <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.3 0.3 0.3\" "
             "specular=\"0.05 0.05 0.05\"/>\n"

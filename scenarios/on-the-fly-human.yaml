@@ -13,7 +13,9 @@ seed: 1
 world:
   day: {index: 1, seed: 11}
   objects: {mug: mug_2, car: car_1, ball: ball_3, bottle: bottle_1}
-pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 128, classifier.type: rls}
+# 256 words: with the demonstrator's hand and shirt in every crop, 128 left two of the five
+# first answers wrong (docs/tuning.md#demo-dictionary).
+pipeline: {coder.type: bce, pooling.type: max, dictionary.size: 256, classifier.type: rls}
 voting: {buffer: 15, share: 0.75}
 defaults: {train_seconds: 6, what_seconds: 4}
 script:

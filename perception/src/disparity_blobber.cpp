@@ -241,6 +241,25 @@ cv::Mat measure(const RectifiedPair& rectified, cv::StereoSGBM& matcher,
   return disparity;
 }
 
+// Depth (m) per pixel of the left eye at the input size, 0 where nothing was measured.
+cv::Mat left_eye_depth(const cv::Mat& disparity, const RectifiedPair& rectified, cv::Size input) {
+  cv::Mat in_eye;
+  cv::warpPerspective(disparity, in_eye, cv::Mat(rectified.left_eye.rectified_to_eye),
+                      disparity.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(-1.0));
+  cv::Mat depth(in_eye.size(), CV_32F, cv::Scalar(0.0f));
+  const float fb = float(rectified.f * rectified.baseline);
+  for (int r = 0; r < in_eye.rows; ++r) {
+    const float* d = in_eye.ptr<float>(r);
+    float* z = depth.ptr<float>(r);
+    for (int c = 0; c < in_eye.cols; ++c)
+      if (d[c] > 0.0f) z[c] = fb / d[c];
+  }
+  if (depth.size() == input) return depth;
+  cv::Mat scaled;
+  cv::resize(depth, scaled, input, 0.0, 0.0, cv::INTER_NEAREST);
+  return scaled;
+}
+
 // The closest blob's pixels (CV_8U mask, working size), its centroid and pixel count; an empty
 // mask when there is none.
 struct BlobMask {
@@ -410,6 +429,7 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
 
   const RectifiedPair rectified = rectify(pair, options_, s);
   last_disparity_ = measure(rectified, *matcher_, options_);
+  last_left_depth_ = left_eye_depth(last_disparity_, rectified, input);
   const BlobMask found = closest_blob(last_disparity_, rectified, options_);
   if (found.mask.empty()) return std::nullopt;
   std::vector<std::vector<cv::Point>> outlines;

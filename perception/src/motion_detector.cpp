@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "nearest_moving_blob.hpp"
 
 namespace icub::perception {
 namespace {
@@ -92,13 +93,11 @@ void MotionDetectorOptions::check() const {
   if (!(gate_centre_fraction >= 0.0)) throw bad_option("must be ≥ 0", "gate_centre_fraction");
   if (max_missed_frames < 0) throw bad_option("must be ≥ 0", "max_missed_frames");
   if (hold_lookback_frames < 0) throw bad_option("must be ≥ 0", "hold_lookback_frames");
-  if (!(track_growth_fraction >= 0.0)) throw bad_option("must be ≥ 0", "track_growth_fraction");
   if (takeover_frames < 0) throw bad_option("must be ≥ 0", "takeover_frames");
-  if (!(max_moving_fraction > 0.0 && max_moving_fraction <= 1.0))
-    throw bad_option("must be in (0, 1]", "max_moving_fraction");
+  if (!(depth_band_m >= 0.0)) throw bad_option("must be ≥ 0", "depth_band_m");
+  if (!(max_target_depth_m > 0.0)) throw bad_option("must be > 0", "max_target_depth_m");
+  if (!(track_depth_gate_m >= 0.0)) throw bad_option("must be ≥ 0", "track_depth_gate_m");
   if (!(smoothing > 0.0 && smoothing <= 1.0)) throw bad_option("must be in (0, 1]", "smoothing");
-  if (!(thin_part_fraction >= 0.0 && thin_part_fraction <= 1.0))
-    throw bad_option("must be in [0, 1]", "thin_part_fraction");
   if (!(background_threshold > 0.0 && background_threshold < 255.0))
     throw bad_option("must be in (0, 255)", "background_threshold");
   if (downsample != 1 && downsample != 2 && downsample != 4)
@@ -127,7 +126,8 @@ void MotionDetector::reset() {
 
 std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
                                                       const Eigen::Matrix3d& K,
-                                                      const Eigen::Matrix3d& world_from_camera) {
+                                                      const Eigen::Matrix3d& world_from_camera,
+                                                      const cv::Mat& depth) {
   cv::Mat grey = to_grey(image, options_.blur_sigma);
   // Processing resolution: pyrDown halves the image (pixel centres: x_small = (x + 0.5) / 2 −
   // 0.5), K follows.
@@ -141,7 +141,16 @@ std::optional<MotionDetection> MotionDetector::update(const cv::Mat& image,
   }
   std::optional<Blob> blob;
   if (!previous_grey_.empty() && previous_grey_.size() == grey.size()) {
-    blob = find_blob(grey, k, world_from_camera);
+    cv::Mat gate_depth;
+    if (options_.depth_band_m > 0.0 && !depth.empty()) {
+      if (depth.type() != CV_32F || depth.size() != image.size())
+        throw usage_error("the depth map must be CV_32F and of the image's size",
+                          "MotionDetector.depth");
+      gate_depth = depth;
+      if (gate_depth.size() != grey.size())
+        cv::resize(depth, gate_depth, grey.size(), 0.0, 0.0, cv::INTER_NEAREST);
+    }
+    blob = find_blob(grey, k, world_from_camera, gate_depth);
   } else {
     track_.reset();
     candidate_.reset();
@@ -168,7 +177,8 @@ int MotionDetector::scaled(int pixels) const {
 }
 
 std::optional<MotionDetector::Blob> MotionDetector::find_blob(
-    const cv::Mat& grey, const Eigen::Matrix3d& K, const Eigen::Matrix3d& world_from_camera) {
+    const cv::Mat& grey, const Eigen::Matrix3d& K, const Eigen::Matrix3d& world_from_camera,
+    const cv::Mat& depth) {
   const cv::Size size = grey.size();
   // Valid pixels: those that see the inside of the previous frame, minus a margin. The previous
   // frame's rectangle, inset by the margin, maps to a convex quadrilateral under H.
@@ -223,13 +233,6 @@ std::optional<MotionDetector::Blob> MotionDetector::find_blob(
     moving |= departure;
     clear_edge(moving, margin);
   }
-  if (options_.max_moving_fraction < 1.0 &&
-      cv::countNonZero(moving) > options_.max_moving_fraction * cv::countNonZero(valid)) {
-    // Most of the view departs at once: the eyes moved too fast for the registration (motion
-    // blur of a saccade), not an object; no blob this frame.
-    foreground_ = cv::Mat::zeros(size, CV_8U);
-    return std::nullopt;
-  }
   if (options_.open_radius > 0)
     cv::morphologyEx(moving, moving, cv::MORPH_OPEN, disc(scaled(options_.open_radius)));
   if (options_.close_radius > 0)
@@ -238,93 +241,26 @@ std::optional<MotionDetector::Blob> MotionDetector::find_blob(
 
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(moving, labels, stats, centroids, 8, CV_32S);
-  auto rect_of = [&stats](int label) {
-    return cv::Rect(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                    stats.at<int>(label, cv::CC_STAT_WIDTH),
-                    stats.at<int>(label, cv::CC_STAT_HEIGHT));
-  };
   const double min_area = options_.min_blob_fraction * size.area();
-  // The largest blob, or with `prefer_tracked_blob` the largest that continues the confirmed
-  // track: a bigger mover elsewhere (a person walking past) then has to outlast the track.
-  const bool prefer_track =
-      options_.prefer_tracked_blob && track_ && track_->age >= options_.min_persistence_frames;
   const double f = options_.downsample;  // back to the input image's pixels
-  int best = 0, best_area = 0, best_tracked = 0, best_tracked_area = 0;
+  if (!depth.empty()) {
+    const std::optional<detail::NearestMovingBlob> near = detail::nearest_moving_blob(
+        labels, stats, min_area, depth, options_.max_target_depth_m, options_.depth_band_m);
+    if (!near) return std::nullopt;
+    const cv::Rect& r = near->rect;
+    return Blob{
+        {f * r.x, f * r.y, f * r.width, f * r.height}, int(f * f * near->pixels), near->depth_m};
+  }
+  int best = 0, best_area = 0;
   for (int label = 1; label < count; ++label) {
     const int area = stats.at<int>(label, cv::CC_STAT_AREA);
-    if (area < min_area) continue;
     if (area > best_area) best = label, best_area = area;
-    if (prefer_track && area > best_tracked_area) {
-      const cv::Rect r = rect_of(label);
-      if (matches(track_->box, {f * r.x, f * r.y, f * r.width, f * r.height}))
-        best_tracked = label, best_tracked_area = area;
-    }
   }
-  if (best_tracked != 0) best = best_tracked, best_area = best_tracked_area;
-  if (best == 0) return std::nullopt;
-  cv::Rect rect = rect_of(best);
-  int area = best_area;
-  if (best_tracked != 0 && options_.track_growth_fraction > 0.0) {
-    // The tracked blob's pixels near the track only: a mover passing behind the object joins
-    // its blob, but the box grows by at most this fraction of the track's size per side a frame.
-    const ImageBox& t = track_->box;
-    const double gx = options_.track_growth_fraction * t.width / f,
-                 gy = options_.track_growth_fraction * t.height / f;
-    const cv::Rect gate =
-        cv::Rect(int(std::floor(t.x / f - gx)), int(std::floor(t.y / f - gy)),
-                 int(std::ceil(t.width / f + 2 * gx)), int(std::ceil(t.height / f + 2 * gy))) &
-        cv::Rect(0, 0, size.width, size.height);
-    const cv::Mat near = labels(gate) == best;
-    const cv::Rect inside = cv::boundingRect(near);
-    if (inside.area() > 0) {
-      rect = inside + gate.tl();
-      area = cv::countNonZero(near);
-    }
-  }
-  if (options_.thin_part_fraction > 0.0) trim_thin_parts(labels == best, rect, area);
-  return Blob{{f * rect.x, f * rect.y, f * rect.width, f * rect.height}, int(f * f * area)};
-}
-
-namespace {
-
-// The run of rows (or columns) around the fullest one that hold at least `fraction` of its pixels.
-cv::Range full_run(const cv::Mat& blob, bool rows, double fraction) {
-  cv::Mat counts;
-  cv::reduce(blob / 255, counts, rows ? 1 : 0, cv::REDUCE_SUM, CV_32S);
-  counts = counts.reshape(1, 1);
-  double fullest = 0.0;
-  cv::Point at;
-  cv::minMaxLoc(counts, nullptr, &fullest, nullptr, &at);
-  const double least = fraction * fullest;
-  int begin = at.x, end = at.x + 1;
-  while (begin > 0 && counts.at<int>(begin - 1) >= least) --begin;
-  while (end < counts.cols && counts.at<int>(end) >= least) ++end;
-  return {begin, end};
-}
-
-}  // namespace
-
-void MotionDetector::trim_thin_parts(const cv::Mat& component, cv::Rect& rect, int& area) const {
-  // Holes (parts of a plain object that look like the background) filled: fullness is the
-  // outline's.
-  std::vector<std::vector<cv::Point>> outlines;
-  cv::findContours(component.clone(), outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  cv::Mat blob = cv::Mat::zeros(component.size(), CV_8U);
-  cv::drawContours(blob, outlines, -1, cv::Scalar(255), cv::FILLED);
-  // Along the blob's longer side first: an arm that reaches into the box from the side makes it
-  // long, and its rows (or columns) are thinner than the object's.
-  bool rows = rect.height >= rect.width;
-  for (int pass = 0; pass < 4; ++pass, rows = !rows) {
-    const cv::Range run = full_run(blob(rect), rows, options_.thin_part_fraction);
-    if (rows) {
-      rect.y += run.start;
-      rect.height = run.size();
-    } else {
-      rect.x += run.start;
-      rect.width = run.size();
-    }
-  }
-  area = cv::countNonZero(blob(rect));
+  if (best == 0 || best_area < min_area) return std::nullopt;
+  return Blob{
+      {f * stats.at<int>(best, cv::CC_STAT_LEFT), f * stats.at<int>(best, cv::CC_STAT_TOP),
+       f * stats.at<int>(best, cv::CC_STAT_WIDTH), f * stats.at<int>(best, cv::CC_STAT_HEIGHT)},
+      int(f * f * best_area)};
 }
 
 bool MotionDetector::matches(const ImageBox& track, const ImageBox& blob) const {
@@ -334,6 +270,13 @@ bool MotionDetector::matches(const ImageBox& track, const ImageBox& blob) const 
   return std::hypot(d.x, d.y) <= gate;
 }
 
+bool MotionDetector::continues(const Track& track, const Blob& blob) const {
+  if (!matches(track.box, blob.box)) return false;
+  if (options_.track_depth_gate_m <= 0.0 || track.depth_m <= 0.0 || blob.depth_m <= 0.0)
+    return true;
+  return std::abs(track.depth_m - blob.depth_m) <= options_.track_depth_gate_m;
+}
+
 void MotionDetector::hold(Track& track) const {
   // The box from before the blob started to fade (hold_lookback_frames).
   if (++track.missed == 1 && !track.recent.empty()) track.box = track.recent.front();
@@ -341,8 +284,9 @@ void MotionDetector::hold(Track& track) const {
 
 std::optional<MotionDetection> MotionDetector::advance_track(const std::optional<Blob>& blob) {
   const int confirmed_age = options_.min_persistence_frames;
-  if (blob && track_ && matches(track_->box, blob->box)) {
+  if (blob && track_ && continues(*track_, *blob)) {
     track_->box = blend(track_->box, blob->box, options_.smoothing);
+    track_->depth_m = blob->depth_m;
     ++track_->age;
     track_->missed = 0;
     track_->recent.push_back(track_->box);
@@ -351,11 +295,12 @@ std::optional<MotionDetection> MotionDetector::advance_track(const std::optional
   } else if (blob && track_ && track_->age >= confirmed_age) {
     // A blob elsewhere: the confirmed track is held, the blob grows as a challenger.
     hold(*track_);
-    if (candidate_ && matches(candidate_->box, blob->box)) {
+    if (candidate_ && continues(*candidate_, *blob)) {
       candidate_->box = blend(candidate_->box, blob->box, options_.smoothing);
+      candidate_->depth_m = blob->depth_m;
       ++candidate_->age;
     } else {
-      candidate_ = Track{blob->box, 1, 0, {blob->box}};
+      candidate_ = Track{blob->box, 1, 0, {blob->box}, blob->depth_m};
     }
     if (candidate_->age >= std::max(confirmed_age, options_.takeover_frames) ||
         track_->missed > options_.max_missed_frames) {
@@ -363,8 +308,11 @@ std::optional<MotionDetection> MotionDetector::advance_track(const std::optional
       candidate_.reset();
     }
   } else if (blob) {
-    track_ = Track{
-        blob->box, 1, 0, {blob->box}};  // no track, or an unconfirmed one that did not continue
+    track_ = Track{blob->box,
+                   1,
+                   0,
+                   {blob->box},
+                   blob->depth_m};  // no track, or an unconfirmed one that did not continue
   } else if (track_) {
     hold(*track_);
     if (track_->age < confirmed_age || track_->missed > options_.max_missed_frames) track_.reset();

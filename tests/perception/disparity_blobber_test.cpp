@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -137,6 +138,34 @@ TEST(DisparityBlobber, AtTwiceTheWorkingSizeReportsDoubledWholeValues) {
   EXPECT_EQ(blob->pixels % 4, 0);
   // The right eye sees the card further left (positive disparity in the rectified pair).
   EXPECT_LT(blob->right_centroid.x, blob->centroid.x + 1.0);
+}
+
+// The depth map in the left eye's own pixels (the motion detector's depth gate): the card's
+// depth inside its box, the wall's (1.6 m) well outside it, at the input size.
+TEST(DisparityBlobber, TheLeftEyeDepthMapShowsTheCardAndTheWall) {
+  Card card;
+  card.centre = {0.03, -0.02, 0.45};
+  const Scene s = scene(640, 480, card, vergence_for(0.6));
+  DisparityBlobber blobber;
+  ASSERT_TRUE(blobber.detect(s.pair).has_value());
+  const cv::Mat& depth = blobber.last_left_depth();
+  ASSERT_EQ(depth.size(), s.pair.left.size());
+  ASSERT_EQ(depth.type(), CV_32F);
+  auto median_in = [&](const cv::Rect& r) {
+    std::vector<float> values;
+    for (int y = r.y; y < r.y + r.height; ++y)
+      for (int x = r.x; x < r.x + r.width; ++x)
+        if (depth.at<float>(y, x) > 0.0f) values.push_back(depth.at<float>(y, x));
+    if (values.empty()) return 0.0f;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  const ImageBox& t = s.left_truth;
+  const cv::Rect inner(int(t.x + 0.25 * t.width), int(t.y + 0.25 * t.height), int(0.5 * t.width),
+                       int(0.5 * t.height));
+  EXPECT_NEAR(median_in(inner), 0.45, 0.02);
+  const cv::Rect corner(10, 10, 60, 60);  // wall, far from the card
+  EXPECT_NEAR(median_in(corner), 1.6, 0.08);
 }
 
 TEST(DisparityBlobber, NeedsNoMotionBetweenFrames) {

@@ -281,7 +281,16 @@ TEST(MotionDetector, BadOptionsAndImagesAreErrorsNamingTheField) {
   options.downsample = 3;
   EXPECT_THROW(options.check(), Error);
   options = {};
-  options.thin_part_fraction = 1.5;
+  options.depth_band_m = -0.1;
+  EXPECT_THROW(options.check(), Error);
+  options = {};
+  options.max_target_depth_m = 0.0;
+  EXPECT_THROW(options.check(), Error);
+  options = {};
+  options.track_depth_gate_m = -1.0;
+  EXPECT_THROW(options.check(), Error);
+  options = {};
+  options.takeover_frames = -1;
   EXPECT_THROW(options.check(), Error);
   options = {};
   options.registration_error_px = -0.5;

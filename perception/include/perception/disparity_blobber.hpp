@@ -89,12 +89,15 @@ class DisparityBlobber {
   // The disparity map of the last detect (CV_32F working pixels, < 0 where invalid), for
   // debugging pictures.
   const cv::Mat& last_disparity() const { return last_disparity_; }
+  // Depth (m, CV_32F) per left-eye pixel at the input size from the last detect, 0 where nothing
+  // was measured: the motion detector's depth gate (perception/motion_detector.hpp).
+  const cv::Mat& last_left_depth() const { return last_left_depth_; }
   const DisparityBlobberOptions& options() const { return options_; }
 
  private:
   DisparityBlobberOptions options_;
   cv::Ptr<cv::StereoSGBM> matcher_;
-  cv::Mat last_disparity_;
+  cv::Mat last_disparity_, last_left_depth_;
 };
 
 }  // namespace icub::perception

@@ -26,13 +26,15 @@
 //     `background.absorb_after_frames` is learnt (a still object fades, and so does the "ghost" of
 //     where it stood when the background first saw it).
 //  3. Threshold, morphological opening (specks) and closing with a square (joins the blob),
-//     connected components, the largest component above a minimum area; optionally
-//     (`thin_part_fraction`) its box trimmed of thin parts such as a demonstrator's forearm.
-//  4. Tracking: a blob must be matched (IoU or centre gating) on `min_persistence_frames`
-//     consecutive frames before a box is reported; the reported box is exponentially smoothed;
-//     a confirmed track survives `max_missed_frames` frames without a blob (the object paused),
-//     reporting the box it had `hold_lookback_frames` before it was lost, with decaying
-//     confidence.
+//     connected components, the largest component above a minimum area; or, given a depth map
+//     (`depth_band_m`, what human mode uses), the nearest one cut to a depth band behind its
+//     near side.
+//  4. Tracking: a blob must be matched (IoU or centre gating, and within `track_depth_gate_m`
+//     in depth) on `min_persistence_frames` consecutive frames before a box is reported; the
+//     reported box is exponentially smoothed; a confirmed track survives `max_missed_frames`
+//     frames without a blob (the object paused), reporting the box it had
+//     `hold_lookback_frames` before it was lost, with decaying confidence; a blob elsewhere
+//     takes it over after `takeover_frames`.
 //
 //   MotionDetector detector;                       // MotionDetectorOptions defaults
 //   for (each frame) {
@@ -68,27 +70,25 @@ struct MotionDetectorOptions {
   double gate_iou = 0.1;              // a blob continues the track when IoU ≥ this ...
   double gate_centre_fraction = 0.5;  // ... or its centre is within this × track box size
   int max_missed_frames = 10;         // frames a confirmed track is held without a blob
-  // A confirmed track continues with the largest blob that matches it, not the largest one:
-  // another mover must then outlast it (min_persistence_frames) to take over.
-  bool prefer_tracked_blob = false;
-  // With prefer_tracked_blob, the tracked blob's box is cut to the track's box grown by this
-  // fraction of its size on each side (0 = the whole blob's box).
-  double track_growth_fraction = 0.0;
   // Frames a blob elsewhere must persist to take a confirmed track over (at least
   // min_persistence_frames): an object's pause must not hand the gaze to a passer-by.
   int takeover_frames = 0;
-  // More of the valid view than this changing at once is no object (the eyes turned faster than
-  // the registration follows): no blob that frame. 1 = never.
-  double max_moving_fraction = 1.0;
+  // Depth gate (`depth_band_m` > 0 and a depth map given to update): of the moving blobs whose
+  // near side (10th percentile of their measured depths) is closer than `max_target_depth_m`,
+  // the nearest is the target, joined by the blobs whose near side lies within the band, and
+  // its box holds only their pixels within `depth_band_m` behind it: the held object and the
+  // hand, not the arm going back from them nor a person walking past further away
+  // (docs/exploration.md#the-motion-cues-box).
+  double depth_band_m = 0.0;
+  double max_target_depth_m = 1.5;
+  // With the depth gate, a blob continues a track only within this depth of the track's last
+  // one: the demonstrator's torso behind a paused object is a challenger, not the object.
+  // 0 = boxes only.
+  double track_depth_gate_m = 0.0;
   // The box held when the blob is lost is the one measured this many frames before: an object
   // that stops fades into the background model over a few frames, its blob shrinking first.
   int hold_lookback_frames = 0;
   double smoothing = 0.6;  // weight of the new blob in the reported box (1 = none)
-  // Thin parts trimmed from the box: around the blob's fullest row (column), rows (columns) are
-  // kept while they hold at least this fraction of its pixels (holes filled), alternately along
-  // both axes, the longer first. A held object with the hand is fuller than the forearm that
-  // moves with it, so the box stops near the wrist. 0 = the whole blob's box.
-  double thin_part_fraction = 0.0;
   // Background subtraction against a rotation-compensated running average of past frames
   // (perception/rotation_compensated_background.hpp): the whole of a plain object differs from it,
   // not only its edges. Where the background is not known yet, frame differencing decides.
@@ -125,8 +125,11 @@ class MotionDetector {
   // One frame: 8-bit BGR (or grey) image, the intrinsics K and the world-from-camera rotation of
   // this frame. The first frame (and a frame whose size differs from the previous one) only
   // primes the detector. Throws icub::Error for an empty or non-8-bit image.
+  // `depth` (optional, CV_32F metres per input pixel, 0 = unknown; e.g. the stereo depth of
+  // DisparityBlobber::last_left_depth) turns on the depth gate when `depth_band_m` > 0.
   std::optional<MotionDetection> update(const cv::Mat& image, const Eigen::Matrix3d& K,
-                                        const Eigen::Matrix3d& world_from_camera);
+                                        const Eigen::Matrix3d& world_from_camera,
+                                        const cv::Mat& depth = cv::Mat());
 
   // Forgets the previous frame and the track (a new sequence).
   void reset();
@@ -143,16 +146,19 @@ class MotionDetector {
     int age = 0;
     int missed = 0;
     std::deque<ImageBox> recent;  // the last hold_lookback_frames + 1 measured boxes
+    double depth_m = 0.0;         // the last blob's near depth (depth gate), 0 = unknown
   };
   struct Blob {
     ImageBox box;
     int pixels = 0;
+    double depth_m = 0.0;  // near depth (depth gate), 0 = unknown
   };
+  // The blob continues the track: boxes match and, with depths known, they are within
+  // track_depth_gate_m.
+  bool continues(const Track& track, const Blob& blob) const;
 
   std::optional<Blob> find_blob(const cv::Mat& grey, const Eigen::Matrix3d& K,
-                                const Eigen::Matrix3d& world_from_camera);
-  // Shrinks the blob's box and area to its thick part (thin_part_fraction).
-  void trim_thin_parts(const cv::Mat& blob, cv::Rect& rect, int& area) const;
+                                const Eigen::Matrix3d& world_from_camera, const cv::Mat& depth);
   int scaled(int pixels) const;  // input pixels → processing pixels (≥ 1 unless 0)
   bool matches(const ImageBox& track, const ImageBox& blob) const;
   std::optional<MotionDetection> advance_track(const std::optional<Blob>& blob);

@@ -65,9 +65,14 @@ perception::MotionDetectorOptions detector_options() {
   // A paused object fades into the background in those 4 frames, its blob shrinking: the held
   // box is the one from before (docs/tuning.md#human-mode-detector).
   options.hold_lookback_frames = 4;
-  // The forearm that moves with the object is trimmed where the blob's rows (columns) hold under
-  // a tenth of the fullest one's pixels (docs/exploration.md#the-motion-cues-box).
-  options.thin_part_fraction = 0.1;
+  // Depth gate: the nearest moving blob within reach of the robot, cut to 8 cm behind its near
+  // side, is the held object and the hand; the forearm going back from them, the person's
+  // torso behind and people walking past are not (docs/exploration.md#the-motion-cues-box).
+  options.depth_band_m = 0.08;
+  options.max_target_depth_m = 1.2;
+  options.track_depth_gate_m = 0.15;
+  // A passer-by moving while the object pauses takes the gaze only after half a second.
+  options.takeover_frames = 10;
   return options;
 }
 
@@ -138,12 +143,10 @@ SceneSpec session_scene(const HumanSessionOptions& options) {
   front.intensity = 0.5;
   front.cast_shadow = false;
   spec.lights.push_back(front);
-  if (options.cue == TrackingCue::depth) {
-    // The closest thing in view must be the object, as when the iCubWorld Transformations
-    // demonstrator stood before the robot: no table (nor its objects and clutter) nearer.
-    spec.table.enabled = false;
-    spec.objects.clear();
-  }
+  // The closest thing in view must be the object (both cues use the stereo depth), as when the
+  // iCubWorld demonstrator stood before the robot: no table (nor its objects and clutter) nearer.
+  spec.table.enabled = false;
+  spec.objects.clear();
   return apply_day(spec, options.common.day);
 }
 
@@ -154,10 +157,10 @@ class HumanSession final : public ExplorationSession {
         detector_(detector_options()),
         keep_right_eye_(options.common.outputs.right_eye) {
     options_.check();
-    if (options_.cue == TrackingCue::depth) {
-      options_.common.outputs.right_eye = true;
-      blobber_.emplace(blobber_options(options_.common.outputs));
-    }
+    // Both cues measure stereo depth: the depth cue tracks the nearest blob, the motion cue
+    // keeps the nearest moving one, cut to the held object's depth (its depth gate).
+    options_.common.outputs.right_eye = true;
+    blobber_.emplace(blobber_options(options_.common.outputs));
     const ObjectSpec& object = ObjectCatalogue::builtin().get(options_.common.object);
     SceneBuildOptions build;
     build.offscreen_width = std::max(640, options_.common.outputs.width);
@@ -241,10 +244,13 @@ class HumanSession final : public ExplorationSession {
       if (!keep_right_eye_) frame.right_rgb.release();
       return frame;
     }
-    // The box is the moving blob's, as the robot's detector reports it: the object together with
-    // the hand, fingers and the part of the arm that move with it (docs/exploration.md).
-    const std::optional<perception::MotionDetection> detection =
-        detector_.update(frame.rgb, frame.K, frame.world_from_camera.linear());
+    // The box is the nearest moving blob's, cut to its depth: the object together with the hand
+    // and fingers that hold it (docs/exploration.md#the-motion-cues-box).
+    blobber_->detect({frame.rgb, frame.right_rgb, frame.K, frame.right_K, frame.world_from_camera,
+                      frame.right_world_from_camera});
+    if (!keep_right_eye_) frame.right_rgb.release();
+    const std::optional<perception::MotionDetection> detection = detector_.update(
+        frame.rgb, frame.K, frame.world_from_camera.linear(), blobber_->last_left_depth());
     set_detected_box(frame,
                      detection ? std::optional<perception::ImageBox>(detection->box) : std::nullopt,
                      crop_side_);

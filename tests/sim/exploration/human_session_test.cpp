@@ -1,5 +1,5 @@
 // Human-mode exploration sessions: the demonstrator moves an object in front of the robot, the
-// motion detector finds it and the gaze follows the detected box. Checks the issue-6 quality
+// motion detector finds it and the gaze follows the detected box. Checks the detector's quality
 // figure (detector box IoU ≥ 0.5 with the true box on the frames where the object is seen),
 // that the gaze keeps the object near the image centre, determinism, the Frame contents, the
 // transformations mode and option errors. Sessions are short (a few simulated seconds, 320×240).
@@ -86,10 +86,10 @@ TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxAndTheGazeKeepsTheObjectCentred)
   expect_detector_box_overlaps_and_gaze_centres("", 0.8);
 }
 
-// The lab's cluttered furniture, posters and screens: held to less than the plain room's 80% for
-// now (docs/lab.md#the-motion-detector-in-the-lab: the share measured and what takes the rest).
+// The lab's cluttered furniture, posters and screens, and its three people, one walking past
+// behind the demonstrator: the same 80% (docs/exploration.md#the-motion-cues-box).
 TEST(HumanSession, DetectorBoxOverlapsTheTrueBoxInTheLab) {
-  expect_detector_box_overlaps_and_gaze_centres(lab_scene_path(), 0.65);
+  expect_detector_box_overlaps_and_gaze_centres(lab_scene_path(), 0.8);
 }
 
 TEST(HumanSession, SameOptionsGiveIdenticalFramesAndFramesAreComplete) {

@@ -41,13 +41,13 @@ const CameraSensor& EyeCameras::sensor(int eye) const {
 
 cv::Mat EyeCameras::expose(int eye, World& world, CameraRenderer& renderer,
                            const std::string& camera, const CameraImage& current,
-                           const ViewSample& now, double frame_interval_s) {
+                           const ViewSample& now, double frame_interval_s, bool motion_blur) {
   CameraSensor& eye_sensor = sensor(eye);
   const double focal = current.K(0, 0);
   cv::Mat light = CameraSensor::linear_from_render(current.rgb);
   if (eye_sensor.frames() == 0) eye_sensor.settle_exposure(light, focal, frame_interval_s);
   int renders = 1;
-  if (previous_ && previous_->views.at(eye)) {
+  if (motion_blur && previous_ && previous_->views.at(eye)) {
     const double fraction = std::min(1.0, eye_sensor.shutter_s() / frame_interval_s);
     const double moved = fraction * image_motion_px(*previous_->views[eye], now, focal);
     renders = subframe_count(moved, motion_blur_);

@@ -157,8 +157,9 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   frame.rgb = cameras.expose(0, world, renderer, request.left_camera, left,
                              view_of(left, pose, centre, spec), interval);
   if (out.right_eye) {
-    frame.right_rgb = cameras.expose(1, world, renderer, request.right_camera, right,
-                                     view_of(right, pose, centre, spec), interval);
+    frame.right_rgb =
+        cameras.expose(1, world, renderer, request.right_camera, right,
+                       view_of(right, pose, centre, spec), interval, request.right_eye_motion_blur);
   }
   cameras.finish_frame(world);
   return frame;

@@ -235,6 +235,8 @@ class HumanSession final : public ExplorationSession {
     request.frame_seed =
         mix_seed(options_.common.seed ^ mix_seed(options_.common.day.seed, 0xda7), index_);
     request.occluder_ids = {segmentation_id::demonstrator};
+    // The motion cue measures depth with the right eye and drops it: no motion blur renders.
+    request.right_eye_motion_blur = options_.cue == TrackingCue::depth || keep_right_eye_;
     request.segmentation_without_occluders = [this] { return segmentation_without_hand(); };
     Frame frame = capture_frame(*world_, *renderer_, request);
     frame.index = index_++;
@@ -307,19 +309,16 @@ class HumanSession final : public ExplorationSession {
     last_look_ = t;
   }
 
-  // The left-eye segmentation with the arm and hand out of the way (occlusion pass).
+  // The occlusion pass: the held object alone: nothing but the demonstrator's hand and arm can be
+  // in front of it.
   cv::Mat segmentation_without_hand() {
-    hide_demonstrator_hand(*world_, demonstrator_, true);
-    mj_kinematics(&world_->model(), &world_->data());
     RenderRequest request;
     request.width = options_.common.outputs.width;
     request.height = options_.common.outputs.height;
     request.segmentation = true;
     request.rgb = false;
-    cv::Mat segmentation = renderer_->render("left_eye", request).segmentation;
-    hide_demonstrator_hand(*world_, demonstrator_, false);
-    mj_kinematics(&world_->model(), &world_->data());
-    return segmentation;
+    request.only_label = world_->object(demonstrator_.object_scene_name).segmentation_id;
+    return renderer_->render("left_eye", request).segmentation;
   }
 
   HumanSessionOptions options_;

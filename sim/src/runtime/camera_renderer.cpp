@@ -84,6 +84,18 @@ void remove_robot_geoms(mjvScene& scene, const std::vector<int>& geom_label) {
   scene.ngeom = kept;
 }
 
+// Keeps only the model geoms labelled `label` (RenderRequest::only_label).
+void keep_only_label(mjvScene& scene, const std::vector<int>& geom_label, int label) {
+  int kept = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    const mjvGeom& geom = scene.geoms[i];
+    if (geom.objtype == mjOBJ_GEOM && geom.objid >= 0 &&
+        geom.objid < static_cast<int>(geom_label.size()) && geom_label[geom.objid] == label)
+      scene.geoms[kept++] = geom;
+  }
+  scene.ngeom = kept;
+}
+
 // Drops the model geoms whose bounding sphere lies wholly outside the view frustum of `gl` (the
 // camera mjr_render uses) for a `width`×`height` viewport: llvmpipe transforms, clips and sets
 // up every triangle of every geom it is given, and from an eye most of the robot and much of the
@@ -226,6 +238,7 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
   // segids index the scene's geoms as mjv_updateScene made them, also after hide_robot drops some.
   const int scene_geoms = mj.scene.ngeom;
   if (request.hide_robot) remove_robot_geoms(mj.scene, geom_label_);
+  if (request.only_label >= 0) keep_only_label(mj.scene, geom_label_, request.only_label);
   if (options_.quality == RenderQuality::speed && options_.cull_outside_view)
     cull_outside_view(mj.scene, m, mjv_averageCamera(&mj.scene.camera[0], &mj.scene.camera[1]),
                       request.width, request.height);

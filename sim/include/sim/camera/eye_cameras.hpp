@@ -41,8 +41,10 @@ class EyeCameras {
   // world's current state, `now` its view of the shown object), motion-blurred from the
   // previous frame when the image moved, through the eye's sensor. The first frame settles the
   // auto exposure first. `frame_interval_s`: time since the previous frame (or the nominal one).
+  // `motion_blur` false: the current render alone (an image only measured, never kept).
   cv::Mat expose(int eye, World& world, CameraRenderer& renderer, const std::string& camera,
-                 const CameraImage& current, const ViewSample& now, double frame_interval_s);
+                 const CameraImage& current, const ViewSample& now, double frame_interval_s,
+                 bool motion_blur = true);
   // Remembers the world's state and the eyes' views (those exposed this frame) for the next
   // frame's motion blur. Call once per frame, after the eyes.
   void finish_frame(const World& world);

@@ -52,6 +52,9 @@ struct FrameCaptureRequest {
   EyeCameras* cameras = nullptr;
   std::uint64_t frame_seed = 0;
   std::string left_camera = "left_eye", right_camera = "right_eye";
+  // False: the right eye's image without motion blur's extra renders (a session that only
+  // measures depth with it and does not keep it).
+  bool right_eye_motion_blur = true;
   // Segmentation ids that may hide the object (human: segmentation_id::demonstrator, robot:
   // segmentation_id::robot) and a callback rendering the left-eye segmentation (CV_32S, same
   // size) with them hidden. Empty callback: visible_fraction is 1 whenever the object is seen.

@@ -51,6 +51,9 @@ struct RenderRequest {
   // see without the robot, e.g. the object pixels that the hand hides (robot-mode visible
   // fraction).
   bool hide_robot = false;
+  // ≥ 0: draw only the geoms of this segmentation id (e.g. the shown object alone: the pixels
+  // it would cover with nothing in front of it).
+  int only_label = -1;
 };
 
 // A free camera at `position` looking at `target` (world frame, m) with +z up in the image.

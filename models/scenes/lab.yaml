@@ -56,7 +56,7 @@ lab:
     - {kind: ceiling_light, name: ceiling_c, position: [3.2, -1.0], intensity: 0.0}
     - {kind: ceiling_light, name: ceiling_d, position: [3.2, 1.0], intensity: 0.18}
 
-people:                          # read and checked, not drawn yet (docs/lab.md); one walks
+people:                          # drawn and walked by the sessions (docs/lab.md); one walks
   - {name: colleague, position: [1.7, 1.3], facing: 2.6, look_seed: 1}
   - {name: student, position: [3.6, -1.0], facing: 3.14159, look_seed: 2}
   - {name: walker, position: [2.9, -2.5], walk_to: [2.9, 2.5], speed: 0.7, look_seed: 3}

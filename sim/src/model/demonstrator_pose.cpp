@@ -176,7 +176,7 @@ void pose_body(const Demonstrator& demonstrator, DemonstratorState& s, const Pos
   // The right arm: shoulder fixed on the torso, the elbow down and out (to the person's right).
   const Eigen::Vector3d shoulder = s.person.upper_arm[0].position;
   const ArmIk arm =
-      solve_arm_ik(shoulder, wrist, b.upper_arm, b.forearm, -up - 0.2 * left - 0.4 * forward);
+      solve_arm_ik(shoulder, wrist, b.upper_arm, b.forearm, -up - 0.1 * left - 0.8 * forward);
   s.person.upper_arm[0] = limb_pose(shoulder, arm.elbow, forward);
   s.person.forearm[0] = limb_pose(arm.elbow, arm.wrist, forward);
   s.hand.shoulder = shoulder;

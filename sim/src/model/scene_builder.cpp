@@ -138,11 +138,11 @@ std::string header_text(const SceneSpec& spec, const SceneBuildOptions& options)
                          ? options.offscreen_height
                          : std::max(spec.robot.camera_height, options.minimum_offscreen_height);
   std::ostringstream header;
-  // Speed mode draws spheres, capsules and cylinders with half MuJoCo's slices and stacks (a
-  // quarter of the triangles; docs/tuning.md#primitive-tessellation).
   // exactmeshinertia: MuJoCo 2.2's default mesh inertia underestimates the catalogue's hollow
   // shapes (docs/tuning.md#mesh-inertia); impratio 10 keeps squeezed objects in the robot's
-  // fingers (sim/model/robot_fragment.hpp, kRobotGraspOptions).
+  // fingers (sim/model/robot_fragment.hpp, kRobotGraspOptions). Speed mode's numslices and
+  // numstacks, half MuJoCo's, draw spheres, capsules, ellipsoids and cylinders with a quarter of
+  // the triangles (docs/tuning.md#primitive-tessellation).
   header << "<compiler angle=\"radian\" autolimits=\"true\" exactmeshinertia=\"true\"/>\n"
          << (spec.robot.enabled ? robot_compiler_settings() + "\n" : std::string())
          << "<option timestep=\"" << spec.timestep << "\" "

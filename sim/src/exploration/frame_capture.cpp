@@ -5,10 +5,14 @@
 
 #include "common/error.hpp"
 #include "common/frame_stage_timer.hpp"
+#include "sim/camera/motion_blur.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::sim {
 namespace {
+
+// Beyond the object's bounding sphere: the segmentation pass draws nothing farther.
+constexpr double kSegmentationMarginM = 0.05;
 
 // True if any pixel of `ids` lies in `box` grown by `margin` pixels.
 bool any_id_near(const cv::Mat& segmentation, const std::vector<int>& ids,
@@ -90,11 +94,21 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   frame.category = spec.category;
   frame.instance = std::to_string(spec.instance);
 
+  const Pose pose = world.object_pose(request.object);
+  const Eigen::Vector3d centre =
+      pose.position + pose.rotation * Eigen::Vector3d(0.0, 0.0, spec.size.z() / 2.0);
+
   RenderRequest left_request;
   left_request.width = out.width;
   left_request.height = out.height;
   left_request.depth = out.depth;
   left_request.segmentation = true;  // the true box needs it
+  if (!out.segmentation_image) {
+    // The box and the occluder check need the labels on and next to the object only.
+    const Eigen::Vector3d eye = camera_pose(world, request.left_camera).translation();
+    left_request.segmentation_max_distance_m =
+        (centre - eye).norm() + spec.size.norm() / 2.0 + kSegmentationMarginM;
+  }
   CameraImage left = renderer.render(request.left_camera, left_request);
   frame.K = left.K;
   frame.world_from_camera = left.world_from_camera;
@@ -120,11 +134,8 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
   }
   if (out.segmentation_image) frame.segmentation = left.segmentation;
 
-  const Pose pose = world.object_pose(request.object);
   frame.world_from_object.linear() = pose.rotation.toRotationMatrix();
   frame.world_from_object.translation() = pose.position;
-  const Eigen::Vector3d centre =
-      pose.position + pose.rotation * Eigen::Vector3d(0.0, 0.0, spec.size.z() / 2.0);
   const Eigen::Vector2d uv = left.project(centre);
   frame.object_centre_px = cv::Point2d(uv.x(), uv.y());
 

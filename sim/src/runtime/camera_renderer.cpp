@@ -136,6 +136,26 @@ void cull_outside_view(mjvScene& scene, const mjModel& m, const mjvGLCamera& gl,
   scene.ngeom = kept;
 }
 
+// Drops the model geoms whose bounding sphere lies wholly farther than `distance` from
+// `position` (RenderRequest::segmentation_max_distance_m): they can hide nothing nearer. Planes
+// and geoms without a finite bound are kept.
+void cull_farther_than(mjvScene& scene, const mjModel& m, const Eigen::Vector3d& position,
+                       double distance) {
+  int kept = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    const mjvGeom& geom = scene.geoms[i];
+    bool beyond = false;
+    if (geom.objtype == mjOBJ_GEOM && geom.objid >= 0 && geom.objid < m.ngeom &&
+        geom.type != mjGEOM_PLANE && geom.type != mjGEOM_HFIELD && m.geom_rbound[geom.objid] > 0) {
+      const double r = 1.01 * m.geom_rbound[geom.objid] + 0.01;  // margin for float rounding
+      beyond =
+          (Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - position).norm() - r > distance;
+    }
+    if (!beyond) scene.geoms[kept++] = geom;
+  }
+  scene.ngeom = kept;
+}
+
 }  // namespace
 
 Eigen::Vector2d CameraImage::project(const Eigen::Vector3d& world_point) const {
@@ -295,6 +315,9 @@ CameraImage CameraRenderer::render_scene(mjvCamera& camera, const LookAtCamera* 
   }
 
   if (request.segmentation) {
+    if (request.segmentation_max_distance_m > 0.0)
+      cull_farther_than(mj.scene, m, Eigen::Vector3d(gl.pos[0], gl.pos[1], gl.pos[2]),
+                        request.segmentation_max_distance_m);
     set_flags(mj.scene, options_.quality, true);
     mjr_render(viewport, &mj.scene, &mj.context);
     mjr_readPixels(mj.pixels.data(), nullptr, viewport, &mj.context);

@@ -54,6 +54,10 @@ struct RenderRequest {
   // ≥ 0: draw only the geoms of this segmentation id (e.g. the shown object alone: the pixels
   // it would cover with nothing in front of it).
   int only_label = -1;
+  // > 0: the segmentation pass leaves out every geom lying wholly farther than this from the
+  // camera (m): the labels stay exact wherever the visible surface is nearer, e.g. all over an
+  // object whose far side is nearer, and the pass draws far less of a cluttered room.
+  double segmentation_max_distance_m = 0.0;
 };
 
 // A free camera at `position` looking at `target` (world frame, m) with +z up in the image.

@@ -42,7 +42,8 @@ TEST(ProductMaterials, FinishPresetsAndOverridesParse) {
   EXPECT_DOUBLE_EQ(g.detail_material.shininess, 0.5);
   EXPECT_DOUBLE_EQ(g.detail_material.reflectance, 0.2);
   // Without a block, the plastic default.
-  const ObjectSpec& plain = ObjectCatalogue::parse(catalogue_with(""), "t.yaml").get("g");
+  const ObjectCatalogue plain_catalogue = ObjectCatalogue::parse(catalogue_with(""), "t.yaml");
+  const ObjectSpec& plain = plain_catalogue.get("g");
   EXPECT_DOUBLE_EQ(plain.material.alpha, 1.0);
   EXPECT_DOUBLE_EQ(plain.material.specular, 0.3);
   EXPECT_LT(material_preset("glass").alpha, 1.0);

@@ -96,6 +96,15 @@ void keep_only_label(mjvScene& scene, const std::vector<int>& geom_label, int la
   scene.ngeom = kept;
 }
 
+// The radius a cull may trust for a scene geom: its model geom's bounding sphere with a margin
+// for float rounding, or 0 for decor, planes and height fields (no finite bound: never culled).
+double cull_radius(const mjvGeom& geom, const mjModel& m) {
+  if (geom.objtype != mjOBJ_GEOM || geom.objid < 0 || geom.objid >= m.ngeom ||
+      geom.type == mjGEOM_PLANE || geom.type == mjGEOM_HFIELD || !(m.geom_rbound[geom.objid] > 0))
+    return 0.0;
+  return 1.01 * m.geom_rbound[geom.objid] + 0.01;
+}
+
 // Drops the model geoms whose bounding sphere lies wholly outside the view frustum of `gl` (the
 // camera mjr_render uses) for a `width`×`height` viewport: llvmpipe transforms, clips and sets
 // up every triangle of every geom it is given, and from an eye most of the robot and much of the
@@ -123,9 +132,7 @@ void cull_outside_view(mjvScene& scene, const mjModel& m, const mjvGLCamera& gl,
   for (int i = 0; i < scene.ngeom; ++i) {
     const mjvGeom& geom = scene.geoms[i];
     bool outside = false;
-    if (geom.objtype == mjOBJ_GEOM && geom.objid >= 0 && geom.objid < m.ngeom &&
-        geom.type != mjGEOM_PLANE && geom.type != mjGEOM_HFIELD && m.geom_rbound[geom.objid] > 0) {
-      const double r = 1.01 * m.geom_rbound[geom.objid] + 0.01;  // margin for float rounding
+    if (const double r = cull_radius(geom, m); r > 0) {
       const Eigen::Vector3d v = Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - position;
       const double x = v.dot(right), y = v.dot(up), z = v.dot(forward);
       outside = z + r < near || z - r > far || (x - a * z) / na > r || (b * z - x) / nb > r ||
@@ -145,9 +152,7 @@ void cull_farther_than(mjvScene& scene, const mjModel& m, const Eigen::Vector3d&
   for (int i = 0; i < scene.ngeom; ++i) {
     const mjvGeom& geom = scene.geoms[i];
     bool beyond = false;
-    if (geom.objtype == mjOBJ_GEOM && geom.objid >= 0 && geom.objid < m.ngeom &&
-        geom.type != mjGEOM_PLANE && geom.type != mjGEOM_HFIELD && m.geom_rbound[geom.objid] > 0) {
-      const double r = 1.01 * m.geom_rbound[geom.objid] + 0.01;  // margin for float rounding
+    if (const double r = cull_radius(geom, m); r > 0) {
       beyond =
           (Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]) - position).norm() - r > distance;
     }

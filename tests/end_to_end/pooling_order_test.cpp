@@ -39,16 +39,24 @@ double accuracy(recognition::PoolingType pooling, const recognition::ImageFolder
   return static_cast<double>(right) / static_cast<double>(truth.size());
 }
 
+// The generated set's folder, removed however the test ends.
+struct ScratchFolder {
+  fs::path path = fs::temp_directory_path() / ("icub-pooling-order-" + std::to_string(::getpid()));
+  ScratchFolder() { fs::remove_all(path); }
+  ~ScratchFolder() { fs::remove_all(path); }
+};
+
 TEST(PoolingOrderScenario, MlcwAtLeastMaxPoolingOnTwinCrops) {
-  const fs::path root =
-      fs::temp_directory_path() / ("icub-pooling-order-" + std::to_string(::getpid()));
-  fs::remove_all(root);
+  const ScratchFolder scratch;
+  const fs::path& root = scratch.path;
   datasets::GeneratorOptions options;
   options.preset = datasets::DatasetPreset::hello_icubworld;
   options.out = root;
   options.seed = 1;
   options.frames = 80;
-  options.jobs = 2;
+  // One worker: two OSMesa contexts in two threads crashed inside libOSMesa twice in a day
+  // (docs/reliability.md#osmesa-in-two-threads).
+  options.jobs = 1;
   options.select = [](const datasets::PlannedSequence& s) {
     return s.key.mode == sim::ExplorationMode::human;
   };
@@ -62,7 +70,6 @@ TEST(PoolingOrderScenario, MlcwAtLeastMaxPoolingOnTwinCrops) {
   ASSERT_EQ(test.class_names, train.class_names);
   const std::vector<cv::Mat> train_images = recognition::load_images(train, 2);
   const std::vector<cv::Mat> test_images = recognition::load_images(test, 2);
-  fs::remove_all(root);
   const double max_accuracy =
       accuracy(recognition::PoolingType::max, train, train_images, test, test_images);
   const double mlcw_accuracy =

@@ -14,6 +14,11 @@ namespace {
 // Beyond the object's bounding sphere: the segmentation pass draws nothing farther.
 constexpr double kSegmentationMarginM = 0.05;
 
+// Half the object's largest extent (m): a sphere about its centre that holds it in any pose.
+double bounding_radius(const ObjectSpec& spec) {
+  return spec.size.norm() / 2.0;
+}
+
 // True if any pixel of `ids` lies in `box` grown by `margin` pixels.
 bool any_id_near(const cv::Mat& segmentation, const std::vector<int>& ids,
                  const perception::ImageBox& box, int margin) {
@@ -42,7 +47,7 @@ ViewSample view_of(const CameraImage& image, const Pose& object, const Eigen::Ve
   view.world_from_camera = image.world_from_camera;
   view.object_centre = centre;
   view.object_rotation = object.rotation;
-  view.object_radius = spec.size.norm() / 2.0;
+  view.object_radius = bounding_radius(spec);
   return view;
 }
 
@@ -107,7 +112,7 @@ Frame capture_frame(World& world, CameraRenderer& renderer, const FrameCaptureRe
     // The box and the occluder check need the labels on and next to the object only.
     const Eigen::Vector3d eye = camera_pose(world, request.left_camera).translation();
     left_request.segmentation_max_distance_m =
-        (centre - eye).norm() + spec.size.norm() / 2.0 + kSegmentationMarginM;
+        (centre - eye).norm() + bounding_radius(spec) + kSegmentationMarginM;
   }
   CameraImage left = renderer.render(request.left_camera, left_request);
   frame.K = left.K;

@@ -1,13 +1,12 @@
-// The generator's run (dataset_generator.hpp): resume checks, worker threads that each turn
-// sessions into sequences through SequenceWriter, then the assembled manifest and summary.json.
+// The generator's run (dataset_generator.hpp): resume checks, workers (threads, or processes
+// with generator_worker_processes.cpp) that each turn sessions into sequences through
+// SequenceWriter, then the assembled manifest and summary.json.
 #include "datasets/dataset_generator.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <exception>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -18,6 +17,7 @@
 #include "datasets/dataset_identity.hpp"
 #include "datasets/dataset_lock.hpp"
 #include "datasets/sequence_record.hpp"
+#include "generator_work.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::datasets {
@@ -137,54 +137,9 @@ FrameOutput frame_output(sim::Frame frame, int index, const PlannedSequence& seq
   return out;
 }
 
-// Shared state of the workers: the queue of sequences, the first error, the stop flag.
-class WorkQueue {
- public:
-  explicit WorkQueue(std::vector<const PlannedSequence*> todo) : todo_(std::move(todo)) {}
-
-  const PlannedSequence* next() {
-    if (stopped()) return nullptr;
-    const std::size_t i = next_.fetch_add(1);
-    return i < todo_.size() ? todo_[i] : nullptr;
-  }
-  bool stopped() const { return stop_.load(std::memory_order_relaxed); }
-  void fail(std::exception_ptr error) {
-    std::lock_guard lock(mutex_);
-    if (!error_) error_ = std::move(error);
-    stop_ = true;
-  }
-  void rethrow_if_failed() {
-    if (error_) std::rethrow_exception(error_);
-  }
-  std::size_t size() const { return todo_.size(); }
-  void count_generated() { ++generated_; }
-  std::size_t generated() const { return generated_; }
-  void count_frame() { ++frames_; }
-  std::uint64_t frames() const { return frames_; }
-  void add_stage_times(const FrameStageTimes& times) {
-    std::lock_guard lock(mutex_);
-    stage_times_ += times;
-  }
-  FrameStageTimes stage_times() {
-    std::lock_guard lock(mutex_);
-    return stage_times_;
-  }
-
- private:
-  std::vector<const PlannedSequence*> todo_;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<bool> stop_{false};
-  std::atomic<std::size_t> generated_{0};
-  std::atomic<std::uint64_t> frames_{0};
-  std::mutex mutex_;
-  std::exception_ptr error_;
-  FrameStageTimes stage_times_;
-};
-
-// Produces one sequence; returns false if the queue was stopped meanwhile (left partial).
-bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& sequence,
-                       const SessionFactory& factory, WorkQueue& queue,
-                       ProgressReporter& progress) {
+// Produces one sequence; returns false if told to stop meanwhile (left partial).
+bool produce_sequence(const GeneratorOptions& options, const PlannedSequence& sequence,
+                      const SessionFactory& factory, const SequenceControl& control) {
   const int object_id = sim::ObjectCatalogue::builtin().get(sequence.object).id;
   std::optional<FrameStageScope> setup_stage(std::in_place, FrameStage::setup);
   std::unique_ptr<sim::ExplorationSession> session = factory(sequence);
@@ -193,7 +148,7 @@ bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& s
   ReleaseClock clock(sequence.seed ^ 0xc10c4ull);
   setup_stage.reset();
   for (int i = 0; i < sequence.frames; ++i) {
-    if (queue.stopped()) return false;
+    if (control.stopped()) return false;
     if (session->done())
       throw Error("the session of " + sequence.key.id() + " ended after " + std::to_string(i) +
                   " of " + std::to_string(sequence.frames) + " frames");
@@ -206,8 +161,7 @@ bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& s
       const FrameStageScope write_stage(FrameStage::encode_write);
       writer.write_frame(std::move(output));
     }
-    queue.count_frame();
-    progress.advance();
+    control.frame_written();
   }
   const FrameStageScope commit_stage(FrameStage::commit);
   writer.commit();
@@ -226,25 +180,36 @@ void worker(const GeneratorOptions& options, const SessionFactory& factory, Work
       if (recording) queue.add_stage_times(recording->finish());
     }
   } add_stage_times{recording, queue};
-  const PlannedSequence* sequence = nullptr;
+  const SequenceControl control{[&] { return queue.stopped(); },
+                                [&] {
+                                  queue.count_frame();
+                                  progress.advance();
+                                }};
   try {
-    while ((sequence = queue.next()) != nullptr)
-      if (generate_sequence(options, *sequence, factory, queue, progress)) queue.count_generated();
-  } catch (const Error& e) {
-    // The same error, told which sequence it happened in.
-    Error error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.message(),
-                e.kind());
-    if (e.file()) error.file(*e.file());
-    if (e.line()) error.line(*e.line());
-    if (e.field()) error.field(*e.field());
-    queue.fail(std::make_exception_ptr(error));
-  } catch (const std::exception& e) {
-    queue.fail(std::make_exception_ptr(
-        Error("sequence " + sequence->key.id() + " (" + sequence->object + "): " + e.what())));
+    while (const PlannedSequence* sequence = queue.next())
+      if (generate_sequence(options, *sequence, factory, control)) queue.count_generated();
+  } catch (...) {
+    queue.fail(std::current_exception());
   }
 }
 
 }  // namespace
+
+bool generate_sequence(const GeneratorOptions& options, const PlannedSequence& sequence,
+                       const SessionFactory& factory, const SequenceControl& control) {
+  const std::string where = "sequence " + sequence.key.id() + " (" + sequence.object + "): ";
+  try {
+    return produce_sequence(options, sequence, factory, control);
+  } catch (const Error& e) {  // the same error, told which sequence it happened in
+    Error error(where + e.message(), e.kind());
+    if (e.file()) error.file(*e.file());
+    if (e.line()) error.line(*e.line());
+    if (e.field()) error.field(*e.field());
+    throw error;
+  } catch (const std::exception& e) {
+    throw Error(where + e.what());
+  }
+}
 
 GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionFactory& factory,
                                  const GeneratorProgress& progress_callback) {
@@ -296,14 +261,22 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   if (jobs <= 1) {
     worker(options, factory, queue, progress);
   } else {
+    // Worker processes when a command is given: OSMesa contexts in one process share one
+    // llvmpipe screen (docs/reliability.md#osmesa-in-two-threads).
+    const bool processes = !options.worker_command.empty();
     std::vector<std::thread> threads;
     for (int j = 0; j < jobs; ++j)
-      threads.emplace_back([&] { worker(options, factory, queue, progress); });
+      threads.emplace_back([&] {
+        if (processes)
+          run_worker_process(options, queue, progress);
+        else
+          worker(options, factory, queue, progress);
+      });
     for (std::thread& t : threads) t.join();
   }
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu = process_cpu_seconds() - cpu_start;
+  const double cpu = process_cpu_seconds() - cpu_start + queue.worker_cpu_s();
   queue.rethrow_if_failed();
   progress.finish();
 
@@ -312,6 +285,7 @@ GeneratorResult generate_dataset(const GeneratorOptions& options, const SessionF
   summary.frames_per_s = elapsed > 0.0 ? double(summary.frames_generated) / elapsed : 0.0;
   summary.cpu_s = cpu;
   summary.stage_times = queue.stage_times();
+  summary.worker_peak_rss_mb = queue.worker_peak_rss_mb();
 
   return finish_dataset(options.out, plan, std::move(summary));
 }

@@ -390,7 +390,8 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "Directory of PNG/JPEG photos hung as the lab's posters (default: procedural "
                "posters)",
                {}, path_codec())
-          .add("jobs", &O::jobs, "Worker threads, each with its own twin", checks::in_range(1, 64))
+          .add("jobs", &O::jobs, "Worker processes, each with its own twin",
+               checks::in_range(1, 64))
           .add("resume", &O::resume,
                "Keep the complete sequences of the directory, redo partial and damaged ones")
           .add("verify", &O::verify,

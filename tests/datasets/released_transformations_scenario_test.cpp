@@ -117,6 +117,7 @@ TEST(ReleasedTransformations, AGeneratedTreeReadsAsTheReleasedSet) {
   options.instances = 1;
   options.frames = 30;
   options.jobs = 2;
+  options.worker_command = {ICUB_TWIN_CLI, "--quiet", "generator-worker"};  // one GL per process
   const GeneratorResult result = generate_dataset(options, exploration_session_factory());
   {
     SCOPED_TRACE("the released format, rule by rule");

@@ -44,6 +44,7 @@ TEST(UserObjectsDataset, HelloIcubworldOfUserCategories) {
   options.width = 160;
   options.height = 120;
   options.jobs = 2;
+  options.worker_command = {ICUB_TWIN_CLI, "--quiet", "generator-worker"};  // one GL per process
   const DatasetPlan plan = plan_dataset(options);
   ASSERT_EQ(plan.sequences.size(), 8u);  // 2 objects × {human, robot} × {train, test}
   std::set<std::string> shown;

@@ -26,12 +26,13 @@
 // (every input that shapes the bytes: a dataset never mixes two), takes the sequences of one
 // shard, skips the complete ones on --resume once their record and files check out
 // (sequence_record.hpp; a partial or damaged one is redone from scratch by SequenceWriter), hands
-// the rest to `jobs` worker threads (each creates its own sessions, hence its own GL context,
-// through the factory), then assembles DIR/manifest.jsonl over the *whole* plan (complete sequences
-// only, canonical order) and writes DIR/summary.json from it. Shards may run into the same DIR,
-// one after the other or at the same time (one writer per shard: the lock refuses a second run
-// of a shard, and a whole-plan run beside a shard); the last one to finish writes the full
-// manifest (or run `--resume` without a shard afterwards: it skips everything and assembles).
+// the rest to `jobs` workers (threads that create their sessions, hence their GL contexts,
+// through the factory; or, with worker_command, processes), then assembles DIR/manifest.jsonl over
+// the *whole* plan (complete sequences only, canonical order) and writes DIR/summary.json from it.
+// Shards may run into the same DIR, one after the other or at the same time (one writer per shard:
+// the lock refuses a second run of a shard, and a whole-plan run beside a shard); the last one to
+// finish writes the full manifest (or run `--resume` without a shard afterwards: it skips
+// everything and assembles).
 //
 //   GeneratorOptions options;  options.preset = DatasetPreset::hello_icubworld;
 //   options.out = "out";  options.frames = 10;  options.jobs = 2;
@@ -72,7 +73,7 @@ struct GeneratorOptions {
   int frames = 0;  // frames per sequence; 0 → the preset's (500 / 200 / 200; MIX twice that)
   int width = 0, height = 0;    // eye image size; 0 → the preset's (320×240 / 640×480)
   ShardSpec shard;              // this run's part of the plan
-  int jobs = 1;                 // worker threads, each with its own sessions and GL context
+  int jobs = 1;                 // workers, each with its own sessions and GL context
   bool resume = false;          // skip complete sequences (partial and damaged ones are redone)
   bool verify = false;          // with resume: check the checksum of every file, not only its size
   std::filesystem::path scene;  // the scene file the factory loads ("" → the lab, lab_scene_path)
@@ -96,6 +97,12 @@ struct GeneratorOptions {
   // returns true (empty: all); the others count as missing in the assembled manifest.
   std::function<bool(const PlannedSequence&)> select;
   bool record_stage_times = false;  // fill GeneratorSummary::stage_times (frame_stage_timer.hpp)
+  // With jobs > 1: run each worker as this command (argv; the first is the executable), a
+  // process that calls serve_generator_worker (generator_worker.hpp) and makes its sessions
+  // with exploration_session_factory(scene), instead of as a thread calling the factory given
+  // to generate_dataset. Each process has its own GL: the twin's renders in two threads of one
+  // process share llvmpipe's screen, which is slower and not safe (docs/reliability.md).
+  std::vector<std::string> worker_command;
   // One-line notices of the run ("resume: sequence <id> is damaged (...); generating it again"),
   // told as they happen; the CLI prints them on stderr.
   std::function<void(const std::string& line)> notice;
@@ -179,7 +186,8 @@ struct GeneratorSummary {
   std::uint64_t frames = 0;            // in the assembled manifest (complete sequences)
   std::uint64_t frames_generated = 0;  // by this run
   double frames_per_s = 0.0;           // frames_generated / wall time of the generation
-  // CPU seconds of the whole process (every thread, llvmpipe's included) while generating: on a
+  // CPU seconds of the whole process (every thread, llvmpipe's included, and the worker
+  // processes) while generating: on a
   // shared machine frames_generated / cpu_s is the less load-dependent speed figure.
   double cpu_s = 0.0;
   std::size_t sequences_complete = 0, sequences_skipped = 0, sequences_generated = 0;
@@ -187,6 +195,7 @@ struct GeneratorSummary {
   std::vector<std::string> sequences_damaged;  // complete on disk but damaged: redone (--resume)
   // With GeneratorOptions::record_stage_times: the workers' time per stage, summed over them.
   FrameStageTimes stage_times;
+  double worker_peak_rss_mb = 0.0;  // worker processes: the sum of their peak resident sizes
   DatasetQuality quality;
 };
 

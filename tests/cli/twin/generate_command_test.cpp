@@ -66,6 +66,13 @@ TEST_F(GenerateCommand, BadFlagsAreUsageErrorsNamingTheFlag) {
   EXPECT_NE(help.out.find("--verify"), std::string::npos);
 }
 
+TEST_F(GenerateCommand, GeneratorWorkerRunByHandSaysWhatStartsIt) {
+  const auto r = run_command(cli + " generator-worker");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("started by `generate --jobs N`"), std::string::npos) << r.err;
+  EXPECT_EQ(run_command(cli + " --help").out.find("generator-worker"), std::string::npos);
+}
+
 TEST_F(GenerateCommand, DryRunPrintsThePlanAndWritesNothing) {
   const auto r = run_command(cli + " generate --preset categorization --dry-run --out " +
                              out("dry") + " --shard 1/2 --frames 20");

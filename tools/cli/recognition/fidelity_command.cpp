@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/twin/generator_worker_command.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
@@ -64,6 +65,7 @@ datasets::GeneratorResult generate(const FidelityArguments& a, datasets::Dataset
   options.jobs = a.jobs;
   options.resume = true;  // a second run reuses the complete sequences
   options.scene = a.scene;
+  if (options.jobs > 1) options.worker_command = generator_worker_command();
   options.notice = [](const std::string& line) { spdlog::info("{}", line); };
   spdlog::info("fidelity: generating {} (seed {}) into {}", a.preset, seed, root.string());
   datasets::GeneratorResult result = datasets::generate_dataset(

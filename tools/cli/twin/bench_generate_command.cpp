@@ -7,9 +7,11 @@
 //                           (jobs × frames / the workers' wall seconds outside set-up);
 //   projected_frames_per_s  the same run with the preset's full sequence length (set-up per
 //                           sequence + that many frames at the steady per-frame time);
-//   frames_per_cpu_s, cpu_ms_per_frame   process CPU (all threads, llvmpipe's included);
+//   frames_per_cpu_s, cpu_ms_per_frame   process CPU (all threads, llvmpipe's included, and
+//                           the worker processes of --jobs N);
 //   peak_rss_mb             the process's peak resident size during the run (VmHWM, reset
-//                           before each run through /proc/self/clear_refs);
+//                           before each run through /proc/self/clear_refs), plus each worker
+//                           process's peak;
 //   stages_ms_per_frame     wall ms per frame of each stage (common/frame_stage_timer.hpp), summed
 //                           over the workers: setup, simulate, render, capture, detect, crop,
 //                           encode_write, commit, other;
@@ -37,6 +39,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/twin/generator_worker_command.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
@@ -117,6 +120,7 @@ nlohmann::json run_one(const BenchGenerateArguments& args, datasets::DatasetPres
   options.jobs = args.jobs;
   options.images.png_compression = args.png_compression;
   options.record_stage_times = true;
+  if (options.jobs > 1) options.worker_command = generator_worker_command();
   const std::string name = std::string(datasets::preset_name(preset)) + "-" + to_string(mode);
   options.out = name;  // the plan does not depend on where it goes
   const datasets::DatasetPlan plan = datasets::plan_dataset(options);
@@ -143,7 +147,7 @@ nlohmann::json run_one(const BenchGenerateArguments& args, datasets::DatasetPres
     if (args.keep.empty()) fs::remove_all(options.out.parent_path());
     throw;
   }
-  const double rss = peak_rss_mb();
+  const double rss = peak_rss_mb() + result.summary.worker_peak_rss_mb;
   const double load_end = load_average();
   if (args.keep.empty()) fs::remove_all(options.out.parent_path());
 
@@ -263,7 +267,7 @@ void register_bench_generate_command(CLI::App& app) {
       ->add_option("--sequences", args->sequences,
                    "Sequences per preset and mode, spread over the plan (0: all)")
       ->capture_default_str();
-  command->add_option("--jobs", args->jobs, "Worker threads (as generate --jobs)")
+  command->add_option("--jobs", args->jobs, "Worker processes (as generate --jobs)")
       ->capture_default_str();
   command->add_option("--seed", args->seed, "Dataset seed")->capture_default_str();
   command->add_option("--png-compression", args->png_compression, "PNG compression level 0-9")

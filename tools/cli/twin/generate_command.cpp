@@ -13,6 +13,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/path_checks.hpp"
+#include "cli/twin/generator_worker_command.hpp"
 #include "common/error.hpp"
 #include "datasets/dataset_generator.hpp"
 
@@ -149,6 +150,7 @@ void run_generate(const GenerateArguments& args) {
   datasets::GeneratorOptions options;
   args.flags->apply(options);
   options.scene = args.scene;
+  if (options.jobs > 1) options.worker_command = generator_worker_command();
   options.notice = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   if (!args.resolution.empty())
     std::tie(options.width, options.height) = parse_resolution(args.resolution);

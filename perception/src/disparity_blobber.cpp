@@ -412,7 +412,15 @@ DisparityBlobber::DisparityBlobber(DisparityBlobberOptions options) : options_(o
                                     /*speckleRange=*/2, cv::StereoSGBM::MODE_SGBM_3WAY);
 }
 
-std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
+void DisparityBlobber::measure_depth(const StereoPair& pair) {
+  const cv::Size input = checked_input(pair);
+  const RectifiedPair rectified =
+      rectify(pair, options_, double(input.width) / options_.working_size.width);
+  last_disparity_ = measure(rectified, *matcher_, options_);
+  last_left_depth_ = left_eye_depth(last_disparity_, rectified, input);
+}
+
+cv::Size DisparityBlobber::checked_input(const StereoPair& pair) const {
   if (pair.left.empty() || pair.right.empty())
     throw usage_error("both eye images are needed", "StereoPair");
   if (pair.left.size() != pair.right.size())
@@ -425,7 +433,12 @@ std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
                           " is not a whole multiple of the working size " +
                           std::to_string(work.width) + "×" + std::to_string(work.height),
                       "StereoPair.left");
-  const double s = double(input.width) / work.width;
+  return input;
+}
+
+std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
+  const cv::Size input = checked_input(pair);
+  const double s = double(input.width) / options_.working_size.width;
 
   const RectifiedPair rectified = rectify(pair, options_, s);
   last_disparity_ = measure(rectified, *matcher_, options_);

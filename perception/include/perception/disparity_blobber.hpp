@@ -86,6 +86,9 @@ class DisparityBlobber {
   // Throws icub::Error (bad_usage) for empty or mismatched images, or an input size that is
   // not a whole multiple of the working size.
   std::optional<DisparityBlob> detect(const StereoPair& pair);
+  // Only the disparity map and the left-eye depth (last_disparity, last_left_depth) of the pair,
+  // as detect computes them, without looking for the blob: the motion detector's depth gate.
+  void measure_depth(const StereoPair& pair);
   // The disparity map of the last detect (CV_32F working pixels, < 0 where invalid), for
   // debugging pictures.
   const cv::Mat& last_disparity() const { return last_disparity_; }
@@ -95,6 +98,7 @@ class DisparityBlobber {
   const DisparityBlobberOptions& options() const { return options_; }
 
  private:
+  cv::Size checked_input(const StereoPair& pair) const;  // the input size, checked
   DisparityBlobberOptions options_;
   cv::Ptr<cv::StereoSGBM> matcher_;
   cv::Mat last_disparity_, last_left_depth_;

@@ -248,8 +248,8 @@ class HumanSession final : public ExplorationSession {
     }
     // The box is the nearest moving blob's, cut to its depth: the object together with the hand
     // and fingers that hold it (docs/exploration.md#the-motion-cues-box).
-    blobber_->detect({frame.rgb, frame.right_rgb, frame.K, frame.right_K, frame.world_from_camera,
-                      frame.right_world_from_camera});
+    blobber_->measure_depth({frame.rgb, frame.right_rgb, frame.K, frame.right_K,
+                             frame.world_from_camera, frame.right_world_from_camera});
     if (!keep_right_eye_) frame.right_rgb.release();
     const std::optional<perception::MotionDetection> detection = detector_.update(
         frame.rgb, frame.K, frame.world_from_camera.linear(), blobber_->last_left_depth());

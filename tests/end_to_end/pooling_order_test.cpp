@@ -54,9 +54,9 @@ TEST(PoolingOrderScenario, MlcwAtLeastMaxPoolingOnTwinCrops) {
   options.out = root;
   options.seed = 1;
   options.frames = 80;
-  // One worker: two OSMesa contexts in two threads crashed inside libOSMesa twice in a day
-  // (docs/reliability.md#osmesa-in-two-threads).
-  options.jobs = 1;
+  // Two worker processes, each with its own GL (docs/reliability.md#osmesa-in-two-threads).
+  options.jobs = 2;
+  options.worker_command = {ICUB_TWIN_CLI, "--quiet", "generator-worker"};
   options.select = [](const datasets::PlannedSequence& s) {
     return s.key.mode == sim::ExplorationMode::human;
   };

@@ -1,6 +1,6 @@
 # icub_common — what every library shares: the one error type, atomic file writes, the strict
-# YAML reader, the option tables, progress reports and the per-thread stage timer. Knows nothing
-# of the robot.
+# YAML reader, the option tables, progress reports, the per-thread stage timer and the child
+# processes spoken to in lines. Knows nothing of the robot.
 file(GLOB common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(icub_common STATIC ${common_sources})
 add_library(icub_twin::common ALIAS icub_common)

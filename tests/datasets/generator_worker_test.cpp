@@ -188,7 +188,9 @@ TEST_F(GeneratorWorkerTest, ParentRefusesAWorkerThatCannotStart) {
     generate_dataset(o, FakeFactory{}.factory());
     FAIL() << "a missing worker went unnoticed";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot start the generator worker"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot start a generator worker: cannot start '" +
+                                         o.worker_command.front() + "': no such program"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/child_process.hpp"
 #include "common/error.hpp"
 #include "common/json_errors.hpp"
-#include "recognizer/child_process.hpp"
 
 namespace icub::scenarios {
 namespace fs = std::filesystem;
@@ -63,7 +63,8 @@ ExternalRecognizer::ExternalRecognizer(const ExternalRecognizerSpec& spec,
     throw Error("cannot create a folder for the recognizer's crops").field("recognizer");
   folder_ = folder;
   try {
-    child_ = std::make_unique<ChildProcess>(spec.command, folder_ / "stderr.log");
+    child_ = std::make_unique<ChildProcess>(
+        spec.command, ChildProcessOptions{.stderr_file = folder_ / "stderr.log", .socket_fd = -1});
     const nlohmann::json reply = request({{"op", "hello"},
                                           {"protocol", kProtocolVersion},
                                           {"twin", std::string("icub-twin ") + ICUB_TWIN_VERSION},

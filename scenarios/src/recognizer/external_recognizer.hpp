@@ -15,9 +15,11 @@
 #include "scenarios/recognizer.hpp"
 #include "scenarios/scenario_spec.hpp"
 
-namespace icub::scenarios {
-
+namespace icub {
 class ChildProcess;
+}  // namespace icub
+
+namespace icub::scenarios {
 
 class ExternalRecognizer : public Recognizer {
  public:

@@ -152,7 +152,7 @@ void register_fidelity_command(CLI::App& app) {
                    "Frames per sequence (0: the preset's, as the real sets: 500 / 200)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  command->add_option("--jobs", a->jobs, "Generation worker threads")
+  command->add_option("--jobs", a->jobs, "Generation worker processes")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   command->add_option("--dict-size", a->dict_size, "Dictionary size K (the paper's: 1024)")

@@ -186,9 +186,9 @@ struct GeneratorSummary {
   std::uint64_t frames = 0;            // in the assembled manifest (complete sequences)
   std::uint64_t frames_generated = 0;  // by this run
   double frames_per_s = 0.0;           // frames_generated / wall time of the generation
-  // CPU seconds of the whole process (every thread, llvmpipe's included, and the worker
-  // processes) while generating: on a
-  // shared machine frames_generated / cpu_s is the less load-dependent speed figure.
+  // CPU seconds of the whole process (every thread, llvmpipe's included) and of the worker
+  // processes while generating: on a shared machine frames_generated / cpu_s is the less
+  // load-dependent speed figure.
   double cpu_s = 0.0;
   std::size_t sequences_complete = 0, sequences_skipped = 0, sequences_generated = 0;
   std::vector<std::string> sequences_missing;  // of the whole plan (other shards, failures)

@@ -5,20 +5,21 @@
 
 #include <cerrno>
 #include <chrono>
+#include <optional>
 
 namespace icub {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// poll() on one descriptor for reading, restarted after signals until the deadline.
-bool wait_readable(int fd, int timeout_ms) {
-  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+// poll() on one descriptor for reading until `deadline` (none: as long as it takes), restarted
+// after signals.
+bool wait_readable(int fd, std::optional<Clock::time_point> deadline) {
   for (;;) {
     int wait_ms = -1;
-    if (timeout_ms >= 0) {
+    if (deadline) {
       const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+          std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
       wait_ms = left > 0 ? static_cast<int>(left) : 0;
     }
     pollfd ready{fd, POLLIN, 0};
@@ -44,7 +45,8 @@ bool LineSocket::send_line(const std::string& line) {
 
 LineSocket::ReadStatus LineSocket::read_line(std::string& line, int timeout_ms,
                                              std::size_t max_bytes) {
-  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  std::optional<Clock::time_point> deadline;
+  if (timeout_ms >= 0) deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
     const auto end = buffer_.find('\n');
     if (end != std::string::npos) {
@@ -54,13 +56,7 @@ LineSocket::ReadStatus LineSocket::read_line(std::string& line, int timeout_ms,
     }
     if (buffer_.size() > max_bytes) return ReadStatus::too_long;
     if (closed_) return ReadStatus::closed;
-    int wait_ms = -1;
-    if (timeout_ms >= 0) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      wait_ms = left > 0 ? static_cast<int>(left) : 0;
-    }
-    if (!wait_readable(fd_, wait_ms)) return ReadStatus::timeout;
+    if (!wait_readable(fd_, deadline)) return ReadStatus::timeout;
     char chunk[65536];
     const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
     if (n < 0 && errno == EINTR) continue;
@@ -73,7 +69,7 @@ LineSocket::ReadStatus LineSocket::read_line(std::string& line, int timeout_ms,
 }
 
 bool LineSocket::readable_now() {
-  return closed_ || !buffer_.empty() || wait_readable(fd_, 0);
+  return closed_ || !buffer_.empty() || wait_readable(fd_, Clock::now());
 }
 
 }  // namespace icub

@@ -381,6 +381,18 @@ BlobMask closest_blob(const cv::Mat& disparity, const RectifiedPair& rectified,
   return blob;
 }
 
+// Rectifies the pair and measures it: the disparity map and the left eye's depth (`input` the
+// eyes' image size). Returns the rectified pair, which the blob is found in.
+RectifiedPair measure_pair(const StereoPair& pair, cv::Size input,
+                           const DisparityBlobberOptions& options, cv::StereoSGBM& matcher,
+                           cv::Mat& disparity, cv::Mat& left_depth) {
+  RectifiedPair rectified =
+      rectify(pair, options, double(input.width) / options.working_size.width);
+  disparity = measure(rectified, matcher, options);
+  left_depth = left_eye_depth(disparity, rectified, input);
+  return rectified;
+}
+
 }  // namespace
 
 void DisparityBlobberOptions::check() const {
@@ -413,11 +425,7 @@ DisparityBlobber::DisparityBlobber(DisparityBlobberOptions options) : options_(o
 }
 
 void DisparityBlobber::measure_depth(const StereoPair& pair) {
-  const cv::Size input = checked_input(pair);
-  const RectifiedPair rectified =
-      rectify(pair, options_, double(input.width) / options_.working_size.width);
-  last_disparity_ = measure(rectified, *matcher_, options_);
-  last_left_depth_ = left_eye_depth(last_disparity_, rectified, input);
+  measure_pair(pair, checked_input(pair), options_, *matcher_, last_disparity_, last_left_depth_);
 }
 
 cv::Size DisparityBlobber::checked_input(const StereoPair& pair) const {
@@ -439,10 +447,8 @@ cv::Size DisparityBlobber::checked_input(const StereoPair& pair) const {
 std::optional<DisparityBlob> DisparityBlobber::detect(const StereoPair& pair) {
   const cv::Size input = checked_input(pair);
   const double s = double(input.width) / options_.working_size.width;
-
-  const RectifiedPair rectified = rectify(pair, options_, s);
-  last_disparity_ = measure(rectified, *matcher_, options_);
-  last_left_depth_ = left_eye_depth(last_disparity_, rectified, input);
+  const RectifiedPair rectified =
+      measure_pair(pair, input, options_, *matcher_, last_disparity_, last_left_depth_);
   const BlobMask found = closest_blob(last_disparity_, rectified, options_);
   if (found.mask.empty()) return std::nullopt;
   std::vector<std::vector<cv::Point>> outlines;

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/error.hpp"
+#include "common/line_socket.hpp"
 #include "datasets/dataset_writer.hpp"
 #include "support/dataset_files.hpp"
 #include "support/fake_exploration_session.hpp"
@@ -51,6 +52,7 @@ class ServedWorker {
     if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0) throw Error("socketpair failed");
     parent_ = fds[0];
     worker_fd_ = fds[1];
+    lines_ = LineSocket(parent_);
     code_ = std::async(std::launch::async, [this, factory] {
       const int code = serve_generator_worker(worker_fd_, factory);
       ::close(worker_fd_);
@@ -62,24 +64,17 @@ class ServedWorker {
     if (code_.valid()) code_.wait();
     ::close(parent_);
   }
-  void send(const std::string& line) {
-    const std::string text = line + "\n";
-    ASSERT_EQ(::write(parent_, text.data(), text.size()), ssize_t(text.size()));
-  }
+  void send(const std::string& line) { ASSERT_TRUE(lines_.send_line(line)); }
   std::string read_line() {  // "" once the worker has closed its end
     std::string line;
-    char c = 0;
-    while (::read(parent_, &c, 1) == 1) {
-      if (c == '\n') return line;
-      line += c;
-    }
-    return line;
+    return lines_.read_line(line, -1, 1 << 20) == LineSocket::ReadStatus::line ? line : "";
   }
   void close_our_side() { ::shutdown(parent_, SHUT_WR); }
   int exit_code() { return code_.get(); }
 
  private:
   int parent_ = -1, worker_fd_ = -1;
+  LineSocket lines_{-1};
   std::future<int> code_;
 };
 

@@ -1,5 +1,6 @@
-// The shipped robot-mode scenario at a CI size: the iCub explores each object in its own hand,
-// the crop comes from the kinematics; its criteria (voted reaction time ≤ 1.5 s in lockstep).
+// The shipped robot-mode scenario at a CI size: the iCub explores each object in its own hand
+// (two hand-overs each), the crop is the square around the hand from the kinematics; its
+// criteria (voted reaction time ≤ 1.5 s in lockstep).
 #include <gtest/gtest.h>
 
 #include "scenario_test_support.hpp"
@@ -16,7 +17,7 @@ TEST(OnTheFlyRobotScenario, MeetsItsCriteriaAtCiSize) {
   EXPECT_TRUE(result.success()) << testing::failed_criteria(result);
   EXPECT_LE(metric(result, "reaction_time_max_s"), 1.5);
   EXPECT_EQ(result.mode, "robot");
-  // The kinematic box follows the held object.
+  // The crop square around the hand overlaps the held object's true box.
   EXPECT_GT(metric(result, "detection_iou_mean"), 0.3);
 }
 

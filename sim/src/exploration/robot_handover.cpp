@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include "sim/runtime/world.hpp"
@@ -11,9 +13,27 @@ namespace icub::sim::detail {
 namespace {
 constexpr double kTowardsWrist = 0.03;  // m, object centre from the palm centre along -x
 constexpr double kPalmGap = 0.003;      // m, between the palm surface and the object
+constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size) {
+HandoverVariation draw_handover_variation(const Eigen::Vector3d& size, std::uint64_t seed) {
+  // Uniform draws from mt19937_64's exactly specified stream (the standard distributions'
+  // algorithms differ between libraries; the same seed must give the same bytes anywhere).
+  std::mt19937_64 engine(seed);
+  auto uniform = [&engine](double low, double high) {
+    const double u = (static_cast<double>(engine()) + 0.5) / 18446744073709551616.0;
+    return low + (high - low) * u;
+  };
+  HandoverVariation variation;
+  variation.placement = static_cast<int>(engine() % 4);
+  variation.slant = uniform(-kMaxHandoverSlant, kMaxHandoverSlant);
+  const double length = size.maxCoeff();
+  const double reach = 0.5 * std::max(0.0, length - kFingerSpan);  // the fingers stay on it
+  variation.slide = uniform(-0.5, 0.5) * reach;
+  return variation;
+}
+
+Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size, const HandoverVariation& variation) {
   std::array<int, 3> axes{0, 1, 2};  // object axes, by increasing extent (stable for ties)
   std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return size[a] < size[b]; });
   Eigen::Matrix3d hand_from_object = Eigen::Matrix3d::Zero();  // columns: object axes in hand
@@ -25,7 +45,21 @@ Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size) {
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
   grasp.linear() = hand_from_object;
   grasp.translation() = centre_in_hand - hand_from_object * box_centre(size);
-  return grasp;
+  // Half a turn about a hand axis keeps the box where it was (turned about its own centre); the
+  // slant turns it about the palm's normal, the slide moves it along the wrapping axis.
+  static const std::array<Eigen::Vector3d, 4> kPlacementAxes{
+      Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ()};
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  if (variation.placement > 0)
+    turn = Eigen::AngleAxisd(kPi, kPlacementAxes[static_cast<size_t>(variation.placement % 4)])
+               .toRotationMatrix();
+  turn = Eigen::AngleAxisd(variation.slant, Eigen::Vector3d::UnitZ()).toRotationMatrix() * turn;
+  Eigen::Isometry3d about_centre = Eigen::Isometry3d::Identity();
+  about_centre.linear() = turn;
+  about_centre.translation() =
+      centre_in_hand + variation.slide * Eigen::Vector3d::UnitY() - turn * centre_in_hand;
+  return about_centre * grasp;
 }
 
 int clear_table_under(World& world, const Eigen::AlignedBox3d& workspace, const std::string& keep,

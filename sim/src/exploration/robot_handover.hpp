@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 
 namespace icub::sim {
@@ -20,9 +21,27 @@ class World;
 
 namespace icub::sim::detail {
 
+// A person puts the object into the hand differently each time (docs/robot.md#robot-mode):
+// one of the four placements that keep the axes above (0: as described; 1, 2, 3: turned by half
+// a turn about the hand's x, y or z axis — the other face against the palm, or the object upside
+// down), slanted about the palm's normal, and held nearer one end.
+struct HandoverVariation {
+  int placement = 0;
+  double slant = 0.0;  // rad, about the palm's normal (hand z)
+  double slide = 0.0;  // m, the object's centre along the wrapping axis (hand y)
+};
+constexpr double kMaxHandoverSlant = 0.35;  // rad (20°)
+constexpr double kFingerSpan = 0.06;        // m, the closed fingers' width along the wrapping axis
+
+// The variation of one hand-over, drawn from `seed`: placement uniform over the four, slant
+// uniform in ±kMaxHandoverSlant, slide uniform over the middle half of what leaves the fingers on
+// the object (none for objects shorter than the fingers' span).
+HandoverVariation draw_handover_variation(const Eigen::Vector3d& size, std::uint64_t seed);
+
 // Hand-from-object transform of the object frame (catalogue convention: origin at the centre
-// of the bottom face of the bounding box of extents `size`).
-Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size);
+// of the bottom face of the bounding box of extents `size`), with the hand-over's variation.
+Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size,
+                                 const HandoverVariation& variation = {});
 
 // The object's bounding-box centre in its own frame.
 inline Eigen::Vector3d box_centre(const Eigen::Vector3d& size) {

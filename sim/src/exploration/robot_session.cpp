@@ -12,7 +12,7 @@
 #include "sim/control/gaze_controller.hpp"
 #include "sim/control/hand_controller.hpp"
 #include "sim/exploration/frame_capture.hpp"
-#include "sim/exploration/held_object_box.hpp"
+#include "sim/exploration/hand_crop_box.hpp"
 #include "sim/model/person_fragment.hpp"
 #include "sim/objects/object_catalogue.hpp"
 #include "sim/runtime/camera_renderer.hpp"
@@ -153,7 +153,9 @@ struct RobotSession::State {
     for (size_t k = 0; k < posture.joints.size(); ++k)
       robot().set_position(d, posture.joints[k], posture.solution[k]);
     world->forward();
-    grasp = detail::handover_grasp(object->size);
+    grasp = detail::handover_grasp(
+        object->size,
+        detail::draw_handover_variation(object->size, mix_seed(options.common.seed, 0x4a2d)));
     const Pose held = pose_of(object_by_kinematics());
     world->set_object_pose(held_object_name, held);
     world->forward();
@@ -311,8 +313,8 @@ Frame RobotSession::next_frame() {
   frame.mode = ExplorationMode::robot;
   const cv::Size size(s.options.common.outputs.width, s.options.common.outputs.height);
   set_detected_box(frame,
-                   held_object_box(s.object_by_kinematics(), s.object->size, frame.K,
-                                   frame.world_from_camera, size, s.calibration),
+                   hand_crop_box(s.hand_pose().translation(), frame.K, frame.world_from_camera,
+                                 size, s.crop_side, s.calibration),
                    s.crop_side);
   return frame;
 }

@@ -135,7 +135,7 @@ ObjectSpec vary_object(const ObjectSpec& spec, std::uint64_t variation_seed,
   out.texture.secondary = vary_colour(spec.texture.secondary, mix(s + 2), hue, rel);
   out.texture.accent = vary_colour(spec.texture.accent, mix(s + 3), hue, rel);
   out.detail = vary_colour(spec.detail, mix(s + 4), hue, rel);
-  out.texture.seed = mix(spec.texture.seed ^ s);
+  // The texture seed stays: one real object keeps its print and pattern from day to day.
   return out;
 }
 

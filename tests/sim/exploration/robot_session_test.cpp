@@ -1,10 +1,10 @@
-// Robot-mode sessions (sim/exploration/robot_session.hpp): the kinematic box contains the object's
-// projected centre on ≥ 95% of the frames, a physically grasped object stays in
+// Robot-mode sessions (sim/exploration/robot_session.hpp): the crop box around the hand contains
+// the object's projected centre on ≥ 95% of the frames, a physically grasped object stays in
 // the hand through the exploration, the weld fallback catches an object the fingers cannot hold,
 // the visible fraction is a fraction and drops below 1 when the hand hides part of the object,
 // the same options give the same pixels, the calibration error is one fixed offset per session,
-// the day's clutter is moved from under the hand, and bad options name their field. Also the
-// held-object box on its own.
+// each hand-over holds the object differently (by the seed), the day's clutter is moved from
+// under the hand, and bad options name their field. Also the hand crop box on its own.
 #include "sim/exploration/robot_session.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 #include <iostream>
 
 #include "common/error.hpp"
-#include "sim/exploration/held_object_box.hpp"
+#include "sim/exploration/hand_crop_box.hpp"
 #include "sim/objects/object_catalogue.hpp"
 
 namespace icub::sim {
@@ -162,6 +162,43 @@ TEST(RobotSession, SameOptionsSamePixelsAndTheCalibrationErrorIsOneOffset) {
   EXPECT_LT(length, 8.0 * 5.0);
 }
 
+TEST(RobotSession, EachHandOverHoldsTheObjectDifferently) {
+  // A person hands the object over differently each time: the seed picks the face against the
+  // palm, the slant and where along it the fingers close; the same seed, the same hand-over.
+  auto object_in_hand = [](std::uint64_t seed) {
+    RobotSessionOptions options = short_session("bottle_1", 0.1);
+    options.common.seed = seed;
+    options.hold = RobotHold::weld;  // the hand-over's pose, not where friction lets it settle
+    RobotSession session(options);
+    const World& world = session.world();
+    const FramePose palm = world.robot()->palm_pose(world.data(), Side::right);
+    const Pose object = world.object_pose(RobotSession::held_object_name);
+    Eigen::Isometry3d hand = Eigen::Isometry3d::Identity(), held = hand;
+    hand.linear() = palm.rotation;
+    hand.translation() = palm.position;
+    held.linear() = object.rotation.toRotationMatrix();
+    held.translation() = object.position;
+    return Eigen::Isometry3d(hand.inverse() * held);
+  };
+  const Eigen::Vector3d size = ObjectCatalogue::builtin().get("bottle_1").size;
+  std::vector<Eigen::Isometry3d> grasps;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) grasps.push_back(object_in_hand(seed));
+  EXPECT_TRUE(object_in_hand(3).isApprox(grasps[2], 1e-9));
+  int different = 0;
+  for (size_t k = 1; k < grasps.size(); ++k) {
+    const double angle =
+        Eigen::AngleAxisd(grasps[0].linear().transpose() * grasps[k].linear()).angle();
+    different += angle > 0.2 ? 1 : 0;
+    // Wherever it is held, the object's centre stays in the palm: 3-4 cm towards the wrist and
+    // off the palm, and along the wrapping axis at most a quarter of (length - finger span).
+    const Eigen::Vector3d centre = grasps[k] * Eigen::Vector3d(0, 0, 0.5 * size.z());
+    EXPECT_LT(std::abs(centre.y()), 0.25 * (size.maxCoeff() - 0.06) + 0.01) << "seed " << k + 1;
+    EXPECT_LT(centre.norm(), 0.03 + 0.5 * size.minCoeff() + 0.01 + std::abs(centre.y()))
+        << "seed " << k + 1;
+  }
+  EXPECT_GE(different, 3) << "the hand-overs all look alike";
+}
+
 TEST(RobotSession, ClutterUnderTheHandIsMovedAway) {
   RobotSessionOptions options = short_session("can_1", 0.1);
   options.common.day.clutter_objects = 8;  // some land under the hand's exploration box
@@ -222,35 +259,28 @@ TEST(RobotSessionOptions, BadOptionsNameTheirField) {
   EXPECT_THROW(make_robot_session(bad), Error);
 }
 
-TEST(HeldObjectBox, ProjectsTheCornersThroughKAndThePose) {
+TEST(HandCropBox, IsTheCropSquareAroundTheProjectedHand) {
   Eigen::Matrix3d K;
   K << 200, 0, 160, 0, 200, 120, 0, 0, 1;
   const Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();  // looks along world +z
-  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
-  object.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);  // bottom face at z 0.5, towards +z
-  const Eigen::Vector3d size(0.1, 0.2, 0.1);
-  const auto box = held_object_box(object, size, K, camera, {320, 240});
+  // u = 160 + 200·0.05/0.5 = 180, v = 120 − 200·0.1/0.5 = 80: the square's corner 80 px up-left.
+  const Eigen::Vector3d hand(0.05, -0.1, 0.5);
+  const auto box = hand_crop_box(hand, K, camera, {320, 240}, 160);
   ASSERT_TRUE(box);
-  // Nearest face (z 0.5) is the widest: u = 160 ± 200·0.05/0.5, v = 120 ± 200·0.1/0.5.
-  EXPECT_NEAR(box->x, 140.0, 1e-9);
-  EXPECT_NEAR(box->width, 40.0, 1e-9);
-  EXPECT_NEAR(box->y, 80.0, 1e-9);
-  EXPECT_NEAR(box->height, 80.0, 1e-9);
-  const auto shifted = held_object_box(object, size, K, camera, {320, 240}, {5.0, -3.0});
-  EXPECT_NEAR(shifted->x, 145.0, 1e-9);
-  EXPECT_NEAR(shifted->y, 77.0, 1e-9);
-  // Clipped at the image border; nothing when outside or behind.
-  object.translation().x() = 0.39;  // u of the near face: 160 + 200·(0.39 ± 0.05)/0.5 = 296..336
-  const auto clipped = held_object_box(object, size, K, camera, {320, 240});
-  ASSERT_TRUE(clipped);
-  EXPECT_NEAR(clipped->x + clipped->width, 320.0, 1e-9);
-  object.translation() = Eigen::Vector3d(2.0, 0.0, 0.5);
-  EXPECT_FALSE(held_object_box(object, size, K, camera, {320, 240}));
-  object.translation() = Eigen::Vector3d(0.0, 0.0, -0.05);  // straddles the optical centre
-  EXPECT_FALSE(held_object_box(object, size, K, camera, {320, 240}));
+  EXPECT_NEAR(box->x, 100.0, 1e-9);
+  EXPECT_NEAR(box->y, 0.0, 1e-9);
+  EXPECT_EQ(box->width, 160.0);
+  EXPECT_EQ(box->height, 160.0);
+  const auto shifted = hand_crop_box(hand, K, camera, {320, 240}, 160, {5.0, -3.0});
+  ASSERT_TRUE(shifted);
+  EXPECT_NEAR(shifted->x, 105.0, 1e-9);
+  EXPECT_NEAR(shifted->y, -3.0, 1e-9);  // not clipped: the crop shifts it into the image
+  // Nothing when the hand projects outside the image or lies behind the camera.
+  EXPECT_FALSE(hand_crop_box({0.5, 0.0, 0.5}, K, camera, {320, 240}, 160));  // u = 360
+  EXPECT_FALSE(hand_crop_box({0.0, 0.0, -0.2}, K, camera, {320, 240}, 160));
 }
 
-TEST(HeldObjectBox, CalibrationOffsetIsSeededGaussian) {
+TEST(HandCropBox, CalibrationOffsetIsSeededGaussian) {
   EXPECT_EQ(calibration_offset(0.0, 3), cv::Point2d(0.0, 0.0));
   EXPECT_EQ(calibration_offset(4.0, 3), calibration_offset(4.0, 3));
   double sum_sq = 0.0;

@@ -283,6 +283,7 @@ TEST(ObjectFragment, VariationSeedChangesTheLookDeterministically) {
   const ObjectSpec day = vary_object(can, 7);
   EXPECT_NE(day.texture.base.r, can.texture.base.r);
   EXPECT_NEAR(day.texture.base.r, can.texture.base.r, 0.25);
+  EXPECT_EQ(day.texture.seed, can.texture.seed);  // the same print on another day
 }
 
 }  // namespace

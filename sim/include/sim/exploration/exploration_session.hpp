@@ -7,9 +7,9 @@
 //    blob of the two eyes (perception/disparity_blobber.hpp), never the ground truth; the crop
 //    is taken around the detected box (80×80 at 320×240);
 //  - robot mode: the object is held in the robot's hand; the arm explores random waypoints
-//    (sim/control/trajectory.hpp) while the gaze tracks the hand; the box comes from projecting the
-//    held object through the forward kinematics (optionally with a calibration error); the hand may
-//    occlude the object (visible fraction recorded); the crop is 160×160 at 320×240.
+//    (sim/control/trajectory.hpp) while the gaze tracks the hand; the box is a square around the
+//    hand projected through the forward kinematics (optionally with a calibration error); the hand
+//    may occlude the object (visible fraction recorded); the crop is 160×160 at 320×240.
 // An acquisition *day* (sim/exploration/acquisition_day.hpp) fixes one variation setting, as in
 // iCubWorld: same day seed → same look. Frames: sim/exploration/frame.hpp; options:
 // sim/exploration/session_options.hpp.

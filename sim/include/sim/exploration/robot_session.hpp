@@ -8,18 +8,18 @@
 //  2. hand-over: the right arm is put in a receiving posture (palm facing the body's mid-plane,
 //     fingers forward), the object is held against the palm (its smallest extent across the
 //     palm, its largest along the fingers' wrapping axis, its centre 3 cm towards the wrist) as a
-//     person would hold it out, the hand closes on it (HandController::grasp), and the person
-//     lets go; with RobotHold::physical_then_weld a weld takes over if the fingers do not hold
-//     it (RobotSessionOptions::hold);
+//     person would hold it out — turned, slanted and slid along its length as the seed's
+//     hand-over has it — the hand closes on it (HandController::grasp), and the person lets go;
+//     with RobotHold::physical_then_weld a weld takes over if the fingers do not hold it
+//     (RobotSessionOptions::hold);
 //  3. exploration: the arm reaches random waypoints with random wrist rotations
 //     (make_exploration_targets, a 8×14×12 cm box 24–32 cm in front of the waist, right of
 //     the mid-plane, 12–24 cm above it), each along a minimum-jerk path lasting until the next
 //     waypoint; the gaze re-targets the held object every 0.2 s as the kinematics place it;
-//  4. frames (sim/exploration/frame_capture.hpp): box_detected is the held-object box of the
-//  kinematics
-//     (sim/exploration/held_object_box.hpp: the hand pose × the hand-over grasp, plus the
-//     per-session calibration offset), box_true comes from the segmentation, and visible_fraction
-//     counts the object pixels that the robot hides (a segmentation pass with the robot not drawn).
+//  4. frames (sim/exploration/frame_capture.hpp): box_detected is the crop square around the
+//     hand's projection (sim/exploration/hand_crop_box.hpp, plus the per-session calibration
+//     offset), box_true comes from the segmentation, and visible_fraction counts the object
+//     pixels that the robot hides (a segmentation pass with the robot not drawn).
 // Frame 0 is captured at session time 0 (right after the hand-over); each next_frame advances
 // 1/frame_rate.
 //

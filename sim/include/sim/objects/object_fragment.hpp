@@ -20,7 +20,8 @@
 // add <compiler exactmeshinertia="true"/> for exact inertias (masses are exact either way, being
 // explicit).
 // Variation (an acquisition day's look): a non-zero `variation_seed` perturbs the colours
-// (hue, saturation, value) and reseeds the texture grain; seed 0 gives the catalogue's look.
+// (hue, saturation, value) and keeps the texture's layout (labels, dots, grain: the same object
+// on another day); seed 0 gives the catalogue's look.
 //
 //   ObjectPlacement at{.body_name = "obj_mug_2", .position = {0.3, 0.0, 0.62}};
 //   MjcfFragment f = object_fragment(ObjectCatalogue::builtin().get("mug_2"), at);
@@ -57,7 +58,7 @@ struct ObjectFragmentOptions {
 MjcfFragment object_fragment(const ObjectSpec& spec, const ObjectPlacement& placement,
                              const ObjectFragmentOptions& options = {});
 
-// The spec as seen on a variation day (colours perturbed, texture seed mixed); seed 0 = as is.
+// The spec as seen on a variation day (colours perturbed, texture layout kept); seed 0 = as is.
 ObjectSpec vary_object(const ObjectSpec& spec, std::uint64_t variation_seed,
                        const ObjectFragmentOptions& options = {});
 

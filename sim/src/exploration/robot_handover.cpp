@@ -25,7 +25,7 @@ HandoverVariation draw_handover_variation(const Eigen::Vector3d& size, std::uint
     return low + (high - low) * u;
   };
   HandoverVariation variation;
-  variation.placement = static_cast<int>(engine() % 4);
+  variation.other_face = (engine() & 1u) != 0;
   variation.slant = uniform(-kMaxHandoverSlant, kMaxHandoverSlant);
   const double length = size.maxCoeff();
   const double reach = 0.5 * std::max(0.0, length - kFingerSpan);  // the fingers stay on it
@@ -45,15 +45,12 @@ Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size, const HandoverVari
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
   grasp.linear() = hand_from_object;
   grasp.translation() = centre_in_hand - hand_from_object * box_centre(size);
-  // Half a turn about a hand axis keeps the box where it was (turned about its own centre); the
-  // slant turns it about the palm's normal, the slide moves it along the wrapping axis.
-  static const std::array<Eigen::Vector3d, 4> kPlacementAxes{
-      Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-      Eigen::Vector3d::UnitZ()};
+  // Half a turn about the wrapping axis keeps the box where it was (turned about its own
+  // centre) with its top still up; the slant turns it about the palm's normal, the slide moves
+  // it along the wrapping axis.
   Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
-  if (variation.placement > 0)
-    turn = Eigen::AngleAxisd(kPi, kPlacementAxes[static_cast<size_t>(variation.placement % 4)])
-               .toRotationMatrix();
+  if (variation.other_face)
+    turn = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitY()).toRotationMatrix();
   turn = Eigen::AngleAxisd(variation.slant, Eigen::Vector3d::UnitZ()).toRotationMatrix() * turn;
   Eigen::Isometry3d about_centre = Eigen::Isometry3d::Identity();
   about_centre.linear() = turn;

@@ -21,19 +21,19 @@ class World;
 
 namespace icub::sim::detail {
 
-// A person puts the object into the hand differently each time (docs/robot.md#robot-mode):
-// one of the four placements that keep the axes above (0: as described; 1, 2, 3: turned by half
-// a turn about the hand's x, y or z axis — the other face against the palm, or the object upside
-// down), slanted about the palm's normal, and held nearer one end.
+// A person puts the object into the hand differently each time (docs/exploration.md, robot
+// mode): upright as described, or turned by half a turn about the wrapping axis (the other face
+// against the palm, its top where it was), slanted about the palm's normal, and held nearer one
+// end.
 struct HandoverVariation {
-  int placement = 0;
+  bool other_face = false;
   double slant = 0.0;  // rad, about the palm's normal (hand z)
   double slide = 0.0;  // m, the object's centre along the wrapping axis (hand y)
 };
 constexpr double kMaxHandoverSlant = 0.35;  // rad (20°)
 constexpr double kFingerSpan = 0.06;        // m, the closed fingers' width along the wrapping axis
 
-// The variation of one hand-over, drawn from `seed`: placement uniform over the four, slant
+// The variation of one hand-over, drawn from `seed`: either face with even odds, slant
 // uniform in ±kMaxHandoverSlant, slide uniform over the middle half of what leaves the fingers on
 // the object (none for objects shorter than the fingers' span).
 HandoverVariation draw_handover_variation(const Eigen::Vector3d& size, std::uint64_t seed);

@@ -46,7 +46,7 @@ Eigen::Isometry3d handover_grasp(const Eigen::Vector3d& size, const HandoverVari
   grasp.linear() = hand_from_object;
   grasp.translation() = centre_in_hand - hand_from_object * box_centre(size);
   // Half a turn about the wrapping axis keeps the box where it was (turned about its own
-  // centre) with its top still up; the slant turns it about the palm's normal, the slide moves
+  // centre) with its top where it was; the slant turns it about the palm's normal, the slide moves
   // it along the wrapping axis.
   Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
   if (variation.other_face)

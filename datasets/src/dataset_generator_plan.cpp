@@ -1,7 +1,9 @@
 // The sequence plan of each generator preset (see dataset_generator.hpp), the
 // derived seeds and the disk estimate of --dry-run.
 #include <algorithm>
+#include <array>
 #include <set>
+#include <string_view>
 
 #include "common/error.hpp"
 #include "common/option_table.hpp"
@@ -177,8 +179,39 @@ void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, const Generator
                  *o);
 }
 
-void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& plan) {
+constexpr std::array<std::string_view, 5> kCategorizationSets{
+    "train", "demonstrator", "categorization", "robot", "background"};
+
+// Which of the categorization preset's five sets a run asks for ("" → all), in release order;
+// usage errors name the valid ones.
+std::vector<std::string> selected_categorization_sets(const std::string& list) {
+  if (list.empty()) return {kCategorizationSets.begin(), kCategorizationSets.end()};
+  std::vector<std::string> wanted;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (std::find(kCategorizationSets.begin(), kCategorizationSets.end(), name) ==
+        kCategorizationSets.end())
+      throw usage_error("'" + name +
+                            "' is not a categorization set (train, demonstrator, categorization, "
+                            "robot, background)",
+                        "sets");
+    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
+      throw usage_error("'" + name + "' is listed twice", "sets");
+    wanted.push_back(name);
+    start = comma + 1;
+  }
+  std::vector<std::string> ordered;
+  for (const std::string_view set : kCategorizationSets)
+    if (std::find(wanted.begin(), wanted.end(), set) != wanted.end()) ordered.emplace_back(set);
+  return ordered;
+}
+
+// A set left out changes nothing else: every sequence's seed and day derive from its name.
+void plan_categorization(const sim::ObjectCatalogue& catalogue, const GeneratorOptions& options,
+                         PlanBuilder& plan) {
   const auto categories = catalogue.categories("categorization");
+  const std::vector<std::string> selected = selected_categorization_sets(options.sets);
   struct Set {
     const char* name;
     sim::ExplorationMode mode;
@@ -192,6 +225,7 @@ void plan_categorization(const sim::ObjectCatalogue& catalogue, PlanBuilder& pla
                       {"robot", ExplorationMode::robot, 2, false},
                       {"background", ExplorationMode::human, 3, false}};
   for (const Set& set : sets) {
+    if (std::find(selected.begin(), selected.end(), set.name) == selected.end()) continue;
     for (const std::string& category : categories) {
       const auto instances = catalogue.in_category(category, "categorization");
       if (instances.size() < 4)
@@ -377,7 +411,8 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
                "Transformations: instances per category (0: the release's 10)",
                checks::in_range(0, 10))
           .add("sets", &O::sets,
-               "Transformations: comma-separated sets of ROT2D, ROT3D, SCALE, TRANSL, MIX "
+               "Transformations: comma-separated sets of ROT2D, ROT3D, SCALE, TRANSL, MIX; "
+               "categorization: of train, demonstrator, categorization, robot, background "
                "(default: all five)")
           .add("cue", &O::cue,
                "Human mode's tracking cue: motion | depth (default: depth for transformations, "
@@ -416,9 +451,12 @@ const OptionTable<GeneratorOptions>& GeneratorOptions::table() {
               throw usage_error("only the transformations preset takes iCWT categories",
                                 "categories");
             }
-            if (o.preset != DatasetPreset::transformations && !o.sets.empty())
-              throw usage_error("only the transformations preset takes sets", "sets");
-            selected_sets(o.sets);
+            if (o.preset == DatasetPreset::hello_icubworld && !o.sets.empty())
+              throw usage_error(
+                  "hello-icubworld has no sets to choose (categorization and transformations do)",
+                  "sets");
+            if (o.preset == DatasetPreset::transformations) selected_sets(o.sets);
+            if (o.preset == DatasetPreset::categorization) selected_categorization_sets(o.sets);
             if (o.preset != DatasetPreset::transformations && o.instances != 0)
               throw usage_error("only the transformations preset takes a number of instances",
                                 "instances");
@@ -480,7 +518,7 @@ DatasetPlan plan_dataset(const GeneratorOptions& options) {
       plan_hello_icubworld(catalogue, options, builder);
       break;
     case DatasetPreset::categorization:
-      plan_categorization(catalogue, builder);
+      plan_categorization(catalogue, options, builder);
       break;
     case DatasetPreset::transformations:
       plan_transformations(catalogue, options, builder);

@@ -182,6 +182,48 @@ TEST_F(GeneratorTest, PlanCountsPerPresetFollowTheIssue) {
   EXPECT_FALSE(fs::exists(o.out));  // planning writes nothing
 }
 
+// --sets chooses categorization sets; the chosen sequences are the whole preset's, seed and all.
+TEST_F(GeneratorTest, CategorizationSetsAreASubsetOfThePlan) {
+  GeneratorOptions o;
+  o.out = dir_ / "never-written";
+  o.preset = DatasetPreset::categorization;
+  const DatasetPlan all = plan_dataset(o);
+  o.sets = "categorization,train";
+  const DatasetPlan some = plan_dataset(o);
+  ASSERT_EQ(some.sequences.size(), 40u);
+  EXPECT_EQ(some.sequences.front().key.set, "train");  // in release order
+  EXPECT_EQ(some.sequences.back().key.set, "categorization");
+  for (const PlannedSequence& s : some.sequences) {
+    const auto same =
+        std::find_if(all.sequences.begin(), all.sequences.end(),
+                     [&](const PlannedSequence& a) { return a.key.id() == s.key.id(); });
+    ASSERT_NE(same, all.sequences.end()) << s.key.id();
+    EXPECT_EQ(same->seed, s.seed);
+    EXPECT_EQ(same->day.seed, s.day.seed);
+    EXPECT_EQ(same->object, s.object);
+    EXPECT_EQ(same->outputs.crop_side, s.outputs.crop_side);
+  }
+  const auto error_of = [](GeneratorOptions options) {
+    try {
+      plan_dataset(options);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  o.sets = "train,robots";
+  EXPECT_EQ(error_of(o),
+            "sets: 'robots' is not a categorization set (train, demonstrator, categorization, "
+            "robot, background)");
+  o.sets = "robot,robot";
+  EXPECT_EQ(error_of(o), "sets: 'robot' is listed twice");
+  o.sets = "MIX";
+  EXPECT_TRUE(error_of(o).starts_with("sets: 'MIX' is not a categorization set")) << error_of(o);
+  o.preset = DatasetPreset::hello_icubworld;
+  o.sets = "train";
+  EXPECT_EQ(error_of(o),
+            "sets: hello-icubworld has no sets to choose (categorization and transformations do)");
+}
 TEST_F(GeneratorTest, SeedsAndDiskEstimateFollowTheOptions) {
   GeneratorOptions o = small("x");
   const DatasetPlan a = plan_dataset(o);

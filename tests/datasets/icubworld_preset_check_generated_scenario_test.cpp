@@ -31,11 +31,12 @@ class GeneratedPresetTree : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // Generates `preset` into root_/tree and checks it: exit 0, and what was read.
-  void generate_and_check(const std::string& preset, int frames, const std::string& counts) {
+  void generate_and_check(const std::string& preset, int frames, const std::string& counts,
+                          const std::string& more_flags = "") {
     const fs::path tree = root_ / "tree";
-    const auto generated =
-        run_command(cli + " generate --preset " + preset + " --out " + tree.string() +
-                    " --frames " + std::to_string(frames) + " --resolution 64x48 --jobs 2");
+    const auto generated = run_command(cli + " generate --preset " + preset + " --out " +
+                                       tree.string() + " --frames " + std::to_string(frames) +
+                                       " --resolution 64x48 --jobs 2" + more_flags);
     ASSERT_EQ(generated.exit_code, 0) << generated.out << generated.err;
     const auto checked = run_command(cli + " dataset check " + tree.string());
     EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
@@ -55,6 +56,14 @@ TEST_F(GeneratedPresetTree, HelloIcubworldPassesTheCheck) {
 TEST_F(GeneratedPresetTree, CategorizationPassesTheCheck) {
   // 10 categories × (4 sets × 3 instances + the categorization set's new one), 2 frames each.
   generate_and_check("categorization", 2, "40 objects, 130 frame folders, 260 frames, 260 lines");
+}
+
+TEST_F(GeneratedPresetTree, CategorizationOfTwoSetsPassesTheCheck) {
+  // 10 categories × (3 training instances + the new one), 2 frames each.
+  generate_and_check("categorization", 2, "40 objects, 40 frame folders, 80 frames, 80 lines",
+                     " --sets categorization,train");
+  EXPECT_FALSE(fs::exists(root_ / "tree/frames/robot"));
+  EXPECT_FALSE(fs::exists(root_ / "tree/crops/demonstrator"));
 }
 
 }  // namespace

@@ -364,6 +364,35 @@ TEST_F(CategorizationCheck, ASetFolderOtherThanTheFive) {
   EXPECT_EQ(report.deviation_count, 3u) << listing(report);
 }
 
+// A run of some sets (generate --sets) records them in generator.json: only those are required.
+TEST_F(CategorizationCheck, OnlyTheSetsGeneratorJsonNamesAreRequired) {
+  std::size_t robot_folders = 0;
+  for (const auto& category : fs::directory_iterator(root_ / "frames/robot"))
+    robot_folders += std::size_t(std::distance(fs::directory_iterator(category.path()), {}));
+  ASSERT_GT(robot_folders, 0u);
+  const std::size_t all_folders = check().counts.frame_folders;
+  fs::remove_all(root_ / "frames/robot");
+  fs::remove_all(root_ / "crops/robot");
+  EXPECT_TRUE(only(check(), "tree.set", "frames/robot"));  // no sets recorded: all five
+
+  const std::string head = R"({"preset": "categorization", "resolution": [64, 48], "sets": )";
+  ReleaseTree::write_text(root_ / "generator.json",
+                          head + R"("train,demonstrator,categorization,background"})");
+  const ReleaseCheckReport some = check();
+  EXPECT_TRUE(some.ok()) << listing(some);
+  EXPECT_EQ(some.counts.frame_folders, all_folders - robot_folders);
+
+  ReleaseTree::write_text(root_ / "generator.json", head + R"("train,robot"})");
+  const ReleaseCheckReport named = check();
+  EXPECT_TRUE(only(named, "tree.set", "frames/robot"));
+  EXPECT_TRUE(says(named, "generator.json's \"sets\" names it"));
+
+  ReleaseTree::write_text(root_ / "generator.json", head + "5}");
+  const ReleaseCheckReport malformed = check();
+  EXPECT_TRUE(has(malformed, "generator.malformed", "generator.json"));
+  EXPECT_TRUE(has(malformed, "tree.set", "frames/robot"));  // then all five are required
+}
+
 TEST_F(CategorizationCheck, CategoriesThatDifferBetweenSets) {
   fs::remove_all(root_ / "frames/robot/car");
   fs::remove_all(root_ / "crops/robot/car");

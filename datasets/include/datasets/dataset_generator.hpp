@@ -12,7 +12,7 @@
 //    day 1; test sets demonstrator (instances 1–3, new sessions, day 2), categorization (the
 //    new instance 4, day 2), robot (instances 1–3, robot mode, day 2), background (instances
 //    1–3, day 3 with stronger background and clutter changes); 200 frames each, 640×480, crops
-//    160×160 (scaled with the width);
+//    160×160 (scaled with the width); `sets` chooses some of the five;
 //  - transformations (iCubWorld Transformations): the "icwt" catalogue objects (`categories`,
 //    default all 20, × `instances`, default 10) × each object's own pair of days (one of
 //    {1,2}, {3,4}, {5,6}, {7,8}, from the seed) × {ROT2D, ROT3D, SCALE, TRANSL, MIX}, human mode
@@ -87,8 +87,9 @@ struct GeneratorOptions {
   // instances per category (0 → the release's 10).
   std::string categories;
   int instances = 0;
-  std::string sets;  // transformations: comma-separated sets ("" → all five)
-  std::string cue;   // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
+  // Transformations and categorization: comma-separated sets ("" → all five of the preset).
+  std::string sets;
+  std::string cue;  // human mode's tracking cue: "motion" | "depth" | "" (transformations: depth)
   bool masks = false, depth = false;  // also write each frame's object mask / depth image
   // PNG compression, JPEG quality. PNG: the fastest lossless setting (kPngFastest,
   // docs/tuning.md#png-setting).

@@ -49,11 +49,13 @@ void unexpected(Context& context, const Entry& entry, std::string_view expected)
 }
 
 // The sub-folders of `folder` named one of `names`, by name; files (tree.unexpected_entry) and
-// other folders (`rule`) are reported, and so are missing names when `all` are required.
+// other folders (`rule`) are reported, and so are missing names when `all` are required (those
+// of `only` when it names some: the sets generator.json says were generated).
 template <std::size_t N>
 std::vector<Entry> named_folders(Context& context, const fs::path& folder,
                                  const std::array<std::string_view, N>& names,
-                                 std::string_view rule, std::string_view what, bool all) {
+                                 std::string_view rule, std::string_view what, bool all,
+                                 const std::vector<std::string>& only = {}) {
   std::vector<Entry> found;
   const auto entries = context.list(folder);
   if (!entries) return found;
@@ -69,13 +71,16 @@ std::vector<Entry> named_folders(Context& context, const fs::path& folder,
     }
   }
   if (all)
-    for (std::string_view name : names)
+    for (std::string_view name : names) {
+      if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
       if (std::none_of(found.begin(), found.end(),
                        [&](const Entry& entry) { return entry.name == name; })) {
         std::string message = "missing: the tree has a folder for every ";
         message.append(what).append(" (").append(listed(names)).append(")");
+        if (!only.empty()) message = "missing: generator.json's \"sets\" names it";
         context.deviation(folder / name, 0, rule, message);
       }
+    }
   // In the order of `names`: train before test.
   std::sort(found.begin(), found.end(), [&](const Entry& a, const Entry& b) {
     return std::find(names.begin(), names.end(), a.name) <
@@ -164,6 +169,7 @@ class PresetWalk {
         has_frames_(context.is_folder_inside(frames_)),
         has_crops_(context.is_folder_inside(crops_)) {
     images_.categorization = format == ReleaseFormat::categorization;
+    sets_ = generator.sets;
     if (generator.width > 0) {
       images_.width = generator.width;
       images_.height = generator.height;
@@ -220,7 +226,8 @@ class PresetWalk {
   void walk_categorization() {
     std::map<fs::path, std::set<std::string>> categories_by_set;
     if (has_frames_) {
-      for (const Entry& set : named_folders(context_, frames_, kSets, "tree.set", "set", true)) {
+      for (const Entry& set :
+           named_folders(context_, frames_, kSets, "tree.set", "set", true, sets_)) {
         std::set<std::string>& categories = categories_by_set[set.path];
         for (const Entry& category : sub_folders(context_, set.path, "category folders")) {
           categories.insert(category.name);
@@ -292,6 +299,7 @@ class PresetWalk {
   PresetImages images_;
   fs::path frames_, crops_;
   bool has_frames_ = false, has_crops_ = false;
+  std::vector<std::string> sets_;  // the categorization sets required; empty: all five
   std::set<std::string> objects_;
 };
 
@@ -328,6 +336,20 @@ GeneratorFile read_generator_file(Context& context) {
       file.preset = preset->get<std::string>();
     else
       context.deviation(path, 0, "generator.malformed", "\"preset\" is not a string");
+  }
+  if (const auto sets = json.find("sets"); sets != json.end()) {
+    if (!sets->is_string()) {
+      context.deviation(path, 0, "generator.malformed",
+                        "\"sets\" is not a string (comma-separated set names)");
+    } else {
+      // Names outside the preset's sets are not required here; the tree walk reports such folders.
+      const std::string list = sets->get<std::string>();
+      for (std::size_t start = 0; !list.empty() && start <= list.size();) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        file.sets.push_back(list.substr(start, comma - start));
+        start = comma + 1;
+      }
+    }
   }
   if (const auto resolution = json.find("resolution"); resolution != json.end()) {
     const auto side = [](const nlohmann::json& value) {

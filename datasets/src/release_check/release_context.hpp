@@ -159,8 +159,9 @@ void check_image_sets(Context& context, const fs::path& top, bool images_present
 // What generator.json at the root says, when it is there and readable.
 struct GeneratorFile {
   bool present = false;
-  std::string preset;         // "" when it names none
-  int width = 0, height = 0;  // its resolution; 0 when it has none
+  std::string preset;             // "" when it names none
+  int width = 0, height = 0;      // its resolution; 0 when it has none
+  std::vector<std::string> sets;  // the sets it generated ("sets"); empty: the preset's all
 };
 GeneratorFile read_generator_file(Context& context);
 

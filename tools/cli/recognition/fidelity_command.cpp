@@ -65,6 +65,8 @@ datasets::GeneratorResult generate(const FidelityArguments& a, datasets::Dataset
   options.jobs = a.jobs;
   options.resume = true;  // a second run reuses the complete sequences
   options.scene = a.scene;
+  // Only the sets the comparison reads: 40 of categorization's 130 sequences.
+  if (preset == datasets::DatasetPreset::categorization) options.sets = "train,categorization";
   if (options.jobs > 1) options.worker_command = generator_worker_command();
   options.notice = [](const std::string& line) { spdlog::info("{}", line); };
   spdlog::info("fidelity: generating {} (seed {}) into {}", a.preset, seed, root.string());
@@ -133,6 +135,7 @@ void register_fidelity_command(CLI::App& app) {
       "whether MLCW's lift over max pooling is at least half the real one (docs/fidelity.md).\n"
       "  hello-icubworld  -> iCubWorld 1.0, robot mode and human mode (train day 1, test day 2)\n"
       "  categorization   -> the Categorization set: instances 1-3 -> the new instance\n"
+      "                      (only its train and categorization sets are generated)\n"
       "Datasets are written to OUT/<preset>-seed<N> and reused by a second run.");
   auto a = std::make_shared<FidelityArguments>();
   command->add_option("--preset", a->preset, "hello-icubworld or categorization")

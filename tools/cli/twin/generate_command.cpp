@@ -181,7 +181,8 @@ Presets (the layouts of the released iCubWorld sets):
                      DIR/crops/<mode>/<split>/<object>/NNNNN.png
   categorization   10 categories x 3 training instances x 200 frames (human, day 1); test sets
                    demonstrator (same instances), categorization (new instance), robot,
-                   background; 640x480, crops 160x160
+                   background; 640x480, crops 160x160; --sets train,categorization generates
+                   only those two (the sequences are the same as in the whole preset)
                      DIR/frames/<set>/<category>/<instance>/NNNNN.png
                      DIR/crops/<set>/<category>/<instance>_NNNNN.png
   transformations  iCubWorld Transformations, as released: the 20 iCWT categories (--categories

@@ -45,7 +45,10 @@ bool depends_on_the_process(const std::string& metric) {
 TEST(ExternalRecognizer, TheProxyGivesTheInProcessMetricsAndThePythonExampleLearns) {
   const nlohmann::json in_process = run_on_the_fly_human("in-process", "");
   const nlohmann::json proxy =
-      run_on_the_fly_human("proxy", "--recognizer-command '" + cli + " serve-recognizer'");
+      // The served pipeline's first classify fits the SVM: on a loaded machine that can take
+      // longer than the default wait, and this test compares metrics, not times.
+      run_on_the_fly_human("proxy", "--recognizer-command '" + cli +
+                                        " serve-recognizer' --recognizer-timeout-ms 120000");
   EXPECT_EQ(proxy["versions"]["recognizer"], "icub-twin pipeline (serve-recognizer) 0.1.0");
   std::size_t compared = 0;
   for (const auto& [metric, value] : in_process["metrics"].items()) {

@@ -1,7 +1,8 @@
 // `icub-twin fidelity` end to end on a tiny hello-icubworld (10 frames per sequence, enough for
 // every human-mode sequence to give a box; K = 16): both iCubWorld 1.0 tables with every real
 // row, the JSON beside the Markdown, a second run that reuses the datasets and prints the same
-// report (same seed, same bytes), and usage errors.
+// report (same seed, same bytes), and usage errors; categorization generating only the two sets
+// it compares.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -68,6 +69,31 @@ TEST(FidelityCommand, TablesJsonReuseAndUsageErrors) {
   const auto no_out = run_command(cli + " fidelity --preset categorization");
   EXPECT_EQ(no_out.exit_code, 2);
   EXPECT_NE(no_out.err.find("--out"), std::string::npos) << no_out.err;
+  fs::remove_all(root);
+}
+
+// Categorization: only the train and categorization sets are generated (40 of 130 sequences).
+TEST(FidelityCommand, CategorizationGeneratesTheTwoSetsItCompares) {
+  const fs::path root =
+      fs::temp_directory_path() / ("icub-fidelity-cat-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const std::string fidelity = cli +
+                               " fidelity --preset categorization --frames 10 --dict-size 16 " +
+                               "--dict-samples 20000 --jobs 2 --out ";
+  const auto two_sets = run_command(fidelity + (root / "new").string());
+  ASSERT_EQ(two_sets.exit_code, 0) << two_sets.err;
+  EXPECT_EQ(count(two_sets.out, "### iCubWorld Categorization"), 1) << two_sets.out;
+  EXPECT_EQ(count(two_sets.out, "| coding | BOW + max | 43.6 | "), 1) << two_sets.out;
+  EXPECT_EQ(count(two_sets.out, "| no pyramid | "), 0) << two_sets.out;
+  const fs::path made = root / "new" / "categorization-seed1";
+  EXPECT_TRUE(fs::is_directory(made / "crops" / "categorization"));
+  EXPECT_FALSE(fs::exists(made / "frames" / "demonstrator"));
+  EXPECT_FALSE(fs::exists(made / "frames" / "robot"));
+  std::size_t records = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(made / "sequences"))
+    records += entry.path().extension() == ".jsonl" ? 1 : 0;
+  EXPECT_EQ(records, 40u);
+
   fs::remove_all(root);
 }
 

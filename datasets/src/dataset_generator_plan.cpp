@@ -179,6 +179,20 @@ void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, const Generator
                  *o);
 }
 
+// The comma-separated names of `list`, each once: a name listed twice is a usage error of `field`.
+std::vector<std::string> split_names(const std::string& list, const char* field) {
+  std::vector<std::string> names;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    std::string name = list.substr(start, comma - start);
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw usage_error("'" + name + "' is listed twice", field);
+    names.push_back(std::move(name));
+    start = comma + 1;
+  }
+  return names;
+}
+
 constexpr std::array<std::string_view, 5> kCategorizationSets{
     "train", "demonstrator", "categorization", "robot", "background"};
 
@@ -186,21 +200,14 @@ constexpr std::array<std::string_view, 5> kCategorizationSets{
 // usage errors name the valid ones.
 std::vector<std::string> selected_categorization_sets(const std::string& list) {
   if (list.empty()) return {kCategorizationSets.begin(), kCategorizationSets.end()};
-  std::vector<std::string> wanted;
-  for (std::size_t start = 0; start <= list.size();) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
+  const std::vector<std::string> wanted = split_names(list, "sets");
+  for (const std::string& name : wanted)
     if (std::find(kCategorizationSets.begin(), kCategorizationSets.end(), name) ==
         kCategorizationSets.end())
       throw usage_error("'" + name +
                             "' is not a categorization set (train, demonstrator, categorization, "
                             "robot, background)",
                         "sets");
-    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
-      throw usage_error("'" + name + "' is listed twice", "sets");
-    wanted.push_back(name);
-    start = comma + 1;
-  }
   std::vector<std::string> ordered;
   for (const std::string_view set : kCategorizationSets)
     if (std::find(wanted.begin(), wanted.end(), set) != wanted.end()) ordered.emplace_back(set);
@@ -250,10 +257,8 @@ std::vector<std::string> selected_categories(const std::string& list) {
       throw usage_error("give 1 .. 20 categories, or their names", "categories");
     return {kIcwtCategories.begin(), kIcwtCategories.begin() + long(n)};
   }
-  std::vector<std::string> wanted;
-  for (std::size_t start = 0; start <= list.size();) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
+  const std::vector<std::string> wanted = split_names(list, "categories");
+  for (const std::string& name : wanted) {
     if (icwt_part_of(name) == 0) {
       std::string valid;
       for (const std::string_view c : kIcwtCategories)
@@ -262,10 +267,6 @@ std::vector<std::string> selected_categories(const std::string& list) {
           "'" + name + "' is not an iCubWorld Transformations category (" + valid + ")",
           "categories");
     }
-    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
-      throw usage_error("'" + name + "' is listed twice", "categories");
-    wanted.push_back(name);
-    start = comma + 1;
   }
   std::vector<std::string> ordered;
   for (const std::string_view c : kIcwtCategories)

@@ -1,12 +1,11 @@
 // The sequence plan of each generator preset (see dataset_generator.hpp), the
 // derived seeds and the disk estimate of --dry-run.
 #include <algorithm>
-#include <array>
 #include <set>
-#include <string_view>
 
 #include "common/error.hpp"
 #include "common/option_table.hpp"
+#include "common/option_values.hpp"
 #include "datasets/dataset_generator.hpp"
 #include "perception/image_crop.hpp"
 #include "sim/lab/lab_photos.hpp"
@@ -181,37 +180,39 @@ void plan_hello_icubworld(const sim::ObjectCatalogue& catalogue, const Generator
 
 // The comma-separated names of `list`, each once: a name listed twice is a usage error of `field`.
 std::vector<std::string> split_names(const std::string& list, const char* field) {
-  std::vector<std::string> names;
-  for (std::size_t start = 0; start <= list.size();) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    std::string name = list.substr(start, comma - start);
-    if (std::find(names.begin(), names.end(), name) != names.end())
-      throw usage_error("'" + name + "' is listed twice", field);
-    names.push_back(std::move(name));
-    start = comma + 1;
-  }
+  const std::vector<std::string> names = option_values::split_comma_list(list);
+  for (auto it = names.begin(); it != names.end(); ++it)
+    if (std::find(names.begin(), it, *it) != it)
+      throw usage_error("'" + *it + "' is listed twice", field);
   return names;
 }
 
-constexpr std::array<std::string_view, 5> kCategorizationSets{
-    "train", "demonstrator", "categorization", "robot", "background"};
+// The categorization preset's sets, in release order.
+struct CategorizationSet {
+  const char* name;
+  sim::ExplorationMode mode;
+  int day;
+  bool new_instances;  // the categorization test: the instance never seen in training
+};
+constexpr CategorizationSet kCategorizationSets[] = {
+    {"train", sim::ExplorationMode::human, 1, false},
+    {"demonstrator", sim::ExplorationMode::human, 2, false},
+    {"categorization", sim::ExplorationMode::human, 2, true},
+    {"robot", sim::ExplorationMode::robot, 2, false},
+    {"background", sim::ExplorationMode::human, 3, false}};
 
-// Which of the categorization preset's five sets a run asks for ("" → all), in release order;
-// usage errors name the valid ones.
+// Which of the sets a run asks for ("" → all); a usage error names the valid ones.
 std::vector<std::string> selected_categorization_sets(const std::string& list) {
-  if (list.empty()) return {kCategorizationSets.begin(), kCategorizationSets.end()};
+  std::vector<std::string> valid;
+  for (const CategorizationSet& set : kCategorizationSets) valid.emplace_back(set.name);
+  if (list.empty()) return valid;
   const std::vector<std::string> wanted = split_names(list, "sets");
   for (const std::string& name : wanted)
-    if (std::find(kCategorizationSets.begin(), kCategorizationSets.end(), name) ==
-        kCategorizationSets.end())
-      throw usage_error("'" + name +
-                            "' is not a categorization set (train, demonstrator, categorization, "
-                            "robot, background)",
+    if (std::find(valid.begin(), valid.end(), name) == valid.end())
+      throw usage_error("'" + name + "' is not a categorization set (train, demonstrator, " +
+                            "categorization, robot, background)",
                         "sets");
-  std::vector<std::string> ordered;
-  for (const std::string_view set : kCategorizationSets)
-    if (std::find(wanted.begin(), wanted.end(), set) != wanted.end()) ordered.emplace_back(set);
-  return ordered;
+  return wanted;
 }
 
 // A set left out changes nothing else: every sequence's seed and day derive from its name.
@@ -219,19 +220,7 @@ void plan_categorization(const sim::ObjectCatalogue& catalogue, const GeneratorO
                          PlanBuilder& plan) {
   const auto categories = catalogue.categories("categorization");
   const std::vector<std::string> selected = selected_categorization_sets(options.sets);
-  struct Set {
-    const char* name;
-    sim::ExplorationMode mode;
-    int day;
-    bool new_instances;  // the categorization test: the instance never seen in training
-  };
-  using sim::ExplorationMode;
-  const Set sets[] = {{"train", ExplorationMode::human, 1, false},
-                      {"demonstrator", ExplorationMode::human, 2, false},
-                      {"categorization", ExplorationMode::human, 2, true},
-                      {"robot", ExplorationMode::robot, 2, false},
-                      {"background", ExplorationMode::human, 3, false}};
-  for (const Set& set : sets) {
+  for (const CategorizationSet& set : kCategorizationSets) {
     if (std::find(selected.begin(), selected.end(), set.name) == selected.end()) continue;
     for (const std::string& category : categories) {
       const auto instances = catalogue.in_category(category, "categorization");

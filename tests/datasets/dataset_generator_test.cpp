@@ -224,6 +224,7 @@ TEST_F(GeneratorTest, CategorizationSetsAreASubsetOfThePlan) {
   EXPECT_EQ(error_of(o),
             "sets: hello-icubworld has no sets to choose (categorization and transformations do)");
 }
+
 TEST_F(GeneratorTest, SeedsAndDiskEstimateFollowTheOptions) {
   GeneratorOptions o = small("x");
   const DatasetPlan a = plan_dataset(o);

@@ -106,6 +106,17 @@ inline bool parse_bool(std::string_view text) {
               Error::Kind::bad_usage);
 }
 
+// "a,b,c" → {"a", "b", "c"}, as written (empty items kept: "a," → {"a", ""}).
+inline std::vector<std::string> split_comma_list(std::string_view text) {
+  std::vector<std::string> items;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    items.emplace_back(text.substr(start, comma - start));
+    if (comma == std::string_view::npos) return items;
+    start = comma + 1;
+  }
+}
+
 // "8,16,24" → {8, 16, 24}; an empty item or a non-number is an Error.
 template <typename T>
 std::vector<T> parse_list(std::string_view text) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/option_values.hpp"
 #include "release_check/release_context.hpp"
 
 namespace icub::datasets::release_check {
@@ -75,9 +76,10 @@ std::vector<Entry> named_folders(Context& context, const fs::path& folder,
       if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
       if (std::none_of(found.begin(), found.end(),
                        [&](const Entry& entry) { return entry.name == name; })) {
-        std::string message = "missing: the tree has a folder for every ";
-        message.append(what).append(" (").append(listed(names)).append(")");
-        if (!only.empty()) message = "missing: generator.json's \"sets\" names it";
+        const std::string message = only.empty()
+                                        ? "missing: the tree has a folder for every " +
+                                              std::string(what) + " (" + listed(names) + ")"
+                                        : "missing: generator.json's \"sets\" names it";
         context.deviation(folder / name, 0, rule, message);
       }
     }
@@ -344,11 +346,7 @@ GeneratorFile read_generator_file(Context& context) {
     } else {
       // Names outside the preset's sets are not required here; the tree walk reports such folders.
       const std::string list = sets->get<std::string>();
-      for (std::size_t start = 0; !list.empty() && start <= list.size();) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        file.sets.push_back(list.substr(start, comma - start));
-        start = comma + 1;
-      }
+      if (!list.empty()) file.sets = option_values::split_comma_list(list);
     }
   }
   if (const auto resolution = json.find("resolution"); resolution != json.end()) {

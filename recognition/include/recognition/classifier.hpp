@@ -83,6 +83,10 @@ class Classifier {
   // Replaces the training set with X (D × n) and labels (in [0, n_classes)) and trains.
   // Every class needs at least one example; throws icub::Error otherwise.
   virtual void fit(const Eigen::MatrixXf& X, const std::vector<int>& labels, int n_classes) = 0;
+  // As fit(), taking X over instead of copying it: a training set of gigabytes is held once.
+  virtual void fit_taking(Eigen::MatrixXf&& X, const std::vector<int>& labels, int n_classes) {
+    fit(X, labels, n_classes);
+  }
   // Appends examples (labels may name new classes: n_classes may grow) and retrains.
   virtual void add_examples(const Eigen::MatrixXf& X, const std::vector<int>& labels,
                             int n_classes) = 0;
@@ -117,6 +121,7 @@ class LinearSvmClassifier : public Classifier {
  public:
   explicit LinearSvmClassifier(ClassifierOptions options);
   void fit(const Eigen::MatrixXf& X, const std::vector<int>& labels, int n_classes) override;
+  void fit_taking(Eigen::MatrixXf&& X, const std::vector<int>& labels, int n_classes) override;
   void add_examples(const Eigen::MatrixXf& X, const std::vector<int>& labels,
                     int n_classes) override;
   void forget_class(int c) override;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <numeric>
 #include <random>
+#include <utility>
 
 #include "common/error.hpp"
 #include "recognition/classifier.hpp"
@@ -170,6 +171,15 @@ void LinearSvmClassifier::fit(const Eigen::MatrixXf& X, const std::vector<int>& 
                               int n_classes) {
   check_training_set(X, labels, n_classes);
   examples_ = X;
+  labels_ = labels;
+  classes_ = n_classes;
+  train();
+}
+
+void LinearSvmClassifier::fit_taking(Eigen::MatrixXf&& X, const std::vector<int>& labels,
+                                     int n_classes) {
+  check_training_set(X, labels, n_classes);
+  examples_ = std::move(X);
   labels_ = labels;
   classes_ = n_classes;
   train();

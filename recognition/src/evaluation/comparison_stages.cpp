@@ -2,6 +2,7 @@
 #include "evaluation/comparison_stages.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "common/error.hpp"
 #include "common/parallel_for.hpp"
@@ -104,10 +105,9 @@ PoolingOutcome evaluate_pooling(const PoolingOptions& pooling,
   Eigen::MatrixXf X_train = represent(train, train_codes, nullptr, "pooling train images");
   if (progress) progress("training the classifier", 0, 1);
   std::unique_ptr<Classifier> classifier = make_classifier(classifier_options);
-  classifier->fit(X_train, train.labels, n_classes);
+  // MWL's training matrix alone can take gigabytes: the classifier holds the only copy.
+  classifier->fit_taking(std::move(X_train), train.labels, n_classes);
   outcome.fit_ms = elapsed_ms(fit_start);
-  // The classifier keeps what it needs; MWL's training matrix alone can take gigabytes.
-  X_train = Eigen::MatrixXf();
 
   std::vector<double> pool_times(test_codes.encoded.size());
   const Eigen::MatrixXf X_test = represent(test, test_codes, &pool_times, "pooling test images");

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <utility>
 
 #include "common/error.hpp"
 
@@ -83,6 +84,21 @@ TEST(LinearSvm, TrainingIsDeterministic) {
   const LinearModel b = train_linear_svm(train.X, train.labels, 2, {}, 1.0);
   EXPECT_EQ(a.weights, b.weights);
   EXPECT_EQ(a.bias, b.bias);
+}
+
+TEST(LinearSvm, FitTakingTheMatrixEqualsFitOnACopyAndKeepsItAsTheExamples) {
+  const Toy train = blobs({15, 15, 15}, 6, 3.0f, 6);
+  LinearSvmClassifier copied({}), taken({});
+  copied.fit(train.X, train.labels, 3);
+  Eigen::MatrixXf owned = train.X;
+  Classifier& base = taken;  // the comparison calls it through the base class
+  base.fit_taking(std::move(owned), train.labels, 3);
+  EXPECT_EQ(copied.model().weights, taken.model().weights);
+  EXPECT_EQ(copied.model().bias, taken.model().bias);
+  EXPECT_EQ(taken.examples(), train.X);
+  EXPECT_EQ(taken.labels(), train.labels);
+  Eigen::MatrixXf missing_class = train.X;
+  EXPECT_THROW(base.fit_taking(std::move(missing_class), train.labels, 4), icub::Error);
 }
 
 // Two classes whose means differ along x while their noise is large along (1, 1): the

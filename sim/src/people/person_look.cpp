@@ -53,11 +53,10 @@ PersonLook person_look(std::uint64_t seed) {
                                            Colour{0.55, 0.22, 0.08}, Colour{0.62, 0.62, 0.60}};
   static const std::array<Colour, 4> irises{Colour{0.28, 0.17, 0.09}, Colour{0.12, 0.08, 0.05},
                                             Colour{0.25, 0.42, 0.62}, Colour{0.30, 0.45, 0.28}};
-  // What people wear in a lab: mostly plain tops, then fine stripes, heather knit and checked
-  // shirts; a bold print is rare enough to leave out.
-  static const std::array<Pattern, 4> shirts{Pattern::solid, Pattern::stripes, Pattern::noise,
-                                             Pattern::checks};
-  static const std::array<double, 4> shirt_odds{0.45, 0.2, 0.2, 0.15};
+  // Plain tops and heather knits: stripes and checks drawn on the body's primitive shapes alias
+  // into bold diamonds at the eye cameras' resolution, a pattern no real shirt shows.
+  static const std::array<Pattern, 2> shirts{Pattern::solid, Pattern::noise};
+  static const std::array<double, 2> shirt_odds{0.6, 0.4};
   PersonLook look;
   look.skin = jittered(skins[pick(skins.size())], rng, 0.03);
   look.hair = jittered(hairs[pick(hairs.size())], rng, 0.03);
@@ -72,10 +71,7 @@ PersonLook person_look(std::uint64_t seed) {
   if (look.shirt.pattern == Pattern::noise)  // a knit's two yarns are close in colour
     look.shirt.secondary = jittered(look.shirt.base, rng, 0.12);
   look.shirt.accent = cloth_colour(rng);
-  // Repeats across the texture: stripes and checks as fine as on clothes, a knit finer still.
-  look.shirt.scale = look.shirt.pattern == Pattern::checks  ? 10.0 + 10.0 * u(rng)
-                     : look.shirt.pattern == Pattern::noise ? 24.0 + 16.0 * u(rng)
-                                                            : 12.0 + 16.0 * u(rng);
+  look.shirt.scale = 24.0 + 16.0 * u(rng);  // a knit's grain, finer than any print
   look.shirt.angle = u(rng) < 0.7 ? 0.0 : 90.0;
   look.shirt.seed = mixed(seed, 2);
   look.shirt.width = look.shirt.height = 256;

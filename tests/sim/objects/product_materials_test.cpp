@@ -105,7 +105,7 @@ TEST(ProductMaterials, TheMjcfCarriesTheMaterialsAndGlassIsSeeThrough) {
   EXPECT_FLOAT_EQ(model->mat_reflectance[detail], 0.25f);
 }
 
-TEST(ProductMaterials, CatalogueGlassesAreSeeThroughCansMetalAndTheRestKeepTheDefaultFinish) {
+TEST(ProductMaterials, CatalogueGlassesAreSeeThroughAndOtherSetsKeepTheDefaultFinish) {
   const ObjectCatalogue& c = ObjectCatalogue::builtin();
   for (const ObjectSpec* o : c.in_category("glass", "icwt")) {
     EXPECT_LT(o->material.alpha, 0.5) << o->name;
@@ -118,13 +118,9 @@ TEST(ProductMaterials, CatalogueGlassesAreSeeThroughCansMetalAndTheRestKeepTheDe
   for (const std::string set : {"categorization", "icubworld1"}) {
     for (const ObjectSpec* o : c.in_set(set)) {
       const MjcfFragment f = object_fragment(*o, {.body_name = "o"});
-      // The categorization cans are printed metal; every other object here is plastic.
-      const bool can = set == "categorization" && o->category == "can";
-      EXPECT_NE(material_line(f, "_textured")
-                    .find(can ? "specular=\"1\" shininess=\"0.9\""
-                              : "rgba=\"1 1 1 1\" specular=\"0.3\" shininess=\"0.3\""),
+      EXPECT_NE(f.assets.find("rgba=\"1 1 1 1\" specular=\"0.3\" shininess=\"0.3\"/>"),
                 std::string::npos)
-          << o->name << ": " << material_line(f, "_textured");
+          << o->name;
       EXPECT_EQ(material_line(f, "_clear"), "") << o->name;
     }
   }

@@ -91,8 +91,10 @@ TEST(LinearSvm, FitTakingTheMatrixEqualsFitOnACopyAndKeepsItAsTheExamples) {
   LinearSvmClassifier copied({}), taken({});
   copied.fit(train.X, train.labels, 3);
   Eigen::MatrixXf owned = train.X;
+  const float* buffer = owned.data();
   Classifier& base = taken;  // the comparison calls it through the base class
   base.fit_taking(std::move(owned), train.labels, 3);
+  EXPECT_EQ(taken.examples().data(), buffer);  // taken over, not copied
   EXPECT_EQ(copied.model().weights, taken.model().weights);
   EXPECT_EQ(copied.model().bias, taken.model().bias);
   EXPECT_EQ(taken.examples(), train.X);

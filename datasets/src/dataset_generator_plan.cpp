@@ -204,14 +204,16 @@ constexpr CategorizationSet kCategorizationSets[] = {
 // Which of the sets a run asks for ("" → all); a usage error names the valid ones.
 std::vector<std::string> selected_categorization_sets(const std::string& list) {
   std::vector<std::string> valid;
-  for (const CategorizationSet& set : kCategorizationSets) valid.emplace_back(set.name);
+  std::string listed;
+  for (const CategorizationSet& set : kCategorizationSets) {
+    valid.emplace_back(set.name);
+    listed += (listed.empty() ? "" : ", ") + valid.back();
+  }
   if (list.empty()) return valid;
   const std::vector<std::string> wanted = split_names(list, "sets");
   for (const std::string& name : wanted)
     if (std::find(valid.begin(), valid.end(), name) == valid.end())
-      throw usage_error("'" + name + "' is not a categorization set (train, demonstrator, " +
-                            "categorization, robot, background)",
-                        "sets");
+      throw usage_error("'" + name + "' is not a categorization set (" + listed + ")", "sets");
   return wanted;
 }
 

@@ -3,7 +3,8 @@
 #
 # Every object: name (unique), id (stable segmentation id >= 10; never renumber), set
 # ("categorization": 10 shape categories x 4 instances; "icubworld1": the 7 iCubWorld 1.0 objects;
-# "icwt": the 20 iCubWorld Transformations categories x 10 instances, generated, see the end),
+# "icwt": the 20 iCubWorld Transformations categories x 10 instances, generated, see below;
+# "scenery": the lab's own things, the default table clutter and shelf items, at the end),
 # category, instance (1-based), shape (geometry builder), size [x, y, z] = bounding box in metres
 # (upright, x forward: mug handle, car front, hammer head), mass (kg), friction (sliding), params
 # (optional shape parameters), texture {pattern: solid|stripes|checks|dots|gradient|noise|label|
@@ -16,8 +17,8 @@
 # reflectance only on planes and boxes, so it does nothing on these meshes.
 # Ids: category k of the categorization set uses 10*k + instance (bottle 11..14, mug 21..24, ...),
 # the iCubWorld 1.0 objects 201..207, icwt category k (0..19) instance N uses 300 + 10*k + (N-1)
-# (book1 300 .. squeezer10 499). Reserved: 0 background, 1 robot, 2 table, 3 room/clutter,
-# 4 human demonstrator.
+# (book1 300 .. squeezer10 499), the scenery objects 500..599. Reserved: 0 background, 1 robot,
+# 2 table, 3 room/clutter, 4 human demonstrator.
 objects:
   # --- bottle: body of revolution with shoulder, neck and cap
   - {name: bottle_1, id: 11, set: categorization, category: bottle, instance: 1, shape: bottle,
@@ -1327,3 +1328,55 @@ objects:
      detail_material: {finish: plastic, specular: 0.29, shininess: 0.32},
      texture: {pattern: gradient, base: "#c8c8cc", secondary: "#c0c0c0", seed: 499}}
   # <<< icwt: END generated section
+  # --- scenery: the lab's own things, for the table's clutter and the shelves. They belong to no
+  # recognition set, so the looks of the sets' objects never change the scenes' backgrounds.
+  - {name: desk_phone, id: 500, set: scenery, category: phone, instance: 1, shape: cellphone,
+     size: [0.147, 0.072, 0.011], mass: 0.16, friction: 0.5, detail: "#303034",
+     params: {corner: 0.12, bezel: 0.05},
+     material: {finish: glossy, specular: 0.7, shininess: 0.85},
+     texture: {pattern: gradient, base: "#101418", secondary: "#304058", seed: 500}}
+  - {name: desk_mouse, id: 501, set: scenery, category: computer_mouse, instance: 1, shape: mouse,
+     size: [0.112, 0.064, 0.038], mass: 0.09, friction: 0.7, detail: "#181818",
+     params: {button_length: 0.38, wheel_radius: 0.17},
+     material: {finish: plastic, specular: 0.3, shininess: 0.3},
+     texture: {pattern: solid, base: "#b8b8bc", seed: 501}}
+  - {name: tv_remote, id: 502, set: scenery, category: remote_control, instance: 1, shape: remote,
+     size: [0.2, 0.05, 0.025], mass: 0.11, friction: 0.7, detail: "#d0d0d0",
+     params: {button_rows: 8, button_columns: 3, corner: 0.2},
+     material: {finish: matte, specular: 0.1, shininess: 0.1},
+     texture: {pattern: solid, base: "#282828", seed: 502}}
+  - {name: pen_case, id: 503, set: scenery, category: pen_case, instance: 1, shape: pencilcase,
+     size: [0.21, 0.08, 0.055], mass: 0.12, friction: 0.9,
+     params: {roundness: 0.4, pull_at: 0.6},
+     material: {finish: matte, specular: 0.05, shininess: 0.1},
+     texture: {pattern: noise, base: "#283858", secondary: "#182440", scale: 10, seed: 503}}
+  - {name: binder, id: 504, set: scenery, category: binder, instance: 1, shape: ringbinder,
+     size: [0.25, 0.22, 0.05], mass: 0.6, friction: 0.6, detail: "#f4f4f4",
+     params: {cover: 0.003, rings: 2, label_width: 0.5},
+     material: {finish: plastic, specular: 0.3, shininess: 0.4},
+     texture: {pattern: solid, base: "#b02020", seed: 504}}
+  - {name: card_wallet, id: 505, set: scenery, category: card_wallet, instance: 1, shape: wallet,
+     size: [0.11, 0.09, 0.02], mass: 0.08, friction: 0.8, detail: "#2a1a10",
+     params: {flap: 0.12, corner: 0.06},
+     material: {finish: matte, specular: 0.05, shininess: 0.05},
+     texture: {pattern: noise, base: "#6a4028", secondary: "#4a2c18", scale: 6, seed: 505}}
+  - {name: reading_glasses, id: 506, set: scenery, category: glasses, instance: 1,
+     shape: sunglasses, size: [0.05, 0.14, 0.04], mass: 0.03, friction: 0.7,
+     params: {bridge: 0.12, lens_round: 0.2},
+     material: {finish: glossy, specular: 0.5, shininess: 0.8},
+     texture: {pattern: gradient, base: "#5a3a20", secondary: "#8a6040", seed: 506}}
+  - {name: oven_mitt, id: 507, set: scenery, category: oven_mitt, instance: 1, shape: ovenglove,
+     size: [0.25, 0.16, 0.04], mass: 0.08, friction: 1.2, detail: "#e8e0d0",
+     params: {cuff: 0.15, thumb_length: 0.42, thumb_angle: 0.7},
+     material: {finish: matte, specular: 0, shininess: 0.02},
+     texture: {pattern: checks, base: "#c03828", secondary: "#f0e8e0", scale: 6, seed: 507}}
+  - {name: hand_soap, id: 508, set: scenery, category: soap, instance: 1, shape: soapdispenser,
+     size: [0.08, 0.06, 0.19], mass: 0.3, friction: 0.6, detail: "#f0f0f0",
+     params: {neck_radius: 0.3, shoulder: 0.8, pump: 0.12},
+     material: {finish: glossy, specular: 0.5, shininess: 0.8},
+     texture: {pattern: product, base: "#f0f4e8", secondary: "#60a030", accent: "#205010", text: "ALOE", seed: 508}}
+  - {name: pot_plant, id: 509, set: scenery, category: plant, instance: 1, shape: flower,
+     size: [0.14, 0.1, 0.04], mass: 0.06, friction: 1, detail: "#306a22",
+     params: {petals: 8, heart: 0.3, leaves: 2},
+     material: {finish: matte, specular: 0.02, shininess: 0.02},
+     texture: {pattern: noise, base: "#e8e0f0", secondary: "#c0b0e0", scale: 14, seed: 509}}

@@ -38,9 +38,9 @@ lab:
     - {kind: monitor, name: monitor_front_a, position: [3.85, 0.3], screen: plot, seed: 32}
     - {kind: monitor, name: monitor_front_b, position: [3.85, 0.9], screen: code, seed: 33}
     - {kind: chair, name: chair_front, position: [3.25, 0.85], yaw: 0.2, seed: 34}
-    # Storage: a shelf with catalogue objects and books, another one with books and jars.
+    # Storage: a shelf with the lab's things (the catalogue's scenery set) and books, another one with books and jars.
     - {kind: shelf, name: shelf_front, position: [3.95, -2.45], seed: 41,
-       objects: [mug_3, bottle_3, box_3, ball_2]}
+       objects: [hand_soap, pen_case, binder, pot_plant]}
     - {kind: shelf, name: shelf_side, position: [2.4, 3.95], yaw: -1.5708, seed: 42}
     - {kind: cabinet, name: cabinet, position: [3.95, 2.0], size: [0.5, 0.8, 0.9], seed: 43}
     # The front wall: a window, posters, the whiteboard and the door.

@@ -76,13 +76,11 @@ std::vector<SceneObjectSpec> place_clutter(const SceneSpec& spec,
   if (!spec.table.enabled) throw Error("clutter needs a table").field("clutter.count");
   std::vector<const ObjectSpec*> pool;
   for (const ObjectSpec& object : catalogue.objects()) {
-    // Without named categories clutter is drawn from the sets that predate the 200 icwt objects:
-    // a seed keeps its scene, and clutter does not turn into the transformations' own objects
-    // (nor into user objects).
-    if (clutter.categories.empty() && (object.set == "icwt" || object.set == "user")) continue;
-    if (clutter.categories.empty() ||
-        std::find(clutter.categories.begin(), clutter.categories.end(), object.category) !=
-            clutter.categories.end()) {
+    // Without named categories clutter is the lab's own things (the scenery set): the objects
+    // of the recognition sets, and what they look like, stay out of the backgrounds.
+    if (clutter.categories.empty() ? object.set == "scenery"
+                                   : std::find(clutter.categories.begin(), clutter.categories.end(),
+                                               object.category) != clutter.categories.end()) {
       pool.push_back(&object);
     }
   }

@@ -201,8 +201,9 @@ void ObjectSpec::check() const {
                 " (lower ids are reserved for background, robot, table, room, demonstrator)")
         .field("id");
   const bool user = set == "user";  // user_objects.hpp
-  if (set != "categorization" && set != "icubworld1" && set != "icwt" && !user)
-    throw Error("set must be 'categorization', 'icubworld1' or 'icwt', not '" + set + "'")
+  if (set != "categorization" && set != "icubworld1" && set != "icwt" && set != "scenery" && !user)
+    throw Error("set must be 'categorization', 'icubworld1', 'icwt' or 'scenery', not '" + set +
+                "'")
         .field("set");
   if (category.empty()) throw Error("category must not be empty").field("category");
   if (instance < 1) throw Error("instance must be at least 1").field("instance");

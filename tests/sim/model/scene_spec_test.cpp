@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "common/error.hpp"
@@ -191,6 +193,28 @@ TEST(SceneBuilder, ClutterIsSeededOnTheTableAndApart) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.field(), "clutter.count");
+  }
+}
+
+TEST(SceneBuilder, ClutterWithoutCategoriesIsTheLabsSceneryNeverARecognitionSetsObject) {
+  const auto& catalogue = ObjectCatalogue::builtin();
+  std::set<std::string> drawn;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SceneSpec spec = clutter_spec(seed, 5);
+    spec.clutter.categories.clear();
+    for (const PlacedObject& object : build_scene(spec, {}).objects) {
+      EXPECT_EQ(catalogue.get(object.catalogue_name).set, "scenery") << object.catalogue_name;
+      drawn.insert(object.catalogue_name);
+    }
+  }
+  EXPECT_GE(drawn.size(), 6u);  // the pool is the whole set, not one object
+  ASSERT_GE(catalogue.in_set("scenery").size(), 8u);
+  for (const ObjectSpec* o : catalogue.in_set("scenery")) {
+    for (const std::string set : {"categorization", "icubworld1", "icwt"}) {
+      const auto categories = catalogue.categories(set);
+      EXPECT_EQ(std::find(categories.begin(), categories.end(), o->category), categories.end())
+          << o->name << " shares its category with the " << set << " set";
+    }
   }
 }
 

@@ -15,6 +15,8 @@
 # the finish is a preset (plastic, the default, is specular 0.3 shininess 0.3; glass has alpha
 # 0.35), the numbers (0..1; alpha 0.05..1, below 1 see-through) override it. MuJoCo 2.2 draws
 # reflectance only on planes and boxes, so it does nothing on these meshes.
+# A categorization category's instances share a kind of print, as real products of one kind do
+# (labelled bottles, glazed mugs, metal cans; the table is in docs/objects.md).
 # Ids: category k of the categorization set uses 10*k + instance (bottle 11..14, mug 21..24, ...),
 # the iCubWorld 1.0 objects 201..207, icwt category k (0..19) instance N uses 300 + 10*k + (N-1)
 # (book1 300 .. squeezer10 499), the scenery objects 500..599. Reserved: 0 background, 1 robot,
@@ -26,10 +28,10 @@ objects:
      texture: {pattern: label, base: "#2f6fd0", secondary: "#ffffff", accent: "#d02020", text: "AQUA", seed: 11}}
   - {name: bottle_2, id: 12, set: categorization, category: bottle, instance: 2, shape: bottle,
      size: [0.055, 0.055, 0.17], mass: 0.18, friction: 0.9, detail: "#1a4d1a", params: {neck_radius: 0.3},
-     texture: {pattern: stripes, base: "#2e8b3a", secondary: "#d8f0c0", scale: 6, seed: 12}}
+     texture: {pattern: label, base: "#2e8b3a", secondary: "#d8f0c0", accent: "#10401a", text: "LIME", seed: 12}}
   - {name: bottle_3, id: 13, set: categorization, category: bottle, instance: 3, shape: bottle,
      size: [0.075, 0.075, 0.24], mass: 0.30, friction: 0.9, detail: "#202020", params: {shoulder: 0.5, neck: 0.75},
-     texture: {pattern: gradient, base: "#f0a020", secondary: "#c03010", seed: 13}}
+     texture: {pattern: label, base: "#f0a020", secondary: "#fff4e0", accent: "#c03010", text: "JUICE", seed: 13}}
   - {name: bottle_4, id: 14, set: categorization, category: bottle, instance: 4, shape: bottle,
      size: [0.06, 0.06, 0.19], mass: 0.20, friction: 0.9, detail: "#e05090",
      texture: {pattern: label, base: "#f4f4f4", secondary: "#e05090", accent: "#202060", text: "SODA", seed: 14}}
@@ -42,36 +44,40 @@ objects:
      texture: {pattern: dots, base: "#f0f0f0", secondary: "#3050c0", accent: "#f0c020", scale: 10, seed: 22}}
   - {name: mug_3, id: 23, set: categorization, category: mug, instance: 3, shape: mug,
      size: [0.12, 0.085, 0.10], mass: 0.32, friction: 0.8, detail: "#8040a0",
-     texture: {pattern: stripes, base: "#f0e0a0", secondary: "#8040a0", scale: 5, angle: 90, seed: 23}}
+     texture: {pattern: solid, base: "#8040a0", seed: 23}}
   - {name: mug_4, id: 24, set: categorization, category: mug, instance: 4, shape: mug,
      size: [0.10, 0.07, 0.085], mass: 0.25, friction: 0.8, detail: "#202020",
-     texture: {pattern: label, base: "#202020", secondary: "#f0f0f0", accent: "#c06010", text: "CAFE", seed: 24}}
+     texture: {pattern: dots, base: "#f4f0e4", secondary: "#c06010", accent: "#202020", scale: 9, seed: 24}}
   # --- box: carton with printed faces
   - {name: box_1, id: 31, set: categorization, category: box, instance: 1, shape: box,
      size: [0.06, 0.16, 0.22], mass: 0.25, friction: 0.7,
-     texture: {pattern: label, base: "#f0d020", secondary: "#c02020", accent: "#ffffff", text: "CORN", seed: 31}}
+     texture: {pattern: product, base: "#f0d020", secondary: "#c02020", accent: "#ffffff", text: "CORN", seed: 31}}
   - {name: box_2, id: 32, set: categorization, category: box, instance: 2, shape: box,
      size: [0.08, 0.12, 0.08], mass: 0.15, friction: 0.7,
      texture: {pattern: checks, base: "#2040a0", secondary: "#f0f0f0", scale: 6, seed: 32}}
   - {name: box_3, id: 33, set: categorization, category: box, instance: 3, shape: box,
      size: [0.10, 0.10, 0.14], mass: 0.20, friction: 0.7,
-     texture: {pattern: label, base: "#40a040", secondary: "#f8f8f8", accent: "#106010", text: "TEA", seed: 33}}
+     texture: {pattern: product, base: "#40a040", secondary: "#f8f8f8", accent: "#106010", text: "TEA", seed: 33}}
   - {name: box_4, id: 34, set: categorization, category: box, instance: 4, shape: box,
      size: [0.05, 0.18, 0.12], mass: 0.18, friction: 0.7,
-     texture: {pattern: stripes, base: "#f08030", secondary: "#803010", scale: 8, angle: 45, seed: 34}}
+     texture: {pattern: product, base: "#f08030", secondary: "#fff0e0", accent: "#803010", text: "RICE", seed: 34}}
   # --- can: cylinder with rims
   - {name: can_1, id: 41, set: categorization, category: can, instance: 1, shape: can,
      size: [0.066, 0.066, 0.122], mass: 0.35, friction: 0.6,
-     texture: {pattern: label, base: "#d01818", secondary: "#f8f8f8", accent: "#d01818", text: "COLA", seed: 41}}
+     texture: {pattern: label, base: "#d01818", secondary: "#f8f8f8", accent: "#d01818", text: "COLA", seed: 41},
+     material: {finish: metal}}
   - {name: can_2, id: 42, set: categorization, category: can, instance: 2, shape: can,
      size: [0.066, 0.066, 0.115], mass: 0.33, friction: 0.6,
-     texture: {pattern: stripes, base: "#c0c0c8", secondary: "#2050c0", scale: 3, angle: 90, seed: 42}}
+     texture: {pattern: label, base: "#c0c0c8", secondary: "#2050c0", accent: "#f0f0f0", text: "FIZZ", seed: 42},
+     material: {finish: metal}}
   - {name: can_3, id: 43, set: categorization, category: can, instance: 3, shape: can,
      size: [0.075, 0.075, 0.10], mass: 0.40, friction: 0.6,
-     texture: {pattern: label, base: "#f0e8d0", secondary: "#308030", accent: "#f0e000", text: "BEANS", seed: 43}}
+     texture: {pattern: label, base: "#f0e8d0", secondary: "#308030", accent: "#f0e000", text: "BEANS", seed: 43},
+     material: {finish: metal}}
   - {name: can_4, id: 44, set: categorization, category: can, instance: 4, shape: can,
      size: [0.055, 0.055, 0.14], mass: 0.30, friction: 0.6,
-     texture: {pattern: dots, base: "#101010", secondary: "#30d040", accent: "#f0f0f0", scale: 8, seed: 44}}
+     texture: {pattern: label, base: "#101010", secondary: "#30d040", accent: "#101010", text: "KIWI", seed: 44},
+     material: {finish: metal}}
   # --- ball: sphere
   - {name: ball_1, id: 51, set: categorization, category: ball, instance: 1, shape: ball,
      size: [0.07, 0.07, 0.07], mass: 0.058, friction: 1.0,
@@ -94,10 +100,10 @@ objects:
      texture: {pattern: stripes, base: "#2050d0", secondary: "#f0f0f0", scale: 3, seed: 62}}
   - {name: car_3, id: 63, set: categorization, category: car, instance: 3, shape: toy_car,
      size: [0.16, 0.075, 0.065], mass: 0.15, friction: 0.8,
-     texture: {pattern: checks, base: "#f0c000", secondary: "#202020", scale: 8, seed: 63}}
+     texture: {pattern: label, base: "#f0c000", secondary: "#202020", accent: "#f0f0f0", text: "12", seed: 63}}
   - {name: car_4, id: 64, set: categorization, category: car, instance: 4, shape: toy_car,
      size: [0.10, 0.05, 0.045], mass: 0.08, friction: 0.8,
-     texture: {pattern: gradient, base: "#20a040", secondary: "#a0f0a0", seed: 64}}
+     texture: {pattern: stripes, base: "#20a040", secondary: "#f0f0f0", scale: 3, seed: 64}}
   # --- banana: tapered bent tube lying on its side (size: length, curve height, thickness)
   - {name: banana_1, id: 71, set: categorization, category: banana, instance: 1, shape: banana,
      size: [0.19, 0.06, 0.038], mass: 0.15, friction: 0.8,
@@ -120,23 +126,23 @@ objects:
      texture: {pattern: label, base: "#c02020", secondary: "#202020", accent: "#f0d020", text: "NOVEL", seed: 82}}
   - {name: book_3, id: 83, set: categorization, category: book, instance: 3, shape: book,
      size: [0.24, 0.17, 0.015], mass: 0.35, friction: 0.6, detail: "#f0ece0",
-     texture: {pattern: stripes, base: "#208060", secondary: "#f0f0d0", scale: 5, angle: 90, seed: 83}}
+     texture: {pattern: label, base: "#208060", secondary: "#f0f0d0", accent: "#102020", text: "POEMS", seed: 83}}
   - {name: book_4, id: 84, set: categorization, category: book, instance: 4, shape: book,
      size: [0.15, 0.11, 0.04], mass: 0.30, friction: 0.6, detail: "#f0e8d0",
-     texture: {pattern: noise, base: "#803020", secondary: "#c06030", scale: 12, seed: 84}}
+     texture: {pattern: label, base: "#803020", secondary: "#f0e0c0", accent: "#402010", text: "ROME", seed: 84}}
   # --- duck: ellipsoid body, head, beak, eyes, tail
   - {name: duck_1, id: 91, set: categorization, category: duck, instance: 1, shape: duck,
      size: [0.10, 0.075, 0.09], mass: 0.06, friction: 0.9, detail: "#f08020",
      texture: {pattern: solid, base: "#f0d020", seed: 91}}
   - {name: duck_2, id: 92, set: categorization, category: duck, instance: 2, shape: duck,
      size: [0.08, 0.06, 0.075], mass: 0.04, friction: 0.9, detail: "#f08020",
-     texture: {pattern: dots, base: "#f0f0f0", secondary: "#3070e0", accent: "#e03030", scale: 6, seed: 92}}
+     texture: {pattern: solid, base: "#f0f0f0", seed: 92}}
   - {name: duck_3, id: 93, set: categorization, category: duck, instance: 3, shape: duck,
      size: [0.12, 0.09, 0.11], mass: 0.09, friction: 0.9, detail: "#f0a020",
-     texture: {pattern: stripes, base: "#f04080", secondary: "#f8a0c0", scale: 6, seed: 93}}
+     texture: {pattern: solid, base: "#f04080", seed: 93}}
   - {name: duck_4, id: 94, set: categorization, category: duck, instance: 4, shape: duck,
      size: [0.09, 0.065, 0.08], mass: 0.05, friction: 0.9, detail: "#f06020",
-     texture: {pattern: gradient, base: "#30a0f0", secondary: "#a0e0f8", seed: 94}}
+     texture: {pattern: solid, base: "#30a0f0", seed: 94}}
   # --- hammer: shaft, grip and head (lying flat, head at +x spanning y)
   - {name: hammer_1, id: 101, set: categorization, category: hammer, instance: 1, shape: hammer,
      size: [0.28, 0.10, 0.028], mass: 0.40, friction: 0.8, detail: "#d02020",
@@ -149,7 +155,7 @@ objects:
      texture: {pattern: solid, base: "#f0c020", seed: 103}}
   - {name: hammer_4, id: 104, set: categorization, category: hammer, instance: 4, shape: hammer,
      size: [0.22, 0.08, 0.022], mass: 0.30, friction: 0.8, detail: "#3050d0",
-     texture: {pattern: checks, base: "#3050d0", secondary: "#f0f0f0", scale: 8, seed: 104}}
+     texture: {pattern: solid, base: "#3050d0", seed: 104}}
   # --- iCubWorld 1.0 ("Hello iCubWorld"): 7 objects, each its own category
   - {name: bananas, id: 201, set: icubworld1, category: bananas, instance: 1, shape: bananas,
      size: [0.20, 0.14, 0.04], mass: 0.35, friction: 0.8, detail: "#604020",

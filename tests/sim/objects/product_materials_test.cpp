@@ -105,7 +105,7 @@ TEST(ProductMaterials, TheMjcfCarriesTheMaterialsAndGlassIsSeeThrough) {
   EXPECT_FLOAT_EQ(model->mat_reflectance[detail], 0.25f);
 }
 
-TEST(ProductMaterials, CatalogueGlassesAreSeeThroughAndOtherSetsKeepTheDefaultFinish) {
+TEST(ProductMaterials, CatalogueGlassesAreSeeThroughCansMetalAndTheRestKeepTheDefaultFinish) {
   const ObjectCatalogue& c = ObjectCatalogue::builtin();
   for (const ObjectSpec* o : c.in_category("glass", "icwt")) {
     EXPECT_LT(o->material.alpha, 0.5) << o->name;
@@ -118,9 +118,13 @@ TEST(ProductMaterials, CatalogueGlassesAreSeeThroughAndOtherSetsKeepTheDefaultFi
   for (const std::string set : {"categorization", "icubworld1"}) {
     for (const ObjectSpec* o : c.in_set(set)) {
       const MjcfFragment f = object_fragment(*o, {.body_name = "o"});
-      EXPECT_NE(f.assets.find("rgba=\"1 1 1 1\" specular=\"0.3\" shininess=\"0.3\"/>"),
+      // The categorization cans are printed metal; every other object here is plastic.
+      const bool can = set == "categorization" && o->category == "can";
+      EXPECT_NE(material_line(f, "_textured")
+                    .find(can ? "specular=\"1\" shininess=\"0.9\""
+                              : "rgba=\"1 1 1 1\" specular=\"0.3\" shininess=\"0.3\""),
                 std::string::npos)
-          << o->name;
+          << o->name << ": " << material_line(f, "_textured");
       EXPECT_EQ(material_line(f, "_clear"), "") << o->name;
     }
   }

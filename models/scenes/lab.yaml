@@ -38,7 +38,8 @@ lab:
     - {kind: monitor, name: monitor_front_a, position: [3.85, 0.3], screen: plot, seed: 32}
     - {kind: monitor, name: monitor_front_b, position: [3.85, 0.9], screen: code, seed: 33}
     - {kind: chair, name: chair_front, position: [3.25, 0.85], yaw: 0.2, seed: 34}
-    # Storage: a shelf with the lab's things (the catalogue's scenery set) and books, another one with books and jars.
+    # Storage: a shelf with the lab's things (the catalogue's scenery set), another one with books
+    # and jars.
     - {kind: shelf, name: shelf_front, position: [3.95, -2.45], seed: 41,
        objects: [hand_soap, pen_case, binder, pot_plant]}
     - {kind: shelf, name: shelf_side, position: [2.4, 3.95], yaw: -1.5708, seed: 42}

@@ -1,7 +1,7 @@
 // End to end on grocery-10 (real photographs, 10 classes, 40 train / 40 test images each): MLCW
 // against max pooling with the same LLC coder and the same dictionary (K = 256 to keep CI fast).
-// Both must be well above chance (0.1); the two accuracies are recorded (test properties and
-// stdout) whichever wins — the README table quotes them. MLCW is not asserted to win.
+// Both must be well above chance (0.1), and MLCW must name at least as many test images right as
+// max pooling: the paper's pooling order, on real photographs (docs/tuning.md#test-thresholds).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -37,6 +37,7 @@ TEST(MlcwScenario, MlcwAndMaxPoolingOnGrocery10) {
   EXPECT_GE(max_accuracy, 0.4);
   EXPECT_GE(mlcw_accuracy, 0.4);
   EXPECT_GE(fsr_accuracy, 0.3);
+  EXPECT_GE(mlcw_accuracy, max_accuracy);
   EXPECT_EQ(report.rows[1].representation_dim, 256 * (21 + 10));
   EXPECT_EQ(report.rows[2].representation_dim, 256 * 10);
 }

@@ -78,7 +78,7 @@ std::vector<SceneObjectSpec> place_clutter(const SceneSpec& spec,
   for (const ObjectSpec& object : catalogue.objects()) {
     // Without named categories clutter is the lab's own things (the scenery set): the objects
     // of the recognition sets, and what they look like, stay out of the backgrounds.
-    if (clutter.categories.empty() ? object.set == "scenery"
+    if (clutter.categories.empty() ? object.set == kScenerySet
                                    : std::find(clutter.categories.begin(), clutter.categories.end(),
                                                object.category) != clutter.categories.end()) {
       pool.push_back(&object);

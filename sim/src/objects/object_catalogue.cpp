@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -201,10 +202,15 @@ void ObjectSpec::check() const {
                 " (lower ids are reserved for background, robot, table, room, demonstrator)")
         .field("id");
   const bool user = set == "user";  // user_objects.hpp
-  if (set != "categorization" && set != "icubworld1" && set != "icwt" && set != "scenery" && !user)
-    throw Error("set must be 'categorization', 'icubworld1', 'icwt' or 'scenery', not '" + set +
-                "'")
-        .field("set");
+  static const std::array<std::string, 4> catalogue_sets{"categorization", "icubworld1", "icwt",
+                                                         kScenerySet};
+  if (!user &&
+      std::find(catalogue_sets.begin(), catalogue_sets.end(), set) == catalogue_sets.end()) {
+    std::string listed;
+    for (const std::string& name : catalogue_sets)
+      listed += (listed.empty() ? "'" : ", '") + name + "'";
+    throw Error("set must be one of " + listed + ", not '" + set + "'").field("set");
+  }
   if (category.empty()) throw Error("category must not be empty").field("category");
   if (instance < 1) throw Error("instance must be at least 1").field("instance");
   if (user != (shape == "user_mesh") || user != (user_mesh != nullptr))

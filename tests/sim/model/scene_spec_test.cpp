@@ -203,13 +203,13 @@ TEST(SceneBuilder, ClutterWithoutCategoriesIsTheLabsSceneryNeverARecognitionSets
     SceneSpec spec = clutter_spec(seed, 5);
     spec.clutter.categories.clear();
     for (const PlacedObject& object : build_scene(spec, {}).objects) {
-      EXPECT_EQ(catalogue.get(object.catalogue_name).set, "scenery") << object.catalogue_name;
+      EXPECT_EQ(catalogue.get(object.catalogue_name).set, kScenerySet) << object.catalogue_name;
       drawn.insert(object.catalogue_name);
     }
   }
   EXPECT_GE(drawn.size(), 6u);  // the pool is the whole set, not one object
-  ASSERT_GE(catalogue.in_set("scenery").size(), 8u);
-  for (const ObjectSpec* o : catalogue.in_set("scenery")) {
+  ASSERT_GE(catalogue.in_set(kScenerySet).size(), 8u);
+  for (const ObjectSpec* o : catalogue.in_set(kScenerySet)) {
     for (const std::string set : {"categorization", "icubworld1", "icwt"}) {
       const auto categories = catalogue.categories(set);
       EXPECT_EQ(std::find(categories.begin(), categories.end(), o->category), categories.end())

@@ -126,6 +126,11 @@ TEST(ObjectCatalogue, MalformedYamlIsAnErrorNamingFileLineAndField) {
   EXPECT_EQ(shape.line().value_or(0), 7);
   EXPECT_NE(shape.message().find("blob"), std::string::npos);
 
+  Error set = parse_error(replaced(kGoodObject, "set: categorization", "set: shelf"));
+  EXPECT_EQ(set.field().value_or(""), "objects[0].set");
+  EXPECT_NE(set.message().find("'scenery'"), std::string::npos) << set.message();  // lists them
+  EXPECT_NE(set.message().find("'shelf'"), std::string::npos) << set.message();
+
   Error colour = parse_error(replaced(kGoodObject, "#ff0000", "red"));
   EXPECT_EQ(colour.line().value_or(0), 11);
   EXPECT_EQ(colour.field().value_or(""), "objects[0].texture.base");

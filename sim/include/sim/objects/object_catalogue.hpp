@@ -1,7 +1,7 @@
 // ObjectCatalogue — the graspable objects of the twin: what each one is (name, category,
 // instance, stable segmentation id), how big and heavy, how slippery, what it looks like.
 //
-// Three sets live in `models/objects/catalogue.yaml` (parsed with yaml-cpp; errors name the file,
+// Four sets live in `models/objects/catalogue.yaml` (parsed with yaml-cpp; errors name the file,
 // line and field):
 //   - "categorization": 10 categories that differ in SHAPE (bottle, mug, box, can, ball, car,
 //     banana, book, duck, hammer), 4 instances each that differ in size, colour and texture,
@@ -14,7 +14,10 @@
 //     squeezer), 10 instances each named "<category><N>" (e.g. "mug3", no '_': category names
 //     have none), written by tools/catalogue/make_icwt_objects.py, each category with its own
 //     product shape, labels and finishes (docs/objects.md). Its "mug" and "book" categories share
-//     their names with categorization's: pass the set to categories() and in_category().
+//     their names with categorization's: pass the set to categories() and in_category();
+//   - "scenery" (kScenerySet): the lab's own things (desk phone, pen case, pot plant, ...), the
+//     default table clutter and shelf items, in categories no recognition set uses, so the
+//     recognition sets' objects never appear in the backgrounds (docs/objects.md).
 // The geometry comes from `shape` (one builder per shape, object_shapes.hpp) with the bounding
 // box `size`; the object frame is upright (+z up), x forward (mug handle, car front), origin at
 // the centre of the bottom face of the bounding box, so an object rests at z = table top.
@@ -50,6 +53,9 @@ inline constexpr int demonstrator = 4;  // the human hand and forearm of human m
 inline constexpr int first_object = 10;
 }  // namespace segmentation_id
 
+// The set of the lab's own things: clutter that names no categories is drawn from it.
+inline constexpr const char* kScenerySet = "scenery";
+
 // The finish of a surface as a MuJoCo 2.2 material: specular, shininess and reflectance in 0..1
 // (reflectance mirrors the scene only on planes and boxes, so meshes ignore it), alpha < 1 is
 // see-through (MuJoCo draws such geoms after the opaque ones). Presets by `finish`:
@@ -68,7 +74,7 @@ SurfaceMaterial material_preset(const std::string& finish);
 struct ObjectSpec {
   std::string name;      // unique catalogue name, e.g. "mug_2" or "octopus"
   int id = 0;            // stable segmentation id, ≥ segmentation_id::first_object, unique
-  std::string set;       // "categorization", "icubworld1" or "icwt"
+  std::string set;       // "categorization", "icubworld1", "icwt", "scenery" or "user"
   std::string category;  // e.g. "mug"; the iCubWorld 1.0 objects are their own category
   int instance = 1;      // 1-based index within the category
   std::string shape;     // geometry builder: see shape_names() in object_shapes.hpp
@@ -109,8 +115,8 @@ class ObjectCatalogue {
   const ObjectSpec& by_id(int id) const;
   bool contains(const std::string& name) const;
 
-  // Category names in catalogue order, of one set ("categorization", "icubworld1", "icwt") or
-  // all ("").
+  // Category names in catalogue order, of one set ("categorization", "icubworld1", "icwt", ...)
+  // or all ("").
   std::vector<std::string> categories(const std::string& set = "") const;
   // Objects of a category (in instance order), optionally restricted to a set.
   std::vector<const ObjectSpec*> in_category(const std::string& category,

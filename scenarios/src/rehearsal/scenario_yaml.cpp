@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -174,7 +175,8 @@ std::string scenario_yaml(const ScenarioSpec& spec, const std::string& directory
 }
 
 void Rehearsal::save(const std::string& path) const {
-  if (path.empty() || std::filesystem::is_directory(path))
+  std::error_code error;
+  if (path.empty() || std::filesystem::is_directory(path, error))
     throw usage_error("save needs a file name, e.g. save my-rehearsal.yaml", "save");
   const std::filesystem::path target(path);
   const std::string directory = target.parent_path().string();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "common/strict_yaml.hpp"
 #include "sim/model/scene_spec.hpp"
@@ -66,7 +67,8 @@ void read_world(const YAML::Node& node, const YamlContext& context,
   MapReader map(node, "world", context);
   if (auto n = map.take("scene"); n) {
     world.scene = resolve_path(as_string(n, map.field("scene"), context), base_directory);
-    if (!world.scene.empty() && !std::filesystem::exists(world.scene)) {
+    std::error_code error;
+    if (!world.scene.empty() && !std::filesystem::exists(world.scene, error)) {
       context.fail(n, map.field("scene"), "no such scene file: " + world.scene);
     }
   }

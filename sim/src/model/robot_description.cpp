@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
 
 #include "common/error.hpp"
 
@@ -37,9 +38,11 @@ std::string resolve_mesh(const std::string& filename, const std::string& urdf_di
     if (slash != std::string::npos) relative = relative.substr(slash + 1);
   }
   if (fs::path(relative).is_absolute()) return relative;
+  // The non-throwing overload: a name too long for the file system is simply not found there.
+  std::error_code error;
   for (fs::path dir = urdf_dir.empty() ? fs::path(".") : fs::path(urdf_dir); !dir.empty();
        dir = dir.parent_path()) {
-    if (fs::exists(dir / relative)) return (dir / relative).string();
+    if (fs::exists(dir / relative, error)) return (dir / relative).string();
     if (dir == dir.parent_path()) break;
   }
   return (fs::path(urdf_dir) / relative).string();

@@ -208,6 +208,10 @@ TEST(ScenarioSpec, ErrorsNameFileLineAndField) {
       {"name: a\nmode: stability\nstability: {objects: [mug_1], shift: 0}\n", "stability.shift",
        "[1, 16]", 3},
       {"name: a\nmode: human\nseed: 1.5\nscript: [forget all]\n", "seed", "integer", 3},
+      // A scene name longer than the file system allows is a missing scene, not a crash.
+      {"name: a\nmode: human\nworld:\n  scene: " + std::string(5000, 's') +
+           ".yaml\nscript: [forget all]\n",
+       "world.scene", "no such scene file", 4},
       // Keys that are lists, and bytes that are not UTF-8: once yaml-cpp's exception, and JSON
       // reports that could not be written.
       {"name: a\nmode: human\npipeline:\n  [coder]: vq\nscript: [forget all]\n", "pipeline",

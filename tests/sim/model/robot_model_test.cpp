@@ -109,6 +109,23 @@ TEST(RobotDescription, MalformedOrMissingFileIsAnError) {
   EXPECT_THROW(load_robot_description("/nonexistent/robot.urdf"), Error);
 }
 
+// A mesh name longer than the file system allows is a mesh not found beside the URDF, not an
+// exception from the file system escaping the loader.
+TEST(RobotDescription, OverlongMeshNameIsNotFoundRatherThanACrash) {
+  std::string text = read_text(default_robot_urdf_path());
+  const std::string name = "meshes/" + std::string(5000, 'a') + ".stl";
+  const auto link = text.find("<link name=\"root_link\">");
+  ASSERT_NE(link, std::string::npos);
+  text.insert(link + std::string("<link name=\"root_link\">").size(),
+              "<visual><geometry><mesh filename=\"" + name + "\"/></geometry></visual>");
+  const RobotDescription description = parse_robot_description(text, "/tmp/long/robot.urdf");
+  const auto root = std::find_if(description.links.begin(), description.links.end(),
+                                 [](const LinkSpec& l) { return l.name == "root_link"; });
+  ASSERT_NE(root, description.links.end());
+  ASSERT_FALSE(root->visuals.empty());
+  EXPECT_EQ(root->visuals.front().mesh_file, "/tmp/long/" + name);
+}
+
 TEST(RobotModel, CompilesWithCamerasActuatorsAndCoupling) {
   const ModelPtr model = compile_robot();
   ASSERT_TRUE(model);

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <system_error>
 
 #include "cli/command_registry.hpp"
 #include "cli/option_flags.hpp"
@@ -44,7 +45,9 @@ DictionaryOptions default_dictionary() {
 }
 
 std::vector<std::string> image_files(const std::string& directory) {
-  if (!fs::is_directory(directory)) throw usage_error("not a directory: " + directory, "--images");
+  std::error_code error;
+  if (!fs::is_directory(directory, error))
+    throw usage_error("not a directory: " + directory, "--images");
   std::vector<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(directory)) {
     if (!entry.is_regular_file()) continue;

@@ -53,8 +53,8 @@ PersonLook person_look(std::uint64_t seed) {
                                            Colour{0.55, 0.22, 0.08}, Colour{0.62, 0.62, 0.60}};
   static const std::array<Colour, 4> irises{Colour{0.28, 0.17, 0.09}, Colour{0.12, 0.08, 0.05},
                                             Colour{0.25, 0.42, 0.62}, Colour{0.30, 0.45, 0.28}};
-  static const std::array<Pattern, 5> shirts{Pattern::solid, Pattern::stripes, Pattern::checks,
-                                             Pattern::dots, Pattern::noise};
+  // Plain tops and heather knits: stripes and checks drawn on the body's primitive shapes alias
+  // into bold diamonds at the eye cameras' resolution, a pattern no real shirt shows.
   PersonLook look;
   look.skin = jittered(skins[pick(skins.size())], rng, 0.03);
   look.hair = jittered(hairs[pick(hairs.size())], rng, 0.03);
@@ -62,15 +62,16 @@ PersonLook person_look(std::uint64_t seed) {
   look.trousers =
       jittered(u(rng) < 0.5 ? Colour{0.13, 0.17, 0.30} : Colour{0.18, 0.18, 0.18}, rng, 0.06);
   look.shoes = jittered(Colour{0.10, 0.08, 0.07}, rng, 0.05);
-  look.shirt.pattern = shirts[pick(shirts.size())];
+  look.shirt.pattern = u(rng) < 0.6 ? Pattern::solid : Pattern::noise;
   look.shirt.base = cloth_colour(rng);
   look.shirt.secondary = u(rng) < 0.5 ? Colour{0.92, 0.92, 0.90} : cloth_colour(rng);
+  if (look.shirt.pattern == Pattern::noise)  // a knit's two yarns are close in colour
+    look.shirt.secondary = jittered(look.shirt.base, rng, 0.12);
   look.shirt.accent = cloth_colour(rng);
-  look.shirt.scale =
-      look.shirt.pattern == Pattern::checks ? 6.0 + 6.0 * u(rng) : 4.0 + 8.0 * u(rng);
+  look.shirt.scale = 24.0 + 16.0 * u(rng);  // a knit's grain, finer than any print
   look.shirt.angle = u(rng) < 0.7 ? 0.0 : 90.0;
   look.shirt.seed = mixed(seed, 2);
-  look.shirt.width = look.shirt.height = 128;
+  look.shirt.width = look.shirt.height = 256;
   look.short_sleeves = u(rng) < 0.3;
   look.hair_length = u(rng) * u(rng);
   look.height = 1.58 + 0.32 * u(rng);

@@ -202,6 +202,27 @@ TEST(PersonLook, LooksDifferAcrossSeedsAndRepeatForASeed) {
   EXPECT_GT(person_build(tall).upper_arm, person_build(small).upper_arm);
 }
 
+// Shirts are plain or a knit of two close colours: a bold print on the body's primitive shapes
+// moves with the torso and draws the motion detector to it (docs/exploration.md).
+TEST(PersonLook, ShirtsArePlainOrAKnitOfCloseColours) {
+  int plain = 0, knit = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const TextureSpec& shirt = person_look(seed).shirt;
+    if (shirt.pattern == Pattern::solid) {
+      ++plain;
+      continue;
+    }
+    ASSERT_EQ(shirt.pattern, Pattern::noise) << "seed " << seed;
+    ++knit;
+    const double apart = std::abs(shirt.base.r - shirt.secondary.r) +
+                         std::abs(shirt.base.g - shirt.secondary.g) +
+                         std::abs(shirt.base.b - shirt.secondary.b);
+    EXPECT_LE(apart, 0.5) << "seed " << seed;
+  }
+  EXPECT_GE(plain, 20);
+  EXPECT_GE(knit, 12);
+}
+
 TEST(Demonstrator, RenderedFrameShowsThePersonBehindTheObject) {
   Stage stage = make_stage("mug_1", 3);
   World& world = *stage.world;

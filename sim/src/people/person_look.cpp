@@ -65,7 +65,8 @@ PersonLook person_look(std::uint64_t seed) {
   look.shirt.pattern = u(rng) < 0.6 ? Pattern::solid : Pattern::noise;
   look.shirt.base = cloth_colour(rng);
   look.shirt.secondary = u(rng) < 0.5 ? Colour{0.92, 0.92, 0.90} : cloth_colour(rng);
-  if (look.shirt.pattern == Pattern::noise)  // a knit's two yarns are close in colour
+  // A knit's two yarns are close in colour; the draw above stays so the later draws do not shift.
+  if (look.shirt.pattern == Pattern::noise)
     look.shirt.secondary = jittered(look.shirt.base, rng, 0.12);
   look.shirt.accent = cloth_colour(rng);
   look.shirt.scale = 24.0 + 16.0 * u(rng);  // a knit's grain, finer than any print

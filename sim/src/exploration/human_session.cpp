@@ -143,8 +143,8 @@ SceneSpec session_scene(const HumanSessionOptions& options) {
   front.intensity = 0.5;
   front.cast_shadow = false;
   spec.lights.push_back(front);
-  // The closest thing in view must be the object (both cues use the stereo depth), as when the
-  // iCubWorld demonstrator stood before the robot: no table (nor its objects and clutter) nearer.
+  // The closest thing in view must be the object (both cues use the stereo depth): no table (nor
+  // its objects and clutter) nearer.
   spec.table.enabled = false;
   spec.objects.clear();
   return apply_day(spec, options.common.day);
@@ -170,6 +170,10 @@ class HumanSession final : public ExplorationSession {
     demo_options.object_variation_seed =
         options_.common.day.object_day_look ? mix_seed(options_.common.day.seed, 0x0b7ec7) : 0;
     demo_options.look_seed = demonstrator_look_seed(options_.common.day.seed);
+    // Seated, the forearm reaches forward at the object's height and lies within the depth
+    // cue's bands of the nearest blob; standing, it rises from below, mostly hidden behind the
+    // object (docs/exploration.md#the-demonstrator-sits).
+    demo_options.seated = options_.cue == TrackingCue::motion;
     demonstrator_ = add_demonstrator(built, object, demo_options);
     world_ = std::make_unique<World>(std::move(built));
     renderer_ = std::make_unique<CameraRenderer>(*world_);

@@ -87,6 +87,23 @@ std::string phalanx_geoms(const std::string& prefix, double length, double radiu
   return g.str();
 }
 
+// A lab stool (origin on the floor, the seat's top at `seat_top`): a round seat on a post and a
+// five-legged base.
+std::string stool_geoms(const std::string& prefix, double seat_top) {
+  std::ostringstream g;
+  const std::string common =
+      "\" contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"" + prefix + "_stool\"/>\n";
+  g << "    <geom type=\"cylinder\" size=\"0.18 0.03\" pos=\"0 0 " << seat_top - 0.03 << common;
+  g << "    <geom type=\"capsule\" size=\"0.025\" fromto=\"0 0 0.06 0 0 " << seat_top - 0.06
+    << common;
+  for (int leg = 0; leg < 5; ++leg) {
+    const double a = 2.0 * 3.14159265358979323846 * leg / 5.0;
+    g << "    <geom type=\"capsule\" size=\"0.014\" fromto=\"0 0 0.06 "
+      << numbers(Eigen::Vector3d(0.28 * std::cos(a), 0.28 * std::sin(a), 0.03)) << common;
+  }
+  return g.str();
+}
+
 std::string mocap_body(const std::string& name, const std::string& geoms) {
   return "  <body name=\"" + name + "\" mocap=\"true\" pos=\"0 0 -20\">\n" + geoms + "  </body>\n";
 }
@@ -136,6 +153,8 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
     for (size_t j = 0; j < 3; ++j)
       state->phalanx_bodies[f][j] =
           options.name + "_finger_" + std::to_string(f) + "_" + std::to_string(j);
+  state->seated = options.seated;
+  if (options.seated) state->stool_body = options.name + "_stool";
   demo.state = state;
 
   // The held object, its bounding-box centre at the mocap origin.
@@ -160,6 +179,14 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
       body += mocap_body(
           state->phalanx_bodies[fi][j],
           phalanx_geoms(options.name, state->fingers[fi].length[j], state->fingers[fi].radius[j]));
+  if (options.seated) {
+    // The seat under the pelvis and the thighs (their capsules reach 0.062 of the scale below the
+    // hip joints).
+    const double seat_top = seated_hip_height(state->build) - 0.07 * state->build.scale;
+    f.assets += "  <material name=\"" + options.name +
+                "_stool\" rgba=\"0.16 0.16 0.18 1\" specular=\"0.3\"/>\n";
+    body += mocap_body(state->stool_body, stool_geoms(options.name, seat_top));
+  }
   f.worldbody += body;
   scene.fragment.append(f);
 
@@ -173,6 +200,7 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
   }
   for (const std::string& b : detail::demonstrator_body_names(demo))
     scene.labels.push_back({b, segmentation_id::demonstrator});
+  if (options.seated) scene.labels.push_back({state->stool_body, segmentation_id::room});
   scene.labels.push_back({demo.object_body, object.id});
   scene.objects.push_back(
       {demo.object_scene_name, object.name, demo.object_body, object.id, /*free=*/false});

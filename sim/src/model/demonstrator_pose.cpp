@@ -141,7 +141,9 @@ void pose_body(const Demonstrator& demonstrator, DemonstratorState& s, const Pos
   const Eigen::Vector3d left = up.cross(forward);
   StandingPose stand;
   stand.feet = *s.stand;
+  stand.seated = s.seated;
   stand.yaw = std::atan2(forward.y(), forward.x());
+  s.stool = Pose{stand.feet, Eigen::Quaterniond(Eigen::AngleAxisd(stand.yaw, up))};
   // Lean: the torso stays still while the wrist is within a comfortable band of the shoulder's
   // reach, and leans forward (back) just enough when the wrist leaves it further (nearer), as a
   // person moves the arm first and the body only when the arm cannot follow.
@@ -193,6 +195,7 @@ std::vector<std::string> demonstrator_body_names(const Demonstrator& demonstrato
     names.push_back(p.upper_arm[side]);
     names.push_back(p.forearm[side]);
     names.push_back(p.leg[side]);
+    names.push_back(p.shank[side]);
   }
   for (const auto& finger : demonstrator.state->phalanx_bodies)
     names.insert(names.end(), finger.begin(), finger.end());
@@ -226,6 +229,7 @@ void write_demonstrator(World& world, const Demonstrator& demonstrator, bool arm
   if (arm_hidden) person.upper_arm[0] = person.forearm[0] = kParked;
   write_person_pose(world, demonstrator.bodies, person);
   write_mocap(world, demonstrator.hand_mocap_body, arm_hidden ? kParked : s.palm);
+  if (!s.stool_body.empty()) write_mocap(world, s.stool_body, s.stool);
   for (size_t f = 0; f < 5; ++f)
     for (size_t j = 0; j < 3; ++j)
       write_mocap(world, s.phalanx_bodies[f][j], arm_hidden ? kParked : s.phalanges[f][j]);

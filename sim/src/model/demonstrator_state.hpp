@@ -21,7 +21,7 @@ inline Pose parked() {
 inline PersonPose parked_person() {
   PersonPose p;
   p.torso = p.head = parked();
-  p.upper_arm = p.forearm = p.leg = {parked(), parked()};
+  p.upper_arm = p.forearm = p.leg = p.shank = {parked(), parked()};
   return p;
 }
 inline std::array<std::array<Pose, 3>, 5> parked_fingers() {
@@ -37,6 +37,8 @@ struct DemonstratorState {
   std::array<std::array<std::string, 3>, 5> phalanx_bodies;
   std::optional<Eigen::Vector3d> stand;  // the floor point, fixed at the first pose
   std::optional<double> lean;            // the torso's lean, kept while the arm can follow
+  bool seated = true;                    // DemonstratorOptions::seated
+  std::string stool_body;                // "<name>_stool" when seated
 
   // The held object's visual geoms and their poses in the object mocap frame (first pose).
   const mjModel* model = nullptr;
@@ -53,6 +55,7 @@ struct DemonstratorState {
   // The last pose set (until the first: far below the floor, where the MJCF puts the bodies).
   PersonPose person = parked_person();
   Pose palm = parked();
+  Pose stool = parked();  // its floor point, turned as the person
   std::array<std::array<Pose, 3>, 5> phalanges = parked_fingers();
   DemonstratorHand hand;
 };

@@ -124,10 +124,18 @@ std::string arm_geoms(const std::string& p, const PersonLook& look, double lengt
   return g.str();
 }
 
-std::string leg_geoms(const std::string& p, const PersonBuild& b) {
+// The thigh from the hip joint and the shank from the knee, both along −z; straight, the two
+// capsules make the one trouser leg from hip to ankle.
+std::string thigh_geoms(const std::string& p, const PersonBuild& b) {
   Geoms g(p, b.scale);
-  const double l = b.leg / b.scale;
-  g.capsule("trousers", 0.062, {0, 0, -0.02}, {0, 0, -l + 0.03});
+  g.capsule("trousers", 0.062, {0, 0, -0.02}, {0, 0, -b.thigh / b.scale});
+  return g.str();
+}
+
+std::string shank_geoms(const std::string& p, const PersonBuild& b) {
+  Geoms g(p, b.scale);
+  const double l = (b.leg - b.thigh) / b.scale;
+  g.capsule("trousers", 0.062, {0, 0, 0}, {0, 0, -l + 0.03});
   g.box("shoes", {0.125, 0.048, 0.035}, {0.045, 0, -l - 0.025});
   return g.str();
 }
@@ -143,6 +151,7 @@ PersonBodies person_bodies(const std::string& prefix) {
     b.upper_arm[k] = prefix + side[k] + "_upper_arm";
     b.forearm[k] = prefix + side[k] + "_forearm";
     b.leg[k] = prefix + side[k] + "_leg";
+    b.shank[k] = prefix + side[k] + "_shank";
   }
   return b;
 }
@@ -182,7 +191,8 @@ MjcfFragment person_fragment(const std::string& prefix, const PersonLook& look, 
     w += body(bodies.forearm[k],
               arm_geoms(prefix, look, b.forearm, 0.036, true, k == 1 || right_hand, b.scale),
               at ? &at->forearm[k] : nullptr);
-    w += body(bodies.leg[k], leg_geoms(prefix, b), at ? &at->leg[k] : nullptr);
+    w += body(bodies.leg[k], thigh_geoms(prefix, b), at ? &at->leg[k] : nullptr);
+    w += body(bodies.shank[k], shank_geoms(prefix, b), at ? &at->shank[k] : nullptr);
   }
   f.worldbody = w;
   return f;
@@ -208,7 +218,8 @@ void add_people(BuiltScene& scene, const std::vector<PersonSpec>& people) {
       scene.labels.push_back({*b, segmentation_id::room});
     }
     for (int s = 0; s < 2; ++s) {
-      for (const std::string* b : {&bodies.upper_arm[s], &bodies.forearm[s], &bodies.leg[s]}) {
+      for (const std::string* b :
+           {&bodies.upper_arm[s], &bodies.forearm[s], &bodies.leg[s], &bodies.shank[s]}) {
         scene.labels.push_back({*b, segmentation_id::room});
       }
     }

@@ -92,6 +92,7 @@ PersonBuild person_build(const PersonLook& look) {
   b.upper_arm = 0.17 * h;
   b.forearm = 0.15 * h;
   b.leg = b.hip_height - 0.06 * b.scale;
+  b.thigh = 0.235 * h;  // the knee joint at 0.285 h, as in adult proportions
   return b;
 }
 

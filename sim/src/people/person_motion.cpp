@@ -45,11 +45,16 @@ Pose limb_pose(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
   return Pose{from, Eigen::Quaterniond(r)};
 }
 
+double seated_hip_height(const PersonBuild& b) {
+  return b.hip_height - b.thigh;
+}
+
 PersonPose standing_pose(const PersonBuild& b, const StandingPose& stand) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
                         z = Eigen::Vector3d::UnitZ();
   const Eigen::Quaterniond yaw = about(stand.yaw, z);
-  const Eigen::Vector3d hips = stand.feet + b.hip_height * z;
+  const Eigen::Vector3d hips =
+      stand.feet + (stand.seated ? seated_hip_height(b) : b.hip_height) * z;
   PersonPose pose;
   pose.torso.position = hips;
   pose.torso.rotation =
@@ -70,7 +75,16 @@ PersonPose standing_pose(const PersonBuild& b, const StandingPose& stand) {
     pose.forearm[side].rotation =
         pose.upper_arm[side].rotation * about(-0.15 - std::max(0.0, stand.arm_swing[side]), y);
     pose.leg[side].position = hips + yaw * Eigen::Vector3d(0.0, outward * b.hip_half_width, 0.0);
-    pose.leg[side].rotation = yaw * about(-stand.leg_swing[side], y);
+    if (stand.seated) {
+      // Thighs level and a little apart, shanks upright: a rotation about y by −π/2 swings a
+      // hanging limb forward to horizontal.
+      pose.leg[side].rotation = yaw * about(outward * 0.12, z) * about(-kPi / 2.0, y);
+      pose.shank[side].rotation = yaw * about(outward * 0.12, z);
+    } else {
+      pose.leg[side].rotation = yaw * about(-stand.leg_swing[side], y);
+      pose.shank[side].rotation = pose.leg[side].rotation;
+    }
+    pose.shank[side].position = pose.leg[side].position + pose.leg[side].rotation * (-b.thigh * z);
   }
   return pose;
 }
@@ -82,6 +96,7 @@ void write_person_pose(World& world, const PersonBodies& bodies, const PersonPos
     write_mocap(world, bodies.upper_arm[side], pose.upper_arm[side]);
     write_mocap(world, bodies.forearm[side], pose.forearm[side]);
     write_mocap(world, bodies.leg[side], pose.leg[side]);
+    write_mocap(world, bodies.shank[side], pose.shank[side]);
   }
 }
 

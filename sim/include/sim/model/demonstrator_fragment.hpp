@@ -12,7 +12,8 @@
 //     geoms, model/finger_grip.hpp): the fingers wrap its side on the person's left, the thumb
 //     the side on their right;
 //   - the person's segments ("<name>_torso", "<name>_head", ... person_bodies(name)): the
-//     person stands at `Demonstrator::stand_at` facing the viewer, leans forward from the hips
+//     person sits on a stool ("<name>_stool", scenery) at `Demonstrator::stand_at` (or stands
+//     there, `DemonstratorOptions::seated` false) facing the viewer, leans forward from the hips
 //     as far as the object is away (the shoulder then stays within reach), turns the torso and
 //     head a little towards it, and the right arm reaches the hand by two-link inverse
 //     kinematics (sim/model/arm_ik.hpp) with the elbow down and out.
@@ -57,6 +58,11 @@ struct DemonstratorOptions {
   std::optional<PersonLook> look;           // an explicit look instead of the seed's
   std::uint64_t object_variation_seed = 0;  // the held object's day look (object_fragment.hpp)
   int object_mesh_segments = 32;
+  // Seated on a stool of knee height: the robot's eyes are about 0.94 m above the floor, which
+  // is a standing adult's hip height, so a standing person shows the robot their belly and legs;
+  // seated, their torso and face are behind the object, as in the real sets' frames
+  // (docs/exploration.md#the-demonstrator-sits). Human mode's depth cue keeps them standing.
+  bool seated = true;
   void check() const;  // throws icub::Error naming the bad field
 };
 
@@ -67,8 +73,8 @@ struct Demonstrator {
   // The point the demonstrator shows the object to (the robot's eyes, world frame): the hand is
   // behind the object on the line from this point. Set it once the World exists.
   Eigen::Vector3d viewer{0.0, 0.0, 1.0};
-  // The floor point the person stands at (world frame, z ignored). Unset: 0.4 m behind the
-  // object's first pose, as seen from the viewer.
+  // The floor point the person stands at, or under the hips when seated (world frame, z
+  // ignored). Unset: 0.4 m behind the object's first pose, as seen from the viewer.
   std::optional<Eigen::Vector3d> stand_at;
   PersonLook look;
   PersonBodies bodies;

@@ -3,10 +3,10 @@
 // (SceneSpec::people).
 //
 // A person is a handful of mocap bodies, one per segment (torso with pelvis, shoulders and neck;
-// head with face and hair; each leg; each upper arm and forearm), all geoms contype 0: people are
-// moved by writing mjData::mocap_pos/mocap_quat and never push anything. Segment frames: x is the
-// person's forward (facing) direction, y their left, z up; limbs hang along their body's −z.
-// The head carries a face (eyes with irises, brows, nose, mouth, ears) and hair; the shirt is a
+// head with face and hair; each thigh and shank; each upper arm and forearm), all geoms contype 0:
+// people are moved by writing mjData::mocap_pos/mocap_quat and never push anything. Segment frames:
+// x is the person's forward (facing) direction, y their left, z up; limbs hang along their body's
+// −z. The head carries a face (eyes with irises, brows, nose, mouth, ears) and hair; the shirt is a
 // procedural texture (sim/objects/procedural_texture.hpp). How a person looks (clothes, skin,
 // hair, height, shoulder width) comes from a seed: person_look.
 //
@@ -61,33 +61,39 @@ struct PersonBuild {
   double upper_arm = 0.29;    // shoulder to elbow
   double forearm = 0.26;      // elbow to wrist
   double leg = 0.82;          // hip to ankle
+  double thigh = 0.41;        // hip to knee (the rest of `leg` is the shank)
 };
 PersonBuild person_build(const PersonLook& look);
 
 // The MuJoCo body names of one person's segments; side 0 is the right, 1 the left.
 struct PersonBodies {
   std::string torso, head;
-  std::array<std::string, 2> upper_arm, forearm, leg;
+  std::array<std::string, 2> upper_arm, forearm, leg, shank;  // leg: the thigh
 };
 PersonBodies person_bodies(const std::string& prefix);
 
 // World poses of every segment (each body's origin: torso at the hips' centre, head at the
-// neck's top, arms at the shoulder and elbow joints, legs at the hip joints).
+// neck's top, arms at the shoulder and elbow joints, legs at the hip joints, shanks at the knees).
 struct PersonPose {
   Pose torso, head;
-  std::array<Pose, 2> upper_arm, forearm, leg;
+  std::array<Pose, 2> upper_arm, forearm, leg, shank;
 };
 
 // A standing pose: feet at `feet` (floor point), facing `yaw` about +z; `lean` pitches the torso
 // forward about the hips (rad), `head_pitch` / `head_yaw` turn the head relative to the torso;
-// `arm_swing[side]` / `leg_swing[side]` swing the limbs forward about their joints (rad).
+// `arm_swing[side]` / `leg_swing[side]` swing the limbs forward about their joints (rad), the
+// knees straight. `seated`: on a chair of knee height (seated_hip_height) whose seat is centred
+// under the hips at `feet`, thighs forward and shanks down to the floor.
 struct StandingPose {
   Eigen::Vector3d feet = Eigen::Vector3d::Zero();
+  bool seated = false;
   double yaw = 0.0, lean = 0.0, side_lean = 0.0, twist = 0.0;
   double head_pitch = 0.0, head_yaw = 0.0;
   std::array<double, 2> arm_swing{0.0, 0.0}, leg_swing{0.0, 0.0};
 };
 PersonPose standing_pose(const PersonBuild& build, const StandingPose& stand);
+// Floor to the hip joints of a person seated with thighs level and shanks upright.
+double seated_hip_height(const PersonBuild& build);
 
 // The bodies, materials and shirt texture of one person, in the `initial` pose (none: parked far
 // below the floor until posed). `right_hand` false leaves the right forearm without a hand (the

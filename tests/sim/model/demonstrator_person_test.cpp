@@ -1,5 +1,6 @@
 // The demonstrator as a person: the right arm reaches the palm by inverse kinematics over the
-// demonstration volume (segment lengths kept, elbow below the shoulder–wrist line), the fingers
+// demonstration volume (segment lengths kept, elbow below the shoulder–wrist line), seated on
+// the stool (thighs level, feet on the floor) or standing, the fingers
 // close on the held object's surface, looks vary with the seed, and a rendered left-eye frame
 // shows the person behind the object. ICUB_TWIN_PERSON_PICTURE=FILE.png writes that frame
 // (docs/images/human-mode-person.png).
@@ -144,8 +145,8 @@ TEST(Demonstrator, ArmReachesThePalmOverTheDemonstrationVolume) {
               EXPECT_NEAR(ankle.z(), 0.06 * build.scale, 1e-9);
               EXPECT_NEAR(knee.z(), seated ? hips.z() : hips.z() - build.thigh, 1e-9);
               Eigen::Vector3d forward = stage.demo.viewer - hips;
-            forward.z() = 0.0;
-            forward.normalize();
+              forward.z() = 0.0;
+              forward.normalize();
               EXPECT_GT((knee - hips).dot(forward), seated ? 0.9 * build.thigh : -1e-9);
             }
             // The palm touches the back of the object, whose centre is at the pose.
@@ -156,7 +157,7 @@ TEST(Demonstrator, ArmReachesThePalmOverTheDemonstrationVolume) {
     EXPECT_EQ(mj_name2id(&world.model(), mjOBJ_BODY, "demonstrator_stool") >= 0, seated);
     if (seated) {
       world.forward();
-    const int stool = world.body_id("demonstrator_stool");
+      const int stool = world.body_id("demonstrator_stool");
       const Eigen::Vector3d at = mocap_position(world, "demonstrator_stool");
       EXPECT_NEAR(at.x(), stage.demo.stand_at->x(), 1e-9);
       EXPECT_NEAR(at.z(), 0.0, 1e-9);

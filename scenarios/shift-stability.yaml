@@ -13,7 +13,9 @@ stability:
   coders: [vq, sc, llc, bce]
   shift: 2
   objects: [mug_2, car_1, ball_3]
-  seconds: 2
+  # 4 s per object: BCE's margin over LLC is about +0.01 Jaccard, and 2 s per object (half the
+  # crops) measured it within its own noise (docs/scenarios.md#measured).
+  seconds: 4
   frame_stride: 2
 criteria:
   # Fig. 5's grid shift: BCE keeps more of its support than SC and LLC.

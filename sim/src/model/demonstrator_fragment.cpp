@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -97,7 +98,7 @@ std::string stool_geoms(const std::string& prefix, double seat_top) {
   g << "    <geom type=\"capsule\" size=\"0.025\" fromto=\"0 0 0.06 0 0 " << seat_top - 0.06
     << common;
   for (int leg = 0; leg < 5; ++leg) {
-    const double a = 2.0 * 3.14159265358979323846 * leg / 5.0;
+    const double a = 2.0 * std::numbers::pi * leg / 5.0;
     g << "    <geom type=\"capsule\" size=\"0.014\" fromto=\"0 0 0.06 "
       << numbers(Eigen::Vector3d(0.28 * std::cos(a), 0.28 * std::sin(a), 0.03)) << common;
   }
@@ -153,7 +154,6 @@ Demonstrator add_demonstrator(BuiltScene& scene, const ObjectSpec& object,
     for (size_t j = 0; j < 3; ++j)
       state->phalanx_bodies[f][j] =
           options.name + "_finger_" + std::to_string(f) + "_" + std::to_string(j);
-  state->seated = options.seated;
   if (options.seated) state->stool_body = options.name + "_stool";
   demo.state = state;
 

@@ -141,7 +141,7 @@ void pose_body(const Demonstrator& demonstrator, DemonstratorState& s, const Pos
   const Eigen::Vector3d left = up.cross(forward);
   StandingPose stand;
   stand.feet = *s.stand;
-  stand.seated = s.seated;
+  stand.seated = s.seated();
   stand.yaw = std::atan2(forward.y(), forward.x());
   s.stool = Pose{stand.feet, Eigen::Quaterniond(Eigen::AngleAxisd(stand.yaw, up))};
   // Lean: the torso stays still while the wrist is within a comfortable band of the shoulder's

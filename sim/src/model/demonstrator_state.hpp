@@ -37,8 +37,8 @@ struct DemonstratorState {
   std::array<std::array<std::string, 3>, 5> phalanx_bodies;
   std::optional<Eigen::Vector3d> stand;  // the floor point, fixed at the first pose
   std::optional<double> lean;            // the torso's lean, kept while the arm can follow
-  bool seated = true;                    // DemonstratorOptions::seated
-  std::string stool_body;                // "<name>_stool" when seated
+  std::string stool_body;                // "<name>_stool", empty when standing
+  bool seated() const { return !stool_body.empty(); }
 
   // The held object's visual geoms and their poses in the object mocap frame (first pose).
   const mjModel* model = nullptr;

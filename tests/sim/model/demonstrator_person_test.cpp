@@ -1,9 +1,8 @@
 // The demonstrator as a person: the right arm reaches the palm by inverse kinematics over the
-// demonstration volume (segment lengths kept, elbow below the shoulder–wrist line), seated on
-// the stool (thighs level, feet on the floor) or standing, the fingers
-// close on the held object's surface, looks vary with the seed, and a rendered left-eye frame
-// shows the person behind the object. ICUB_TWIN_PERSON_PICTURE=FILE.png writes that frame
-// (docs/images/human-mode-person.png).
+// demonstration volume (segment lengths kept, elbow below the shoulder–wrist line), the legs
+// and the stool follow the posture (seated or standing), the fingers close on the held object's
+// surface, looks vary with the seed, and a rendered left-eye frame shows the person behind the
+// object. ICUB_TWIN_PERSON_PICTURE=FILE.png writes that frame (docs/images/human-mode-person.png).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,73 +101,81 @@ TEST(ArmIk, ReachesEveryReachableTargetWithTheElbowDownAndTheSegmentsKept) {
 }
 
 TEST(Demonstrator, ArmReachesThePalmOverTheDemonstrationVolume) {
+  Stage stage = make_stage("mug_1");
+  World& world = *stage.world;
+  const PersonBuild build = person_build(stage.demo.look);
+  int poses = 0;
+  for (double fx : {0.0, 0.5, 1.0})
+    for (double fy : {0.0, 0.5, 1.0})
+      for (double fz : {0.0, 0.5, 1.0})
+        for (double turn : {0.0, 1.2}) {
+          const Eigen::Vector3d at =
+              stage.volume.min() + Eigen::Vector3d(fx, fy, fz).cwiseProduct(stage.volume.sizes());
+          const Pose object{at,
+                            Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()))};
+          set_demonstrator_pose(world, stage.demo, object);
+          const DemonstratorHand hand = demonstrator_hand(stage.demo);
+          ++poses;
+          EXPECT_TRUE(hand.reached) << at.transpose();
+          // The mocap bodies: the upper arm from the shoulder to the elbow, the forearm from the
+          // elbow to the palm's wrist end, along their −z by their segment lengths.
+          const PersonBodies& b = stage.demo.bodies;
+          const Eigen::Vector3d shoulder = mocap_position(world, b.upper_arm[0]);
+          const Eigen::Vector3d elbow = shoulder + mocap_rotation(world, b.upper_arm[0]) *
+                                                       Eigen::Vector3d(0, 0, -build.upper_arm);
+          EXPECT_LT((mocap_position(world, b.forearm[0]) - elbow).norm(), 1e-6);
+          const Eigen::Vector3d wrist =
+              elbow + mocap_rotation(world, b.forearm[0]) * Eigen::Vector3d(0, 0, -build.forearm);
+          EXPECT_LT((wrist - hand.wrist).norm(), 1e-6) << at.transpose();
+          EXPECT_TRUE(elbow_below_line(shoulder, elbow, wrist)) << at.transpose();
+          // The shoulder stays on the torso, which sits where it was told.
+          const Eigen::Vector3d hips = mocap_position(world, b.torso);
+          EXPECT_NEAR(hips.x(), stage.demo.stand_at->x(), 1e-9);
+          EXPECT_NEAR(hips.z(), seated_hip_height(build), 1e-9);
+          // The palm touches the back of the object, whose centre is at the pose.
+          EXPECT_LT((mocap_position(world, stage.demo.object_mocap_body) - at).norm(), 1e-12);
+        }
+  EXPECT_EQ(poses, 54);
+}
+
+// Seated: hips at knee height, thighs level towards the viewer, ankles on the floor, the stool
+// under the hips with its seat just below the pelvis. Standing: straight legs, no stool.
+TEST(Demonstrator, LegsAndStoolFollowThePosture) {
   for (bool seated : {true, false}) {
     SCOPED_TRACE(seated ? "seated" : "standing");
     Stage stage = make_stage("mug_1", 1, seated);
     World& world = *stage.world;
     const PersonBuild build = person_build(stage.demo.look);
-    int poses = 0;
-    for (double fx : {0.0, 0.5, 1.0})
-      for (double fy : {0.0, 0.5, 1.0})
-        for (double fz : {0.0, 0.5, 1.0})
-          for (double turn : {0.0, 1.2}) {
-            const Eigen::Vector3d at =
-                stage.volume.min() + Eigen::Vector3d(fx, fy, fz).cwiseProduct(stage.volume.sizes());
-            const Pose object{
-                at, Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()))};
-            set_demonstrator_pose(world, stage.demo, object);
-            const DemonstratorHand hand = demonstrator_hand(stage.demo);
-            ++poses;
-            EXPECT_TRUE(hand.reached) << at.transpose();
-            // The mocap bodies: the upper arm from the shoulder to the elbow, the forearm from the
-            // elbow to the palm's wrist end, along their −z by their segment lengths.
-            const PersonBodies& b = stage.demo.bodies;
-            const Eigen::Vector3d shoulder = mocap_position(world, b.upper_arm[0]);
-            const Eigen::Vector3d elbow = shoulder + mocap_rotation(world, b.upper_arm[0]) *
-                                                         Eigen::Vector3d(0, 0, -build.upper_arm);
-            EXPECT_LT((mocap_position(world, b.forearm[0]) - elbow).norm(), 1e-6);
-            const Eigen::Vector3d wrist =
-                elbow + mocap_rotation(world, b.forearm[0]) * Eigen::Vector3d(0, 0, -build.forearm);
-            EXPECT_LT((wrist - hand.wrist).norm(), 1e-6) << at.transpose();
-            EXPECT_TRUE(elbow_below_line(shoulder, elbow, wrist)) << at.transpose();
-            // The shoulder stays on the torso, which stands where it was told.
-            const Eigen::Vector3d hips = mocap_position(world, b.torso);
-            EXPECT_NEAR(hips.x(), stage.demo.stand_at->x(), 1e-9);
-            EXPECT_NEAR(hips.z(), seated ? seated_hip_height(build) : build.hip_height, 1e-9);
-            // The legs: seated, the thighs level and the ankles on the floor in front of the hips;
-            // standing, straight down.
-            for (int side = 0; side < 2; ++side) {
-              const Eigen::Vector3d knee = mocap_position(world, b.shank[side]);
-              const Eigen::Vector3d ankle =
-                  knee + mocap_rotation(world, b.shank[side]) *
-                             Eigen::Vector3d(0, 0, -(build.leg - build.thigh));
-              EXPECT_NEAR(ankle.z(), 0.06 * build.scale, 1e-9);
-              EXPECT_NEAR(knee.z(), seated ? hips.z() : hips.z() - build.thigh, 1e-9);
-              Eigen::Vector3d forward = stage.demo.viewer - hips;
-              forward.z() = 0.0;
-              forward.normalize();
-              EXPECT_GT((knee - hips).dot(forward), seated ? 0.9 * build.thigh : -1e-9);
-            }
-            // The palm touches the back of the object, whose centre is at the pose.
-            EXPECT_LT((mocap_position(world, stage.demo.object_mocap_body) - at).norm(), 1e-12);
-          }
-    EXPECT_EQ(poses, 54);
-    // The stool stands under the seated person's hips, its seat below the pelvis.
-    EXPECT_EQ(mj_name2id(&world.model(), mjOBJ_BODY, "demonstrator_stool") >= 0, seated);
-    if (seated) {
-      world.forward();
-      const int stool = world.body_id("demonstrator_stool");
-      const Eigen::Vector3d at = mocap_position(world, "demonstrator_stool");
-      EXPECT_NEAR(at.x(), stage.demo.stand_at->x(), 1e-9);
-      EXPECT_NEAR(at.z(), 0.0, 1e-9);
-      double seat_top = 0;
-      for (int g = 0; g < world.model().ngeom; ++g)
-        if (world.model().geom_bodyid[g] == stool && world.model().geom_type[g] == mjGEOM_CYLINDER)
-          seat_top = std::max(
-              seat_top, world.data().geom_xpos[3 * g + 2] + world.model().geom_size[3 * g + 1]);
-      EXPECT_LT(seat_top, seated_hip_height(build) - 0.06 * build.scale);
-      EXPECT_GT(seat_top, seated_hip_height(build) - 0.1 * build.scale);
+    set_demonstrator_pose(world, stage.demo,
+                          Pose{stage.volume.center(), Eigen::Quaterniond::Identity()});
+    world.forward();
+    const PersonBodies& b = stage.demo.bodies;
+    const Eigen::Vector3d hips = mocap_position(world, b.torso);
+    EXPECT_NEAR(hips.z(), seated ? seated_hip_height(build) : build.hip_height, 1e-9);
+    Eigen::Vector3d forward = stage.demo.viewer - hips;
+    forward.z() = 0.0;
+    forward.normalize();
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3d knee = mocap_position(world, b.shank[side]);
+      const Eigen::Vector3d ankle = knee + mocap_rotation(world, b.shank[side]) *
+                                               Eigen::Vector3d(0, 0, -(build.leg - build.thigh));
+      EXPECT_NEAR(ankle.z(), 0.06 * build.scale, 1e-9);
+      EXPECT_NEAR(knee.z(), seated ? hips.z() : hips.z() - build.thigh, 1e-9);
+      EXPECT_GT((knee - hips).dot(forward), seated ? 0.9 * build.thigh : -1e-9);
     }
+    EXPECT_EQ(mj_name2id(&world.model(), mjOBJ_BODY, "demonstrator_stool") >= 0, seated);
+    if (!seated) continue;
+    const int stool = world.body_id("demonstrator_stool");
+    const Eigen::Vector3d at = mocap_position(world, "demonstrator_stool");
+    EXPECT_NEAR(at.x(), stage.demo.stand_at->x(), 1e-9);
+    EXPECT_NEAR(at.z(), 0.0, 1e-9);
+    double seat_top = 0;
+    for (int g = 0; g < world.model().ngeom; ++g)
+      if (world.model().geom_bodyid[g] == stool && world.model().geom_type[g] == mjGEOM_CYLINDER)
+        seat_top = std::max(seat_top,
+                            world.data().geom_xpos[3 * g + 2] + world.model().geom_size[3 * g + 1]);
+    EXPECT_LT(seat_top, seated_hip_height(build) - 0.06 * build.scale);
+    EXPECT_GT(seat_top, seated_hip_height(build) - 0.1 * build.scale);
   }
 }
 

@@ -14,6 +14,8 @@
 // finite-sample score overshoots. It is non-negative (a weighted max of non-negative codes stays
 // meaningful), needs no extra fitting (unlike Platt scaling) and keeps classes independent
 // (unlike a softmax, which would make a cell weak for every class when two classes both see it).
+// pooling.mlcw_confidence picks another map for the ablation (pooling.hpp): the raw scores cut
+// at 0 and 1, a softmax over the cell's classes, or the cell's best class alone.
 //
 // Feature-space representation, eq. 13–14: every code u_i of a descriptor in cell s is weighted
 // by w_s^p for each class bin p and Ψ_p(j) = max_i w_s(i)^p u_i(j), with the max rule of
@@ -56,6 +58,10 @@ namespace icub::recognition {
 inline float mlcw_confidence(float score) {
   return std::min(1.0f, std::max(0.0f, 0.5f * (score + 1.0f)));
 }
+
+// The confidences of a cell-score matrix (N classes × cells) under `map`; column by column for
+// the maps that compare classes (softmax, argmax: ties go to the lower class).
+Eigen::MatrixXf mlcw_confidences(const Eigen::MatrixXf& scores, MlcwConfidence map);
 
 // Ψ (eq. 14) for codes whose descriptors lie in the cells of `grid`, given the confidences
 // `weights` (N × cells): Ψ_p(j) = max_i weights(p, cell(i)) · u_i(j). Exposed for tests.

@@ -62,6 +62,20 @@ inline std::string to_string(PoolingCombine combine) {
   return kPoolingCombineNames.print(combine);
 }
 
+// MLCW's map from a mid-level score f to a confidence w (mlcw_pooler.hpp): "shifted"
+// clamp((f + 1)/2, 0, 1); "positive" clamp(f, 0, 1), the scores themselves as the paper uses them,
+// negatives cut; "softmax" exp(f_p) / sum_q exp(f_q) over the classes of one cell; "argmax" 1 for
+// the cell's best class, 0 for the others (a hard partition of the cells into N bins).
+enum class MlcwConfidence { shifted, positive, softmax, argmax };
+inline constexpr auto kMlcwConfidenceNames =
+    enum_names<MlcwConfidence>("confidence", {{MlcwConfidence::shifted, "shifted"},
+                                              {MlcwConfidence::positive, "positive"},
+                                              {MlcwConfidence::softmax, "softmax"},
+                                              {MlcwConfidence::argmax, "argmax"}});
+inline std::string to_string(MlcwConfidence confidence) {
+  return kMlcwConfidenceNames.print(confidence);
+}
+
 // Pyramid levels 0..6 (64 × 64 cells at most; more would be finer than the descriptor grid).
 constexpr int kMaxPyramidLevel = 6;
 
@@ -79,7 +93,8 @@ struct PoolingOptions {
   int mlcw_level = 4;     // MLCW: level of the mid-level cells, 2^l × 2^l (paper §4: 4)
   int mlcw_folds = 3;     // MLCW: cross-fitting folds of the mid-level classifiers (≥ 2)
   double mlcw_c = 1.0;    // MLCW: cost C of the mid-level linear SVMs
-  PoolingCombine combine = PoolingCombine::concat;  // MLCW: concat (d_S = d_P = ½) | mkl
+  PoolingCombine combine = PoolingCombine::concat;           // MLCW: concat (d_S = d_P = ½) | mkl
+  MlcwConfidence mlcw_confidence = MlcwConfidence::shifted;  // MLCW: score → confidence map
   std::uint64_t seed = 1;  // MWL k-means initialisation, MLCW fold assignment
   void check() const;      // throws icub::Error naming the dotted field ("pooling.levels")
   static const OptionTable<PoolingOptions>& table();

@@ -170,6 +170,8 @@ const OptionTable<PoolingOptions>& PoolingOptions::table() {
           .add_enum("pooling.combine", &O::combine,
                     "MLCW block weights: halves, or d_S validated on held-out training data",
                     kPoolingCombineNames)
+          .add_enum("pooling.mlcw_confidence", &O::mlcw_confidence,
+                    "MLCW: map of mid-level scores to confidences", kMlcwConfidenceNames)
           .add("pooling.seed", &O::seed, "Seed of MWL's k-means and MLCW's folds")
           .rule([](const O& o) {
             if (o.grids.empty() && o.levels.empty())

@@ -215,9 +215,32 @@ Eigen::MatrixXf MlcwPooler::cell_weights(const EncodedImage& encoded) const {
         .field("EncodedImage.codes");
   if (static_cast<Eigen::Index>(encoded.keypoints.size()) != encoded.codes.cols())
     throw Error("codes and keypoints disagree in count").field("EncodedImage.keypoints");
-  return sparse_cell_scores(encoded, mid_grid_, model).unaryExpr([](float s) {
-    return mlcw_confidence(s);
-  });
+  return mlcw_confidences(sparse_cell_scores(encoded, mid_grid_, model), options_.mlcw_confidence);
+}
+
+Eigen::MatrixXf mlcw_confidences(const Eigen::MatrixXf& scores, MlcwConfidence map) {
+  switch (map) {
+    case MlcwConfidence::shifted:
+      return scores.unaryExpr([](float s) { return mlcw_confidence(s); });
+    case MlcwConfidence::positive:
+      return scores.cwiseMax(0.0f).cwiseMin(1.0f);
+    case MlcwConfidence::softmax: {
+      // Shifted by the column's maximum so that exp never overflows.
+      Eigen::MatrixXf w = (scores.rowwise() - scores.colwise().maxCoeff()).array().exp().matrix();
+      return w.array().rowwise() / w.colwise().sum().array();
+    }
+    case MlcwConfidence::argmax: {
+      Eigen::MatrixXf w = Eigen::MatrixXf::Zero(scores.rows(), scores.cols());
+      if (scores.rows() == 0) return w;
+      for (Eigen::Index s = 0; s < scores.cols(); ++s) {
+        Eigen::Index best = 0;
+        scores.col(s).maxCoeff(&best);
+        w(best, s) = 1.0f;
+      }
+      return w;
+    }
+  }
+  throw Error("unknown MLCW confidence map").field("pooling.mlcw_confidence");
 }
 
 nlohmann::json to_json(const MidLevelAgreement& agreement) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -73,6 +74,49 @@ TEST(MlcwPooler, ConfidenceMapsScoresToZeroOne) {
   EXPECT_FLOAT_EQ(mlcw_confidence(0.0f), 0.5f);
   EXPECT_FLOAT_EQ(mlcw_confidence(0.5f), 0.75f);
   EXPECT_FLOAT_EQ(mlcw_confidence(2.0f), 1.0f);
+}
+
+TEST(MlcwPooler, EveryConfidenceMapOnHandComputedScores) {
+  // Three classes, two cells: scores per column.
+  Eigen::MatrixXf scores(3, 2);
+  scores << 0.5f, -2.0f,  //
+      -0.5f, 1.5f,        //
+      0.0f, 1.5f;
+  Eigen::MatrixXf shifted(3, 2), positive(3, 2), argmax(3, 2);
+  shifted << 0.75f, 0.0f, 0.25f, 1.0f, 0.5f, 1.0f;
+  positive << 0.5f, 0.0f, 0.0f, 1.0f, 0.0f, 1.0f;
+  argmax << 1, 0, 0, 1, 0, 0;  // the tie in cell 1 goes to the lower class
+  EXPECT_TRUE(mlcw_confidences(scores, MlcwConfidence::shifted).isApprox(shifted));
+  EXPECT_TRUE(mlcw_confidences(scores, MlcwConfidence::positive).isApprox(positive));
+  EXPECT_TRUE(mlcw_confidences(scores, MlcwConfidence::argmax).isApprox(argmax));
+  const Eigen::MatrixXf soft = mlcw_confidences(scores, MlcwConfidence::softmax);
+  const float z0 = std::exp(0.5f) + std::exp(-0.5f) + 1.0f;
+  EXPECT_NEAR(soft(0, 0), std::exp(0.5f) / z0, 1e-6);
+  EXPECT_NEAR(soft(2, 0), 1.0f / z0, 1e-6);
+  const float z1 = std::exp(-2.0f) + 2 * std::exp(1.5f);
+  EXPECT_NEAR(soft(1, 1), std::exp(1.5f) / z1, 1e-6);
+  EXPECT_NEAR(soft.col(1).sum(), 1.0f, 1e-6);
+  // A huge score does not overflow the softmax.
+  Eigen::MatrixXf large(2, 1);
+  large << 1000.0f, 0.0f;
+  EXPECT_NEAR(mlcw_confidences(large, MlcwConfidence::softmax)(0, 0), 1.0f, 1e-6);
+}
+
+TEST(MlcwPooler, TheChosenConfidenceMapWeighsTheCodes) {
+  const Training t = make_training(12);
+  PoolingOptions options = mlcw_options();
+  options.mlcw_confidence = MlcwConfidence::argmax;
+  MlcwPooler mlcw(options, true);
+  mlcw.fit({t.encoded, t.labels, 2, t.sample});
+  std::mt19937 random(5);
+  const EncodedImage fresh = synthetic_image(0, random);
+  const LinearModel& all = mlcw.mid_level_model();
+  const Eigen::MatrixXf scores =
+      (all.weights.transpose() * mlcw.cell_descriptors(fresh)).colwise() + all.bias;
+  const Eigen::MatrixXf w = mlcw.cell_weights(fresh);
+  EXPECT_TRUE(w.isApprox(mlcw_confidences(scores, MlcwConfidence::argmax)));
+  EXPECT_FALSE(w.isApprox(mlcw_confidences(scores, MlcwConfidence::shifted)));
+  for (Eigen::Index s = 0; s < w.cols(); ++s) EXPECT_FLOAT_EQ(w.col(s).sum(), 1.0f);
 }
 
 TEST(MlcwPooler, WeightedMaxPerClassBin) {

@@ -45,6 +45,7 @@ const OptionTable<Grid>& grid_table() {
           .add_enum("grid.shape", &Grid::shape, "Shape", kShapeNames)
           .add("grid.seed", &Grid::seed, "Seed")
           .add("grid.label", &Grid::label, "Label")
+          .absent_means_default()
           .add("grid.costs", &Grid::costs, "Costs", checks::each(checks::above(0.0)))
           .rule([](const Grid& g) {
             for (int size : g.sizes)
@@ -130,6 +131,18 @@ TEST(OptionTable, JsonIsNestedByTheDotsAndRoundTrips) {
   EXPECT_EQ(job_table().to_json(back), json);
   EXPECT_EQ(back.grid.shape, Shape::ball);
   EXPECT_EQ(back.grid.seed, 1ull << 40);
+}
+
+TEST(OptionTable, AFieldMarkedAbsentMeansDefaultMayBeMissingFromJson) {
+  nlohmann::json json = job_table().to_json(Job{});
+  json["grid"].erase("label");
+  Job job;
+  job.grid.label = "kept";
+  job_table().from_json(json, job);  // through include() too
+  EXPECT_EQ(job.grid.label, "kept");
+  json["grid"]["label"] = 3;  // present but ill-typed: still an error
+  EXPECT_THROW(job_table().from_json(json, job), Error);
+  EXPECT_THROW(OptionTable<Grid>().absent_means_default(), Error);
 }
 
 TEST(OptionTable, JsonErrorsNameTheDottedField) {

@@ -40,10 +40,11 @@ template <typename Options>
 class OptionTable {
  public:
   struct Field {
-    std::string name;        // dotted, e.g. "dictionary.size"
-    std::string help;        // one line; the allowed values of an enumeration are appended
-    std::string kind;        // what a value looks like: "integer", "vq | sc | llc", ...
-    bool is_switch = false;  // a true/false field (a flag on the command line)
+    std::string name;            // dotted, e.g. "dictionary.size"
+    std::string help;            // one line; the allowed values of an enumeration are appended
+    std::string kind;            // what a value looks like: "integer", "vq | sc | llc", ...
+    bool is_switch = false;      // a true/false field (a flag on the command line)
+    bool may_be_absent = false;  // from_json keeps the value when the key is missing
     std::function<void(const Options&)> check;  // throws a usage error naming `name`
     std::function<nlohmann::json(const Options&)> to_json;
     std::function<void(Options&, const nlohmann::json&)> from_json;
@@ -95,6 +96,14 @@ class OptionTable {
     return *this;
   }
 
+  // The field added last may be missing from JSON (files written before it existed): from_json
+  // then keeps the value the struct had, its default for a fresh struct.
+  OptionTable& absent_means_default() {
+    if (fields_.empty()) throw Error("absent_means_default() needs a field before it");
+    fields_.back().may_be_absent = true;
+    return *this;
+  }
+
   // An enumeration field: its text is the EnumNames' (the help line lists them).
   template <typename Enum, std::size_t N>
   OptionTable& add_enum(std::string name, Enum Options::*member, std::string help,
@@ -112,6 +121,7 @@ class OptionTable {
       field.help = inner.help;
       field.kind = inner.kind;
       field.is_switch = inner.is_switch;
+      field.may_be_absent = inner.may_be_absent;
       field.check = [member, f = inner.check](const Options& o) { f(o.*member); };
       field.to_json = [member, f = inner.to_json](const Options& o) { return f(o.*member); };
       field.from_json = [member, f = inner.from_json](Options& o, const nlohmann::json& j) {
@@ -165,14 +175,20 @@ class OptionTable {
     return json;
   }
 
-  // Every field must be present; keys the table does not know are ignored. Throws icub::Error
-  // (field = the dotted name) on a missing or ill-typed value.
+  // Every field must be present but those marked absent_means_default; keys the table does not
+  // know are ignored. Throws icub::Error (field = the dotted name) on a missing or ill-typed value.
   void from_json(const nlohmann::json& json, Options& options) const {
     for (const auto& field : fields_) {
       try {
         const nlohmann::json* node = &json;
-        for (const auto& part : split_name(field.name)) node = &node->at(part);
-        field.from_json(options, *node);
+        for (const auto& part : split_name(field.name)) {
+          if (field.may_be_absent && !(node->is_object() && node->contains(part))) {
+            node = nullptr;
+            break;
+          }
+          node = &node->at(part);
+        }
+        if (node != nullptr) field.from_json(options, *node);
       } catch (const nlohmann::json::exception& e) {
         throw Error(std::string("bad or missing option: ") + e.what()).field(field.name);
       } catch (const Error& e) {

@@ -172,6 +172,7 @@ const OptionTable<PoolingOptions>& PoolingOptions::table() {
                     kPoolingCombineNames)
           .add_enum("pooling.mlcw_confidence", &O::mlcw_confidence,
                     "MLCW: map of mid-level scores to confidences", kMlcwConfidenceNames)
+          .absent_means_default()  // models saved before the map could be chosen
           .add("pooling.seed", &O::seed, "Seed of MWL's k-means and MLCW's folds")
           .rule([](const O& o) {
             if (o.grids.empty() && o.levels.empty())

@@ -128,6 +128,7 @@ TEST(PipelineOptionNames, JsonRoundTripsEveryNonDefaultValue) {
   o.pooling.type = PoolingType::mlcw_fsr;
   o.pooling.combine = PoolingCombine::mkl;
   o.pooling.grids = {{1, 1}, {3, 1}};
+  o.pooling.mlcw_confidence = MlcwConfidence::argmax;
   o.classifier.type = ClassifierType::rls;
   o.augment_flip = true;
   const PipelineOptions back = pipeline_options_from_json(to_json(o));
@@ -135,6 +136,18 @@ TEST(PipelineOptionNames, JsonRoundTripsEveryNonDefaultValue) {
   EXPECT_EQ(back.coder.type, CoderType::bce_ann);
   EXPECT_EQ(back.pooling.type, PoolingType::mlcw_fsr);
   EXPECT_EQ(back.dictionary.method, DictionaryOptions::Method::random);
+}
+
+TEST(PipelineOptionNames, OldModelFilesWithoutTheConfidenceMapLoadWithTheDefault) {
+  PipelineOptions o;
+  o.pooling.type = PoolingType::mlcw;
+  nlohmann::json old = to_json(o);
+  old["pooling"].erase("mlcw_confidence");
+  const PipelineOptions back = pipeline_options_from_json(old);
+  EXPECT_EQ(back.pooling.mlcw_confidence, MlcwConfidence::shifted);
+  EXPECT_EQ(back.pooling.type, PoolingType::mlcw);
+  old["pooling"].erase("mlcw_level");  // the older fields stay required
+  EXPECT_THROW(pipeline_options_from_json(old), Error);
 }
 
 TEST(PipelineOptionNames, OldModelFilesWithBceApproximateStillLoad) {

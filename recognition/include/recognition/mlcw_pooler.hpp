@@ -15,8 +15,9 @@
 // meaningful), needs no extra fitting (unlike Platt scaling) and keeps classes independent
 // (unlike a softmax, which would make a cell weak for every class when two classes both see it).
 // pooling.mlcw_confidence picks another map for the ablation (pooling.hpp): the raw scores cut
-// at 0 and 1, a softmax over the cell's classes, or the cell's best class alone; none did better
-// on the measured sets (docs/benchmarks.md#ablation).
+// at 0 and 1, a softmax over the cell's classes, or the cell's best class alone; none beat this
+// map by more than half a point on a measured set, and each lost more elsewhere
+// (docs/benchmarks.md#ablation).
 //
 // Feature-space representation, eq. 13–14: every code u_i of a descriptor in cell s is weighted
 // by w_s^p for each class bin p and Ψ_p(j) = max_i w_s(i)^p u_i(j), with the max rule of

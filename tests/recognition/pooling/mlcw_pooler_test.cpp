@@ -59,6 +59,13 @@ Training make_training(int per_class) {
   return t;
 }
 
+// The mid-level scores f_p(φ_s) from the dense cell descriptors: the reference for the pooler's
+// sparse computation (N × cells).
+Eigen::MatrixXf dense_cell_scores(const MlcwPooler& mlcw, const LinearModel& model,
+                                  const EncodedImage& encoded) {
+  return (model.weights.transpose() * mlcw.cell_descriptors(encoded)).colwise() + model.bias;
+}
+
 PoolingOptions mlcw_options(PoolingType type = PoolingType::mlcw) {
   PoolingOptions o;
   o.type = type;
@@ -110,9 +117,7 @@ TEST(MlcwPooler, TheChosenConfidenceMapWeighsTheCodes) {
   mlcw.fit({t.encoded, t.labels, 2, t.sample});
   std::mt19937 random(5);
   const EncodedImage fresh = synthetic_image(0, random);
-  const LinearModel& all = mlcw.mid_level_model();
-  const Eigen::MatrixXf scores =
-      (all.weights.transpose() * mlcw.cell_descriptors(fresh)).colwise() + all.bias;
+  const Eigen::MatrixXf scores = dense_cell_scores(mlcw, mlcw.mid_level_model(), fresh);
   const Eigen::MatrixXf w = mlcw.cell_weights(fresh);
   EXPECT_TRUE(w.isApprox(mlcw_confidences(scores, MlcwConfidence::argmax)));
   EXPECT_FALSE(w.isApprox(mlcw_confidences(scores, MlcwConfidence::shifted)));
@@ -259,10 +264,10 @@ TEST(MlcwPooler, CrossFittingUsesTheModelThatDidNotSeeTheImage) {
   for (std::size_t i = 0; i < t.encoded.size(); ++i) {
     const int f = mlcw.training_fold_of(t.encoded[i]);
     ASSERT_EQ(f, folds[i]);
-    const LinearModel& model = mlcw.fold_model(f);
     const Eigen::MatrixXf expected =
-        ((model.weights.transpose() * mlcw.cell_descriptors(t.encoded[i])).colwise() + model.bias)
-            .unaryExpr([](float s) { return mlcw_confidence(s); });
+        dense_cell_scores(mlcw, mlcw.fold_model(f), t.encoded[i]).unaryExpr([](float s) {
+          return mlcw_confidence(s);
+        });
     EXPECT_TRUE(mlcw.cell_weights(t.encoded[i]).isApprox(expected));
   }
   // The fold models differ from the all-data model; a new image uses the all-data model.
@@ -270,10 +275,10 @@ TEST(MlcwPooler, CrossFittingUsesTheModelThatDidNotSeeTheImage) {
   std::mt19937 random(5);
   const EncodedImage fresh = synthetic_image(1, random);
   EXPECT_EQ(mlcw.training_fold_of(fresh), -1);
-  const LinearModel& all = mlcw.mid_level_model();
   const Eigen::MatrixXf expected =
-      ((all.weights.transpose() * mlcw.cell_descriptors(fresh)).colwise() + all.bias)
-          .unaryExpr([](float s) { return mlcw_confidence(s); });
+      dense_cell_scores(mlcw, mlcw.mid_level_model(), fresh).unaryExpr([](float s) {
+        return mlcw_confidence(s);
+      });
   EXPECT_TRUE(mlcw.cell_weights(fresh).isApprox(expected));
 }
 
